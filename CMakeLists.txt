@@ -1,0 +1,28 @@
+cmake_minimum_required(VERSION 3.13.4)
+
+find_package(deal.II 9.4 REQUIRED HINTS ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
+# Must precede project(): it selects deal.II's compiler and flags.
+deal_ii_initialize_cached_variables()
+
+project(dcmpm CXX)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Debug CACHE STRING "Debug or Release" FORCE)
+endif()
+
+# The library: everything but main.cc, so that tests and benchmarks link it.
+file(GLOB DCMPM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/*.cc)
+list(REMOVE_ITEM DCMPM_SOURCES ${CMAKE_SOURCE_DIR}/source/main.cc)
+add_library(dcmpm_lib SHARED ${DCMPM_SOURCES})
+target_include_directories(dcmpm_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
+deal_ii_setup_target(dcmpm_lib)
+
+add_executable(dcmpm ${CMAKE_SOURCE_DIR}/source/main.cc)
+deal_ii_setup_target(dcmpm)
+target_link_libraries(dcmpm dcmpm_lib)
+
+option(DCMPM_BUILD_TESTS "Set up the deal.II test harness in tests/" ON)
+if(DCMPM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

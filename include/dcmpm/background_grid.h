@@ -1,0 +1,195 @@
+#ifndef dcmpm_background_grid_h
+#define dcmpm_background_grid_h
+
+#include <dcmpm/parameters.h>
+#include <dcmpm/shape_functions.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/point.h>
+#include <deal.II/base/tensor.h>
+
+#include <array>
+#include <memory>
+#include <vector>
+
+namespace dealii
+{
+  template <int dim, int spacedim>
+  class Triangulation;
+  template <int dim, int spacedim>
+  class DoFHandler;
+} // namespace dealii
+
+namespace dcmpm
+{
+  using namespace dealii;
+
+  /**
+   * The background mesh and everything the particle code reads from it.
+   *
+   * deal.II owns the mesh (a Triangulation: serial in 1D, a
+   * parallel::distributed::Triangulation in 2D and 3D), the Q1 element and
+   * the node numbering (a DoFHandler with FE_Q<dim>(1): node i is degree of
+   * freedom i) and the node adjacency N(l) of the distribution coefficient
+   * algorithm, which is exactly the Q1 sparsity pattern from
+   * DoFTools::make_sparsity_pattern.
+   *
+   * For the per-particle loops this class keeps flat copies of what they
+   * need, indexed by the active cell index: the nodes of each cell, whether
+   * the cell is an axis-aligned box (then the reference map is closed form)
+   * and its vertices (otherwise it is the Q1 map, the same as deal.II's
+   * MappingQ1).
+   */
+  template <int dim>
+  class BackgroundGrid
+  {
+  public:
+    /// Nodes per cell.
+    static constexpr unsigned int nodes_per_cell = Q1<dim>::n_nodes;
+
+    /**
+     * Build the mesh from the "Mesh" parameters; file names are resolved
+     * relative to @p input_directory.
+     */
+    BackgroundGrid(const MeshParameters &parameters,
+                   const std::string &   input_directory,
+                   const MPI_Comm        communicator);
+
+    ~BackgroundGrid();
+
+    /// The deal.II mesh.
+    const Triangulation<dim, dim> &
+    get_triangulation() const;
+
+    /// The Q1 node numbering.
+    const DoFHandler<dim, dim> &
+    get_dof_handler() const;
+
+    /// Number of active cells; cells are numbered by active_cell_index().
+    unsigned int
+    n_cells() const
+    {
+      return cell_nodes_.size();
+    }
+
+    /// Number of nodes (Q1 degrees of freedom).
+    unsigned int
+    n_nodes() const
+    {
+      return node_positions.size();
+    }
+
+    /// The nodes of cell @p c in the order of the Q1 shape functions.
+    const std::array<unsigned int, nodes_per_cell> &
+    cell_nodes(const unsigned int c) const
+    {
+      return cell_nodes_[c];
+    }
+
+    /// Position of node @p i.
+    const Point<dim> &
+    node_position(const unsigned int i) const
+    {
+      return node_positions[i];
+    }
+
+    /**
+     * Node adjacency in compressed rows: the nodes sharing a cell with node
+     * @p i, including i itself, are adjacency_indices[adjacency_offsets[i]]
+     * ... adjacency_indices[adjacency_offsets[i+1]-1].
+     */
+    std::vector<unsigned int> adjacency_offsets;
+    /// See adjacency_offsets.
+    std::vector<unsigned int> adjacency_indices;
+
+    /// Whether cell @p c is an axis-aligned box.
+    bool
+    is_cartesian(const unsigned int c) const
+    {
+      return cartesian[c];
+    }
+
+    /// Whether every cell is an axis-aligned box.
+    bool
+    all_cells_cartesian() const
+    {
+      return all_cartesian;
+    }
+
+    /// The smallest edge length of all cells (the h of the CFL condition).
+    double
+    minimum_cell_size() const
+    {
+      return min_cell_size;
+    }
+
+    /// The real point of reference point @p xi in cell @p c.
+    Point<dim>
+    map_to_real(const unsigned int c, const Point<dim> &xi) const;
+
+    /**
+     * Compute the reference coordinates @p xi of @p x in cell @p c. Returns
+     * whether @p x lies in the cell (within a relative tolerance of
+     * 1e-10); when it does, @p xi is clamped to [0,1]^dim.
+     */
+    bool
+    reference_point(const unsigned int c,
+                    const Point<dim> & x,
+                    Point<dim> &       xi) const;
+
+    /**
+     * Shape values and real-space gradients at reference point @p xi of
+     * cell @p c; also returns the Jacobian determinant of the cell map.
+     */
+    double
+    shape_values_and_gradients(const unsigned int c,
+                               const Point<dim> & xi,
+                               double *           values,
+                               Tensor<1, dim> *   gradients) const;
+
+    /**
+     * Find the cell holding @p x: first @p hint, then the cells sharing a
+     * vertex with it, then deal.II's GridTools::find_active_cell_around_point.
+     * Returns false if @p x is outside the mesh.
+     */
+    bool
+    locate(const Point<dim> & x,
+           const unsigned int hint,
+           unsigned int &     cell,
+           Point<dim> &       xi) const;
+
+    /// Cells sharing at least one vertex with cell @p c (without c).
+    const std::vector<unsigned int> &
+    cell_neighbours(const unsigned int c) const
+    {
+      return neighbours[c];
+    }
+
+    /// Volume (area, length) of cell @p c.
+    double
+    cell_measure(const unsigned int c) const
+    {
+      return measures[c];
+    }
+
+  private:
+    struct DealIIObjects;
+    std::unique_ptr<DealIIObjects> deal;
+
+    std::vector<std::array<unsigned int, nodes_per_cell>> cell_nodes_;
+    std::vector<Point<dim>>                               node_positions;
+    std::vector<std::array<Point<dim>, nodes_per_cell>>   vertices;
+    std::vector<bool>                                     cartesian;
+    std::vector<Point<dim>>                               lower_corner;
+    std::vector<Tensor<1, dim>>                           inverse_size;
+    std::vector<std::vector<unsigned int>>                neighbours;
+    std::vector<double>                                   measures;
+    bool                                                  all_cartesian = true;
+    double                                                min_cell_size = 0;
+
+    void
+    cache_cell_data();
+  };
+} // namespace dcmpm
+
+#endif

@@ -1,0 +1,114 @@
+#ifndef dcmpm_diagnostics_h
+#define dcmpm_diagnostics_h
+
+#include <dcmpm/parameters.h>
+
+#include <deal.II/base/point.h>
+#include <deal.II/base/tensor.h>
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace dcmpm
+{
+  using namespace dealii;
+
+  template <int dim>
+  class ParticleStore;
+  template <int dim>
+  struct NodeFields;
+  template <int dim>
+  class BackgroundGrid;
+  class DistributionCoefficients;
+
+  /**
+   * The balance quantities of the particle system at one instant: kinetic
+   * energy K = sum_p m_p u_p^2 / 2 (eq. 24), strain energy U (eq. 30, the
+   * accumulated stress power), the work W done on the system by body forces
+   * since the start, momentum and mass. Without dissipation K + U - W stays
+   * at its initial value up to O(dt^2) (eq. 32); lumping the mass dissipates
+   * a little more (eq. 38).
+   */
+  template <int dim>
+  struct EnergyBalance
+  {
+    double         kinetic       = 0;
+    double         strain        = 0;
+    double         external_work = 0;
+    Tensor<1, dim> momentum;
+    double         mass = 0;
+
+    /// K + U - W.
+    double
+    total() const
+    {
+      return kinetic + strain - external_work;
+    }
+
+    /// Sum the particle quantities; @p external_work is carried over.
+    void
+    evaluate(const ParticleStore<dim> &particles, const double work);
+  };
+
+  /**
+   * Stops a run that is blowing up: a value that is not finite, or a total
+   * energy K + U - W that exceeds its initial value by more than the
+   * tolerance times the largest of K + U + |W| seen so far. The message is
+   * one line: the step, time, dt, the node with the largest velocity change
+   * (where an explicit instability shows first), its mass ratio, and a hint.
+   */
+  template <int dim>
+  class StabilityMonitor
+  {
+  public:
+    explicit StabilityMonitor(const StabilityParameters &parameters);
+
+    /// Remember the initial state.
+    void
+    initialize(const EnergyBalance<dim> &energies);
+
+    /// Throw InstabilityError if the step that led to @p energies blew up.
+    void
+    check(const unsigned int              step,
+          const double                    time,
+          const double                    dt,
+          const EnergyBalance<dim> &      energies,
+          const NodeFields<dim> &         nodes,
+          const BackgroundGrid<dim> &     grid,
+          const DistributionCoefficients &coefficients,
+          const bool                      dca_enabled);
+
+  private:
+    double tolerance;
+    double initial_total = 0;
+    double largest_scale = 0;
+  };
+
+  /**
+   * The CSV history, one row per step or per chosen interval. Each row is
+   * flushed so that the file stays valid when a run stops early.
+   */
+  template <int dim>
+  class History
+  {
+  public:
+    /// Open @p filename and write the header.
+    explicit History(const std::string &filename);
+
+    /// One row.
+    void
+    write(const unsigned int        step,
+          const double              time,
+          const double              dt,
+          const EnergyBalance<dim> &energies,
+          const double              smallest_mass_ratio,
+          const unsigned int        n_small_nodes,
+          const unsigned int        n_particles);
+
+  private:
+    std::ofstream out;
+  };
+} // namespace dcmpm
+
+#endif

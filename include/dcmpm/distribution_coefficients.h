@@ -1,0 +1,112 @@
+#ifndef dcmpm_distribution_coefficients_h
+#define dcmpm_distribution_coefficients_h
+
+#include <deal.II/base/tensor.h>
+
+#include <vector>
+
+namespace dcmpm
+{
+  using namespace dealii;
+
+  /**
+   * The distribution coefficient algorithm (DCA) for small-mass nodes: the
+   * paper's section 3 (eq. 18), section 5 (eq. 41) and the weighted velocity
+   * of eq. (29).
+   *
+   * Node l is small when m_l < alpha max_{j in N(l)} m_j, with N(l) the
+   * nodes sharing a cell with l (the Q1 sparsity pattern) and alpha the
+   * threshold. For a small node, C_li = sqrt(m_i) / sum_{j in {l} U N(l)}
+   * sqrt(m_j) for i in {l} U N(l); every other row is C_li = delta_li. Each
+   * row sums to one (eq. 23), which is what keeps momentum exact.
+   *
+   * Only the rows of small nodes are stored, so applying C costs time in
+   * proportion to the number of small nodes, which is few.
+   */
+  class DistributionCoefficients
+  {
+  public:
+    /**
+     * Classify nodes by @p node_mass and build the rows of the small ones.
+     * @p offsets and @p indices are the node adjacency in compressed rows
+     * (each row including the node itself). When @p enabled is false, no
+     * row is built (C = I) but the small nodes are still counted, so runs
+     * without the DCA report how many nodes it would have treated.
+     */
+    void
+    compute(const std::vector<double> &      node_mass,
+            const std::vector<unsigned int> &offsets,
+            const std::vector<unsigned int> &indices,
+            const double                     threshold,
+            const bool                       enabled);
+
+    /**
+     * Replace the internal forces f by f_i = sum_l C_li f_l (eq. 18: the
+     * transpose of C acts on forces).
+     */
+    template <int dim>
+    void
+    distribute_forces(std::vector<Tensor<1, dim>> &force) const;
+
+    /**
+     * The DC-weighted velocities of eq. (29): u_hat_l = sum_i C_li u_i. They
+     * enter only the velocity gradient of the stress update.
+     */
+    template <int dim>
+    void
+    weight_velocities(const std::vector<Tensor<1, dim>> &velocity,
+                      std::vector<Tensor<1, dim>> &      weighted) const;
+
+    /// Nodes below the threshold (whether or not the DCA is enabled).
+    unsigned int
+    n_small_nodes() const
+    {
+      return small_nodes.size();
+    }
+
+    /// The nodes below the threshold.
+    const std::vector<unsigned int> &
+    get_small_nodes() const
+    {
+      return small_nodes;
+    }
+
+    /// Whether node @p i is below the threshold.
+    bool
+    is_small(const unsigned int i) const
+    {
+      return i < small_flag.size() && small_flag[i];
+    }
+
+    /// m_l / max_{j in {l} U N(l)} m_j for node @p l (1 when massless).
+    double
+    mass_ratio(const unsigned int l) const
+    {
+      return ratio[l];
+    }
+
+    /// The smallest mass ratio over all nodes with mass.
+    double
+    smallest_mass_ratio() const
+    {
+      return smallest_ratio;
+    }
+
+    /// The coefficient C_li (for tests and diagnostics; not fast).
+    double
+    coefficient(const unsigned int l, const unsigned int i) const;
+
+  private:
+    bool                      active = false;
+    std::vector<unsigned int> small_nodes;
+    std::vector<bool>         small_flag;
+    std::vector<double>       ratio;
+    double                    smallest_ratio = 1;
+    // Row k of C belongs to small_nodes[k]: entries row_offsets[k] ...
+    std::vector<unsigned int> row_offsets;
+    std::vector<unsigned int> row_nodes;
+    std::vector<double>       row_values;
+  };
+} // namespace dcmpm
+
+#endif

@@ -1,0 +1,103 @@
+#ifndef dcmpm_exceptions_h
+#define dcmpm_exceptions_h
+
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace dealii
+{
+  class ExceptionBase;
+}
+
+/**
+ * dcmpm: an explicit material point method with the distribution coefficient
+ * algorithm for small-mass nodes, built on deal.II.
+ */
+namespace dcmpm
+{
+  /**
+   * Exit codes of the dcmpm executable. They are distinct so that scripts
+   * (the stable-step bisection, the test harness) can tell a bad input from
+   * a numerical instability without parsing messages.
+   */
+  namespace ExitCode
+  {
+    /// The run finished.
+    constexpr int success = 0;
+    /// The input (command line, parameter file, mesh file, bodies) is wrong.
+    constexpr int input_error = 2;
+    /// The stability monitor stopped the run.
+    constexpr int instability = 3;
+    /// Anything else: a bug or an unexpected library error.
+    constexpr int internal_error = 4;
+    /// A particle left the mesh under 'Particles leaving the mesh = error'.
+    constexpr int particle_left_mesh = 5;
+  } // namespace ExitCode
+
+  /**
+   * A mistake in what the user gave us. The message is one line that names
+   * the cause; the executable prints it and exits with ExitCode::input_error.
+   * We use a plain std::runtime_error instead of a deal.II exception because
+   * deal.II's messages are multi-line reports aimed at developers.
+   */
+  class InputError : public std::runtime_error
+  {
+  public:
+    explicit InputError(const std::string &message)
+      : std::runtime_error(message)
+    {}
+  };
+
+  /**
+   * Raised by the stability monitor. The message is the one-line diagnosis
+   * (step, time, dt, the node where the blow-up started, its mass ratio and a
+   * hint); the executable exits with ExitCode::instability.
+   */
+  class InstabilityError : public std::runtime_error
+  {
+  public:
+    explicit InstabilityError(const std::string &message)
+      : std::runtime_error(message)
+    {}
+  };
+
+  /**
+   * The message of a deal.II exception (its print_info(), without the
+   * developer-oriented file and line) folded onto one line.
+   */
+  std::string
+  one_line_message(const dealii::ExceptionBase &exc);
+
+  /**
+   * A particle moved outside the mesh while the parameters say this is an
+   * error. The executable exits with ExitCode::particle_left_mesh.
+   */
+  class ParticleLeftMeshError : public std::runtime_error
+  {
+  public:
+    explicit ParticleLeftMeshError(const std::string &message)
+      : std::runtime_error(message)
+    {}
+  };
+
+/**
+ * Throw an InputError with the streamed message when @p cond is false.
+ * Used for user errors in Release builds too, like deal.II's AssertThrow.
+ */
+#define DCMPM_CHECK_INPUT(cond, message)             \
+  do                                                 \
+    {                                                \
+      if (!(cond))                                   \
+        {                                            \
+          std::ostringstream dcmpm_check_stream_;    \
+          dcmpm_check_stream_ << message;            \
+          throw ::dcmpm::InputError(                 \
+            dcmpm_check_stream_.str());              \
+        }                                            \
+    }                                                \
+  while (false)
+
+} // namespace dcmpm
+
+#endif

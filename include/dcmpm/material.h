@@ -1,0 +1,91 @@
+#ifndef dcmpm_material_h
+#define dcmpm_material_h
+
+#include <deal.II/base/symmetric_tensor.h>
+#include <deal.II/base/tensor.h>
+
+namespace dcmpm
+{
+  using namespace dealii;
+
+  /**
+   * Linear elasticity in rate form with the Jaumann rate of the Cauchy
+   * stress:
+   *   d sigma / dt = C : D + W sigma - sigma W,
+   * D = sym(L), W = skew(L), L the velocity gradient. The spin terms rotate
+   * the stress with the material, so a rigid rotation creates no stress.
+   * 2D is plane strain; in 1D the stress is E times the strain rate (a bar).
+   *
+   * A plain struct with inline members: the stress update runs once per
+   * particle per step and must not cost a virtual call.
+   */
+  template <int dim>
+  struct LinearElastic
+  {
+    /// Material density rho^0.
+    double density = 1;
+    /// Young's modulus.
+    double youngs_modulus = 1;
+    /// Poisson's ratio.
+    double poisson_ratio = 0;
+
+    /// Lame's first parameter.
+    double
+    lambda() const
+    {
+      return youngs_modulus * poisson_ratio /
+             ((1 + poisson_ratio) * (1 - 2 * poisson_ratio));
+    }
+
+    /// Shear modulus.
+    double
+    mu() const
+    {
+      return youngs_modulus / (2 * (1 + poisson_ratio));
+    }
+
+    /// The modulus of a plane dilatational wave (E in 1D).
+    double
+    p_wave_modulus() const
+    {
+      return (dim == 1 ? youngs_modulus : lambda() + 2 * mu());
+    }
+
+    /// The dilatational wave speed, which sets the explicit time step.
+    double
+    wave_speed() const
+    {
+      return std::sqrt(p_wave_modulus() / density);
+    }
+
+    /**
+     * Advance @p stress over @p dt with the velocity gradient @p L. Returns
+     * the stress power per unit volume times dt, sigma_mid : D dt with the
+     * mid-step stress, for the strain energy (eq. 31).
+     */
+    double
+    update_stress(SymmetricTensor<2, dim> &stress,
+                  const Tensor<2, dim> &   L,
+                  const double             dt) const
+    {
+      const SymmetricTensor<2, dim> D = symmetrize(L);
+      const SymmetricTensor<2, dim> old_stress = stress;
+      if (dim == 1)
+        stress += (dt * youngs_modulus) * D;
+      else
+        {
+          const Tensor<2, dim> W = 0.5 * (L - transpose(L));
+          const Tensor<2, dim> sigma(old_stress);
+          // W sigma - sigma W is symmetric for symmetric sigma; symmetrize()
+          // only removes round-off.
+          const SymmetricTensor<2, dim> rotation =
+            symmetrize(Tensor<2, dim>(W * sigma - sigma * W));
+          stress += dt * (lambda() * trace(D) * unit_symmetric_tensor<dim>() +
+                          2 * mu() * D + rotation);
+        }
+      return 0.5 * ((old_stress + stress) * D) * dt;
+    }
+  };
+} // namespace dcmpm
+
+#endif

@@ -1,0 +1,67 @@
+#ifndef dcmpm_output_h
+#define dcmpm_output_h
+
+#include <dcmpm/parameters.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace dcmpm
+{
+  template <int dim>
+  class BackgroundGrid;
+  template <int dim>
+  class ParticleStore;
+  template <int dim>
+  struct NodeFields;
+  class DistributionCoefficients;
+
+  /**
+   * VTU snapshots that ParaView opens: particles-NNNNN.vtu (points with
+   * velocity, stress, mass, volume, body and id) and grid-NNNNN.vtu (the
+   * mesh with node mass, velocity and the small-node flag), each series
+   * listed with its times in particles.pvd and grid.pvd. The .pvd files are
+   * rewritten after every snapshot, so they stay valid if a run stops.
+   */
+  template <int dim>
+  class OutputWriter
+  {
+  public:
+    explicit OutputWriter(const OutputParameters &parameters);
+
+    /// Write one snapshot (as the parameters ask) and update the .pvd files.
+    void
+    write(const unsigned int              step,
+          const double                    time,
+          const BackgroundGrid<dim> &     grid,
+          const ParticleStore<dim> &      particles,
+          const NodeFields<dim> &         nodes,
+          const DistributionCoefficients &coefficients);
+
+    /// The output directory.
+    const std::string &
+    directory() const
+    {
+      return parameters.directory;
+    }
+
+  private:
+    OutputParameters                           parameters;
+    unsigned int                               n_written = 0;
+    std::vector<std::pair<double, std::string>> particle_records;
+    std::vector<std::pair<double, std::string>> grid_records;
+
+    void
+    write_particles(const std::string &        filename,
+                    const ParticleStore<dim> &particles) const;
+
+    void
+    write_grid(const std::string &              filename,
+               const BackgroundGrid<dim> &      grid,
+               const NodeFields<dim> &          nodes,
+               const DistributionCoefficients &coefficients) const;
+  };
+} // namespace dcmpm
+
+#endif

@@ -1,0 +1,233 @@
+#ifndef dcmpm_parameters_h
+#define dcmpm_parameters_h
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace dealii
+{
+  class ParameterHandler;
+}
+
+namespace dcmpm
+{
+  /**
+   * How the explicit time step is chosen.
+   */
+  enum class TimeStepMode
+  {
+    /// The value of "Time step" is used throughout.
+    fixed,
+    /// dt = CFL * h_min / max_p (c_p + |u_p|), evaluated every step.
+    cfl
+  };
+
+  /// The small-mass-node treatment (paper section 3).
+  enum class SmallMassAlgorithm
+  {
+    /// C_li = delta_li: the original MPM.
+    none,
+    /// The distribution coefficients of the paper's eq. (41).
+    distribution_coefficients
+  };
+
+  /// What happens to a particle whose new position lies outside the mesh.
+  enum class LeavingPolicy
+  {
+    /// Stop the run with a message naming the particle.
+    error,
+    /// Delete it, count it and report it.
+    remove
+  };
+
+  /// Velocity condition on a boundary id.
+  enum class BoundaryType
+  {
+    /// No constraint.
+    free,
+    /// All velocity components are zero.
+    fixed,
+    /// The velocity component normal to the boundary is zero.
+    slip
+  };
+
+  /// The shape of the region a body fills with particles.
+  enum class RegionType
+  {
+    box,
+    sphere,
+    annulus,
+    expression,
+    file
+  };
+
+  /// Subsection "Simulation".
+  struct SimulationParameters
+  {
+    /// Space dimension of the run: 1, 2 or 3.
+    unsigned int dimension = 2;
+    /// The run stops at this time.
+    double end_time = 1.0;
+    /// Fixed step or CFL-controlled step.
+    TimeStepMode time_step_mode = TimeStepMode::fixed;
+    /// The step for TimeStepMode::fixed.
+    double time_step = 1e-3;
+    /// The CFL number for TimeStepMode::cfl.
+    double cfl_number = 0.5;
+    /// Stop after this many steps even before the end time (0: no limit).
+    unsigned int max_steps = 0;
+  };
+
+  /// Subsection "Mesh".
+  struct MeshParameters
+  {
+    /// "box" or "gmsh".
+    std::string type = "box";
+    /// Box corners, one value per space dimension.
+    std::vector<double> lower_corner;
+    std::vector<double> upper_corner;
+    /// Cells per direction of the box (one value per dimension, or one for
+    /// all).
+    std::vector<unsigned int> subdivisions;
+    /// Gmsh file, relative to the parameter file's directory.
+    std::string gmsh_file;
+    /// Uniform refinements applied after creating or reading the mesh.
+    unsigned int global_refinements = 0;
+    /// Random vertex displacement as a fraction of the local cell size.
+    double random_distortion = 0.0;
+  };
+
+  /// Subsection "Algorithm".
+  struct AlgorithmParameters
+  {
+    SmallMassAlgorithm small_mass_algorithm =
+      SmallMassAlgorithm::distribution_coefficients;
+    /// The paper's alpha: a node is small when m_l < alpha max_{N(l)} m_j.
+    double small_mass_threshold = 0.04;
+    LeavingPolicy leaving_policy = LeavingPolicy::error;
+  };
+
+  /// Subsection "Boundary conditions".
+  struct BoundaryParameters
+  {
+    /// Boundary id -> condition; ids not listed are free.
+    std::map<unsigned int, BoundaryType> conditions;
+  };
+
+  /// Subsection "Body force".
+  struct BodyForceParameters
+  {
+    /// dim components separated by ';', in x, y, z and t.
+    std::string expression = "0; 0; 0";
+    /// Constants for the expression, "name=value, ...".
+    std::string constants;
+  };
+
+  /// Subsection "Body <n>".
+  struct BodyParameters
+  {
+    RegionType region = RegionType::box;
+    std::vector<double> box_lower;
+    std::vector<double> box_upper;
+    std::vector<double> center;
+    double radius       = 0.0;
+    double inner_radius = 0.0;
+    /// Inside where the expression (in x, y, z) is positive.
+    std::string region_expression;
+    /// Positions, one particle per line, relative to the parameter file.
+    std::string particle_file;
+    /// Region volume of each particle from a file (before volume fraction).
+    double particle_volume = 0.0;
+    unsigned int particles_per_direction = 2;
+    double density         = 1.0;
+    double volume_fraction = 1.0;
+    double youngs_modulus  = 1.0;
+    double poisson_ratio   = 0.0;
+    /// dim components separated by ';', in x, y, z.
+    std::string initial_velocity = "0; 0; 0";
+    std::string constants;
+  };
+
+  /// Subsection "Output".
+  struct OutputParameters
+  {
+    std::string directory = "results";
+    /// Simulated time between VTU snapshots; 0 writes the first and last.
+    double output_interval = 0.0;
+    bool   write_particles = true;
+    bool   write_grid      = true;
+    /// Steps between CSV history rows; the last step is always written.
+    unsigned int history_interval = 1;
+    /// Progress lines on screen during the run (about ten).
+    bool progress = true;
+  };
+
+  /// Subsection "Stability monitor".
+  struct StabilityParameters
+  {
+    /// Relative growth of the total energy that counts as a blow-up.
+    double energy_growth_tolerance = 0.05;
+  };
+
+  /**
+   * Everything a run needs, read from a parameter file. One struct per
+   * subsection so that each part of the code sees only what it uses.
+   */
+  struct Parameters
+  {
+    SimulationParameters        simulation;
+    MeshParameters              mesh;
+    AlgorithmParameters         algorithm;
+    BoundaryParameters          boundary;
+    BodyForceParameters         body_force;
+    std::vector<BodyParameters> bodies;
+    OutputParameters            output;
+    StabilityParameters         stability;
+
+    /// Directory of the parameter file; relative file names start here.
+    std::string input_directory = ".";
+
+    /**
+     * Declare every entry with its default and documentation, with
+     * @p n_bodies subsections "Body 0", "Body 1", ...
+     */
+    static void
+    declare(dealii::ParameterHandler &prm, const unsigned int n_bodies);
+
+    /// Copy the values out of a handler filled by declare() and parsing.
+    void
+    parse(dealii::ParameterHandler &prm);
+
+    /**
+     * Read a parameter file: a first pass finds the number of bodies, the
+     * second declares everything and parses strictly. A misspelt entry or a
+     * value that fails its pattern throws an InputError naming the line.
+     */
+    static Parameters
+    read_file(const std::string &filename);
+
+    /// Same as read_file() but from a string; for tests.
+    static Parameters
+    read_string(const std::string &text,
+                const std::string &input_directory = ".");
+
+    /**
+     * Check what the patterns cannot: list lengths against the dimension,
+     * positive densities and moduli, a consistent time step. Throws
+     * InputError with a one-line message.
+     */
+    void
+    check() const;
+
+    /// Resolve a file name given in the parameter file.
+    std::string
+    resolve_path(const std::string &name) const;
+  };
+
+  /// Print every entry with documentation and defaults (one body).
+  void
+  print_parameters(std::ostream &out);
+} // namespace dcmpm
+
+#endif

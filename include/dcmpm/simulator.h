@@ -1,0 +1,197 @@
+#ifndef dcmpm_simulator_h
+#define dcmpm_simulator_h
+
+#include <dcmpm/background_grid.h>
+#include <dcmpm/boundary_conditions.h>
+#include <dcmpm/diagnostics.h>
+#include <dcmpm/distribution_coefficients.h>
+#include <dcmpm/material.h>
+#include <dcmpm/node_fields.h>
+#include <dcmpm/parameters.h>
+#include <dcmpm/particle_store.h>
+#include <dcmpm/transfer.h>
+
+#include <deal.II/base/mpi.h>
+
+#include <memory>
+
+namespace dealii
+{
+  template <int dim, typename Number>
+  class Function;
+  class TimerOutput;
+} // namespace dealii
+
+namespace dcmpm
+{
+  /// What a finished run reports.
+  struct RunSummary
+  {
+    unsigned int n_steps              = 0;
+    double       final_time           = 0;
+    double       wall_time            = 0;
+    double       particle_steps       = 0;
+    unsigned int n_removed_particles  = 0;
+    double       relative_energy_drift = 0;
+  };
+
+  /**
+   * The explicit MPM time loop of the paper, one member function per step
+   * of DESIGN.md section 1, called in the paper's order by advance():
+   *
+   *  1. map_particles_to_grid():       node mass (7), momentum, force (5)
+   *  2. compute_node_velocities():     u^n = momentum / mass (13), BCs
+   *  3. apply_distribution_coefficients(): small nodes, f <- C^T f (18, 41)
+   *  4. update_lagrangian_velocities(): u^L = u^n + dt f / m (9, 19), BCs
+   *  5. update_particles():            velocities (10), positions (11)
+   *  6. update_stresses():             from C u^L (28, 29)
+   *  7. relocate_particles():          new cells, the leaving policy
+   *  8. monitor_stability():           energies, blow-up detection
+   */
+  template <int dim>
+  class Simulator
+  {
+  public:
+    /**
+     * Build the mesh, the particles of every body, the materials and the
+     * boundary conditions. Throws InputError for inconsistent input.
+     */
+    Simulator(const Parameters &parameters,
+              const MPI_Comm    communicator = MPI_COMM_WORLD);
+
+    ~Simulator();
+
+    /**
+     * Run to the end time, writing VTU/PVD snapshots, the CSV history and
+     * progress lines as the parameters ask.
+     */
+    RunSummary
+    run();
+
+    /// Advance one time step (no files are written).
+    void
+    advance();
+
+    /// Whether the end time or the step limit is reached.
+    bool
+    finished() const;
+
+    /// Simulated time.
+    double
+    get_time() const
+    {
+      return time;
+    }
+
+    /// Number of completed steps.
+    unsigned int
+    get_step() const
+    {
+      return step;
+    }
+
+    /// The step size of the last step.
+    double
+    get_time_step() const
+    {
+      return last_time_step;
+    }
+
+    /// The background mesh.
+    const BackgroundGrid<dim> &
+    get_grid() const
+    {
+      return grid;
+    }
+
+    /// The particles.
+    const ParticleStore<dim> &
+    get_particles() const
+    {
+      return particles;
+    }
+
+    /// The node fields of the last step.
+    const NodeFields<dim> &
+    get_nodes() const
+    {
+      return nodes;
+    }
+
+    /// The distribution coefficients of the last step.
+    const DistributionCoefficients &
+    get_coefficients() const
+    {
+      return coefficients;
+    }
+
+    /// The energy balance after the last step.
+    const EnergyBalance<dim> &
+    get_energies() const
+    {
+      return energies;
+    }
+
+    /// Number of particles removed because they left the mesh.
+    unsigned int
+    n_removed_particles() const
+    {
+      return n_removed;
+    }
+
+  private:
+    const Parameters                parameters;
+    const MPI_Comm                  communicator;
+    BackgroundGrid<dim>             grid;
+    ParticleStore<dim>              particles;
+    std::vector<LinearElastic<dim>> materials;
+    BoundaryConditions<dim>         boundary_conditions;
+    NodeFields<dim>                 nodes;
+    DistributionCoefficients        coefficients;
+    Transfer<dim>                   transfer;
+    EnergyBalance<dim>              energies;
+    StabilityMonitor<dim>           monitor;
+
+    std::unique_ptr<Function<dim, double>> body_force;
+    /// Set when the body force does not depend on x or t: its value.
+    bool           body_force_is_constant = false;
+    Tensor<1, dim> constant_body_force;
+
+    std::unique_ptr<TimerOutput> timer;
+
+    double       time           = 0;
+    unsigned int step           = 0;
+    double       last_time_step = 0;
+    double       external_work  = 0;
+    unsigned int n_removed      = 0;
+
+    double
+    compute_time_step() const;
+
+    void
+    map_particles_to_grid();
+
+    void
+    compute_node_velocities();
+
+    void
+    apply_distribution_coefficients();
+
+    void
+    update_lagrangian_velocities(const double dt);
+
+    void
+    update_particles(const double dt);
+
+    void
+    update_stresses(const double dt);
+
+    void
+    relocate_particles();
+
+    void
+    monitor_stability(const double dt);
+  };
+} // namespace dcmpm
+
+#endif

@@ -1,0 +1,83 @@
+#ifndef dcmpm_transfer_h
+#define dcmpm_transfer_h
+
+#include <dcmpm/material.h>
+#include <dcmpm/node_fields.h>
+#include <dcmpm/shape_functions.h>
+
+#include <vector>
+
+namespace dcmpm
+{
+  template <int dim>
+  class BackgroundGrid;
+  template <int dim>
+  class ParticleStore;
+
+  /**
+   * The particle-grid transfers of one step. All of them use the shape
+   * functions at the particle positions x_p^n at the start of the step, so
+   * evaluate_shape_functions() computes them once per particle per step and
+   * the other functions reuse them.
+   */
+  template <int dim>
+  class Transfer
+  {
+  public:
+    static constexpr unsigned int nodes_per_cell = Q1<dim>::n_nodes;
+
+    /// Cache S_i(x_p) and grad S_i(x_p) for every particle.
+    void
+    evaluate_shape_functions(const BackgroundGrid<dim> &grid,
+                             const ParticleStore<dim> & particles);
+
+    /**
+     * P2G: the lumped mass m_i (eq. 7), the momentum sum_p m_p u_p S_i
+     * (eq. 13) and the internal force -sum_p v_p sigma_p grad S_i (eq. 5).
+     * @p nodes must be zero on entry.
+     */
+    void
+    particles_to_grid(const BackgroundGrid<dim> &grid,
+                      const ParticleStore<dim> & particles,
+                      NodeFields<dim> &          nodes) const;
+
+    /**
+     * G2P: u_p += sum_i (u_i^L - u_i^n) S_i(x_p^n) (eq. 10) and
+     * x_p += dt/2 sum_i (u_i^L + u_i^n) S_i(x_p^n) (eq. 11): positions move
+     * with the unweighted velocities.
+     */
+    void
+    grid_to_particles(const BackgroundGrid<dim> &grid,
+                      const NodeFields<dim> &    nodes,
+                      const double               dt,
+                      ParticleStore<dim> &       particles) const;
+
+    /**
+     * Stress update after the Lagrangian step (section 4.2, end): the
+     * velocity gradient L_p = sum_l u_hat_l (x) grad S_l(x_p^n) from the
+     * DC-weighted velocities u_hat = nodes.weighted_velocity (eqs. 28-29
+     * with u^n replaced by u^L), then the material's stress rate, the
+     * volume v_p *= det(I + dt L_p), F_p = (I + dt L_p) F_p and the strain
+     * energy. Returns the strain energy added in this step.
+     */
+    double
+    update_stresses(const BackgroundGrid<dim> &             grid,
+                    const NodeFields<dim> &                 nodes,
+                    const std::vector<LinearElastic<dim>> &materials,
+                    const double                            dt,
+                    ParticleStore<dim> &                    particles) const;
+
+    /// S_i(x_p) for particle @p p (nodes_per_cell values).
+    const double *
+    shape_values(const unsigned int p) const
+    {
+      return &values[p * nodes_per_cell];
+    }
+
+  private:
+    std::vector<double>         values;
+    std::vector<Tensor<1, dim>> gradients;
+  };
+} // namespace dcmpm
+
+#endif

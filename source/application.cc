@@ -1,0 +1,110 @@
+#include <dcmpm/application.h>
+#include <dcmpm/exceptions.h>
+#include <dcmpm/parameters.h>
+#include <dcmpm/simulator.h>
+
+#include <deal.II/base/exceptions.h>
+
+#include <iostream>
+
+namespace dcmpm
+{
+  namespace
+  {
+    const char *usage =
+      "Usage: dcmpm [--help | --print-parameters | FILE.prm]\n"
+      "\n"
+      "dcmpm runs the explicit material point method with the distribution\n"
+      "coefficient algorithm for small-mass nodes on a deal.II mesh.\n"
+      "\n"
+      "  FILE.prm            run the case described by the parameter file\n"
+      "  --print-parameters  print every parameter with its default and\n"
+      "                      documentation (a template for FILE.prm)\n"
+      "  --help              this text\n"
+      "\n"
+      "Results (VTU/PVD for ParaView, history.csv) go to the directory\n"
+      "named by 'subsection Output / set Directory'.\n"
+      "Exit codes: 0 success, 2 bad input, 3 unstable run, 4 internal\n"
+      "error, 5 a particle left the mesh.\n";
+
+    template <int dim>
+    void
+    run_case(const Parameters &parameters)
+    {
+      Simulator<dim> simulator(parameters);
+      simulator.run();
+    }
+  } // namespace
+
+
+
+  int
+  run_application(const std::vector<std::string> &arguments)
+  {
+    if (arguments.size() != 1)
+      {
+        std::cerr << "dcmpm: error: expected one argument.\n" << usage;
+        return ExitCode::input_error;
+      }
+    const std::string &argument = arguments[0];
+    if (argument == "--help" || argument == "-h")
+      {
+        std::cout << usage;
+        return ExitCode::success;
+      }
+    if (argument == "--print-parameters")
+      {
+        print_parameters(std::cout);
+        return ExitCode::success;
+      }
+    if (!argument.empty() && argument[0] == '-')
+      {
+        std::cerr << "dcmpm: error: unknown option '" << argument << "'.\n"
+                  << usage;
+        return ExitCode::input_error;
+      }
+
+    try
+      {
+        const Parameters parameters = Parameters::read_file(argument);
+        switch (parameters.simulation.dimension)
+          {
+            case 1:
+              run_case<1>(parameters);
+              break;
+            case 2:
+              run_case<2>(parameters);
+              break;
+            default:
+              run_case<3>(parameters);
+              break;
+          }
+        return ExitCode::success;
+      }
+    catch (const InputError &e)
+      {
+        std::cerr << "dcmpm: error: " << e.what() << '\n';
+        return ExitCode::input_error;
+      }
+    catch (const InstabilityError &e)
+      {
+        std::cerr << "dcmpm: unstable: " << e.what() << '\n';
+        return ExitCode::instability;
+      }
+    catch (const ParticleLeftMeshError &e)
+      {
+        std::cerr << "dcmpm: error: " << e.what() << '\n';
+        return ExitCode::particle_left_mesh;
+      }
+    catch (const dealii::ExceptionBase &e)
+      {
+        std::cerr << "dcmpm: internal error: " << one_line_message(e) << '\n';
+        return ExitCode::internal_error;
+      }
+    catch (const std::exception &e)
+      {
+        std::cerr << "dcmpm: internal error: " << e.what() << '\n';
+        return ExitCode::internal_error;
+      }
+  }
+} // namespace dcmpm

@@ -1,0 +1,371 @@
+#include <dcmpm/background_grid.h>
+#include <dcmpm/exceptions.h>
+
+#include <deal.II/base/geometry_info.h>
+
+#include <deal.II/distributed/tria.h>
+
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/dofs/dof_tools.h>
+
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/mapping_q1.h>
+
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_in.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/grid/grid_tools_cache.h>
+#include <deal.II/grid/tria.h>
+
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+
+#include <fstream>
+
+namespace dcmpm
+{
+  template <int dim>
+  struct BackgroundGrid<dim>::DealIIObjects
+  {
+    std::unique_ptr<Triangulation<dim>> triangulation;
+    FE_Q<dim>                           fe{1};
+    std::unique_ptr<DoFHandler<dim>>    dof_handler;
+    MappingQ1<dim>                      mapping;
+    std::unique_ptr<GridTools::Cache<dim>> cache;
+    std::vector<typename Triangulation<dim>::active_cell_iterator> cells;
+  };
+
+
+
+  template <int dim>
+  BackgroundGrid<dim>::BackgroundGrid(const MeshParameters &parameters,
+                                      const std::string &   input_directory,
+                                      const MPI_Comm        communicator)
+    : deal(std::make_unique<DealIIObjects>())
+  {
+    // 1D meshes are serial: p4est has no 1D forest. In 2D and 3D we use the
+    // distributed triangulation even on one process so that the MPI work
+    // changes the partitioning, not the data structures.
+    if constexpr (dim == 1)
+      {
+        (void)communicator;
+        deal->triangulation = std::make_unique<Triangulation<dim>>();
+      }
+    else
+      deal->triangulation =
+        std::make_unique<parallel::distributed::Triangulation<dim>>(
+          communicator);
+    Triangulation<dim> &tria = *deal->triangulation;
+
+    if (parameters.type == "box")
+      {
+        Point<dim>                lower, upper;
+        std::vector<unsigned int> repetitions(dim);
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            lower[d]       = parameters.lower_corner[d];
+            upper[d]       = parameters.upper_corner[d];
+            repetitions[d] = parameters.subdivisions[d];
+          }
+        GridGenerator::subdivided_hyper_rectangle(
+          tria, repetitions, lower, upper, /*colorize=*/true);
+      }
+    else
+      {
+        const std::string filename =
+          (parameters.gmsh_file[0] == '/' ?
+             parameters.gmsh_file :
+             input_directory + "/" + parameters.gmsh_file);
+        std::ifstream in(filename);
+        DCMPM_CHECK_INPUT(in.good(),
+                          "Cannot open the mesh file <" << filename
+                                                        << "> (Mesh/Gmsh "
+                                                           "file).");
+        GridIn<dim> grid_in;
+        grid_in.attach_triangulation(tria);
+        try
+          {
+            grid_in.read_msh(in);
+          }
+        catch (const ExceptionBase &exc)
+          {
+            throw InputError("Cannot read the mesh file <" + filename +
+                             ">: it is not a Gmsh file of dimension " +
+                             std::to_string(dim) + ".");
+          }
+      }
+    tria.refine_global(parameters.global_refinements);
+    if (parameters.random_distortion > 0)
+      GridTools::distort_random(parameters.random_distortion,
+                                tria,
+                                /*keep_boundary=*/true);
+
+    deal->dof_handler = std::make_unique<DoFHandler<dim>>(tria);
+    deal->dof_handler->distribute_dofs(deal->fe);
+    deal->cache =
+      std::make_unique<GridTools::Cache<dim>>(tria, deal->mapping);
+
+    cache_cell_data();
+  }
+
+
+
+  template <int dim>
+  BackgroundGrid<dim>::~BackgroundGrid() = default;
+
+
+
+  template <int dim>
+  const Triangulation<dim, dim> &
+  BackgroundGrid<dim>::get_triangulation() const
+  {
+    return *deal->triangulation;
+  }
+
+
+
+  template <int dim>
+  const DoFHandler<dim, dim> &
+  BackgroundGrid<dim>::get_dof_handler() const
+  {
+    return *deal->dof_handler;
+  }
+
+
+
+  template <int dim>
+  void
+  BackgroundGrid<dim>::cache_cell_data()
+  {
+    const Triangulation<dim> &tria    = *deal->triangulation;
+    const unsigned int        n_cells = tria.n_active_cells();
+    cell_nodes_.resize(n_cells);
+    vertices.resize(n_cells);
+    cartesian.assign(n_cells, false);
+    lower_corner.resize(n_cells);
+    inverse_size.resize(n_cells);
+    measures.resize(n_cells);
+    deal->cells.resize(n_cells);
+    node_positions.resize(deal->dof_handler->n_dofs());
+    min_cell_size = std::numeric_limits<double>::max();
+    all_cartesian = true;
+
+    std::vector<types::global_dof_index> dofs(nodes_per_cell);
+    for (const auto &cell : deal->dof_handler->active_cell_iterators())
+      {
+        const unsigned int c = cell->active_cell_index();
+        deal->cells[c]       = cell;
+        cell->get_dof_indices(dofs);
+        for (unsigned int v = 0; v < nodes_per_cell; ++v)
+          {
+            cell_nodes_[c][v]          = dofs[v];
+            vertices[c][v]             = cell->vertex(v);
+            node_positions[dofs[v]]    = cell->vertex(v);
+          }
+        measures[c]   = cell->measure();
+        min_cell_size = std::min(min_cell_size, cell->minimum_vertex_distance());
+
+        // Axis-aligned box: every vertex is lower + bits(v) * size.
+        const Point<dim> lower = vertices[c][0];
+        const Point<dim> upper = vertices[c][nodes_per_cell - 1];
+        bool             box   = true;
+        const double     tol   = 1e-12 * cell->diameter();
+        for (unsigned int v = 0; v < nodes_per_cell; ++v)
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              const double expected = ((v >> d) & 1u) ? upper[d] : lower[d];
+              if (std::abs(vertices[c][v][d] - expected) > tol)
+                box = false;
+            }
+        cartesian[c] = box;
+        all_cartesian = all_cartesian && box;
+        lower_corner[c] = lower;
+        for (unsigned int d = 0; d < dim; ++d)
+          inverse_size[c][d] = 1.0 / (upper[d] - lower[d]);
+      }
+
+    // Cells sharing a vertex: the search list for relocation.
+    neighbours.assign(n_cells, {});
+    const auto vertex_to_cells = GridTools::vertex_to_cell_map(tria);
+    for (unsigned int c = 0; c < n_cells; ++c)
+      {
+        std::vector<unsigned int> &list = neighbours[c];
+        for (unsigned int v = 0; v < nodes_per_cell; ++v)
+          for (const auto &other : vertex_to_cells[deal->cells[c]->vertex_index(v)])
+            if (other->active_cell_index() != c)
+              list.push_back(other->active_cell_index());
+        std::sort(list.begin(), list.end());
+        list.erase(std::unique(list.begin(), list.end()), list.end());
+      }
+
+    // The node adjacency N(l) of the DCA is the Q1 sparsity pattern.
+    DynamicSparsityPattern dsp(deal->dof_handler->n_dofs());
+    DoFTools::make_sparsity_pattern(*deal->dof_handler, dsp);
+    adjacency_offsets.assign(1, 0);
+    adjacency_indices.clear();
+    adjacency_indices.reserve(dsp.n_nonzero_elements());
+    for (unsigned int i = 0; i < dsp.n_rows(); ++i)
+      {
+        for (auto entry = dsp.begin(i); entry != dsp.end(i); ++entry)
+          adjacency_indices.push_back(entry->column());
+        adjacency_offsets.push_back(adjacency_indices.size());
+      }
+  }
+
+
+
+  template <int dim>
+  Point<dim>
+  BackgroundGrid<dim>::map_to_real(const unsigned int c,
+                                   const Point<dim> & xi) const
+  {
+    if (cartesian[c])
+      {
+        Point<dim> x = lower_corner[c];
+        for (unsigned int d = 0; d < dim; ++d)
+          x[d] += xi[d] / inverse_size[c][d];
+        return x;
+      }
+    double values[nodes_per_cell];
+    Q1<dim>::evaluate_values(xi, values);
+    Point<dim> x;
+    for (unsigned int v = 0; v < nodes_per_cell; ++v)
+      x += values[v] * vertices[c][v];
+    return x;
+  }
+
+
+
+  template <int dim>
+  bool
+  BackgroundGrid<dim>::reference_point(const unsigned int c,
+                                       const Point<dim> & x,
+                                       Point<dim> &       xi) const
+  {
+    constexpr double tolerance = 1e-10;
+    if (cartesian[c])
+      {
+        for (unsigned int d = 0; d < dim; ++d)
+          xi[d] = (x[d] - lower_corner[c][d]) * inverse_size[c][d];
+      }
+    else
+      {
+        // Newton's method on the Q1 map x(xi) = sum_v N_v(xi) X_v, from the
+        // cell centre. It converges in a few steps on any reasonably shaped
+        // cell; a point far outside may not converge, which is "outside".
+        xi = Point<dim>();
+        for (unsigned int d = 0; d < dim; ++d)
+          xi[d] = 0.5;
+        bool converged = false;
+        for (unsigned int iteration = 0; iteration < 30; ++iteration)
+          {
+            double         values[nodes_per_cell];
+            Tensor<1, dim> gradients[nodes_per_cell];
+            Q1<dim>::evaluate(xi, values, gradients);
+            Tensor<1, dim> residual = -x;
+            Tensor<2, dim> jacobian;
+            for (unsigned int v = 0; v < nodes_per_cell; ++v)
+              {
+                residual += values[v] * vertices[c][v];
+                jacobian += outer_product(vertices[c][v], gradients[v]);
+              }
+            const double det = determinant(jacobian);
+            if (!(std::abs(det) > 0))
+              return false;
+            const Tensor<1, dim> step = invert(jacobian) * residual;
+            xi -= step;
+            if (step.norm() < 1e-14)
+              {
+                converged = true;
+                break;
+              }
+            if (xi.norm() > 10)
+              return false;
+          }
+        if (!converged)
+          return false;
+      }
+    for (unsigned int d = 0; d < dim; ++d)
+      if (xi[d] < -tolerance || xi[d] > 1 + tolerance)
+        return false;
+    for (unsigned int d = 0; d < dim; ++d)
+      xi[d] = std::min(1.0, std::max(0.0, xi[d]));
+    return true;
+  }
+
+
+
+  template <int dim>
+  double
+  BackgroundGrid<dim>::shape_values_and_gradients(
+    const unsigned int c,
+    const Point<dim> & xi,
+    double *           values,
+    Tensor<1, dim> *   gradients) const
+  {
+    Q1<dim>::evaluate(xi, values, gradients);
+    if (cartesian[c])
+      {
+        double det = 1;
+        for (unsigned int d = 0; d < dim; ++d)
+          det /= inverse_size[c][d];
+        for (unsigned int v = 0; v < nodes_per_cell; ++v)
+          for (unsigned int d = 0; d < dim; ++d)
+            gradients[v][d] *= inverse_size[c][d];
+        return det;
+      }
+    // grad_x N = J^{-T} grad_xi N with J = sum_v X_v (x) grad_xi N_v, which
+    // is what deal.II's MappingQ1 computes.
+    Tensor<2, dim> jacobian;
+    for (unsigned int v = 0; v < nodes_per_cell; ++v)
+      jacobian += outer_product(vertices[c][v], gradients[v]);
+    const Tensor<2, dim> inverse_transpose = transpose(invert(jacobian));
+    for (unsigned int v = 0; v < nodes_per_cell; ++v)
+      gradients[v] = inverse_transpose * gradients[v];
+    return determinant(jacobian);
+  }
+
+
+
+  template <int dim>
+  bool
+  BackgroundGrid<dim>::locate(const Point<dim> & x,
+                              const unsigned int hint,
+                              unsigned int &     cell,
+                              Point<dim> &       xi) const
+  {
+    if (hint < n_cells())
+      {
+        if (reference_point(hint, x, xi))
+          {
+            cell = hint;
+            return true;
+          }
+        for (const unsigned int other : neighbours[hint])
+          if (reference_point(other, x, xi))
+            {
+              cell = other;
+              return true;
+            }
+      }
+    // A long jump, or a first placement: deal.II's general search.
+    const auto found = GridTools::find_active_cell_around_point(
+      *deal->cache,
+      x,
+      hint < n_cells() ?
+        typename Triangulation<dim>::active_cell_iterator(deal->cells[hint]) :
+        typename Triangulation<dim>::active_cell_iterator());
+    if (found.first.state() != IteratorState::valid)
+      return false;
+    const unsigned int candidate = found.first->active_cell_index();
+    if (!reference_point(candidate, x, xi))
+      return false;
+    cell = candidate;
+    return true;
+  }
+
+
+
+  template class BackgroundGrid<1>;
+  template class BackgroundGrid<2>;
+  template class BackgroundGrid<3>;
+} // namespace dcmpm

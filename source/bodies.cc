@@ -1,0 +1,248 @@
+#include <dcmpm/background_grid.h>
+#include <dcmpm/bodies.h>
+#include <dcmpm/exceptions.h>
+#include <dcmpm/expressions.h>
+#include <dcmpm/particle_store.h>
+
+#include <deal.II/base/function.h>
+
+#include <deal.II/lac/vector.h>
+#include <deal.II/base/numbers.h>
+
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+namespace dcmpm
+{
+  namespace
+  {
+    template <int dim>
+    Point<dim>
+    to_point(const std::vector<double> &values)
+    {
+      Point<dim> p;
+      for (unsigned int d = 0; d < dim; ++d)
+        p[d] = values[d];
+      return p;
+    }
+
+    // The inside test of a region given by its shape.
+    template <int dim>
+    std::function<bool(const Point<dim> &)>
+    region_test(const BodyParameters &body, const std::string &name)
+    {
+      switch (body.region)
+        {
+          case RegionType::box:
+            {
+              const Point<dim> lower = to_point<dim>(body.box_lower);
+              const Point<dim> upper = to_point<dim>(body.box_upper);
+              return [lower, upper](const Point<dim> &x) {
+                for (unsigned int d = 0; d < dim; ++d)
+                  if (x[d] < lower[d] || x[d] > upper[d])
+                    return false;
+                return true;
+              };
+            }
+          case RegionType::sphere:
+            {
+              const Point<dim> center = to_point<dim>(body.center);
+              const double     radius = body.radius;
+              return [center, radius](const Point<dim> &x) {
+                return x.distance(center) <= radius;
+              };
+            }
+          case RegionType::annulus:
+            {
+              const Point<dim> center = to_point<dim>(body.center);
+              const double     inner = body.inner_radius, outer = body.radius;
+              return [center, inner, outer](const Point<dim> &x) {
+                const double r = x.distance(center);
+                return r >= inner && r <= outer;
+              };
+            }
+          case RegionType::expression:
+            {
+              std::shared_ptr<Function<dim>> f =
+                parse_expression<dim>(body.region_expression,
+                                      body.constants,
+                                      1,
+                                      false,
+                                      name + "/Region expression");
+              return [f](const Point<dim> &x) { return f->value(x) > 0; };
+            }
+          case RegionType::file:
+            break;
+        }
+      return {};
+    }
+
+
+
+    // Positions (and optional volumes) from a text file.
+    template <int dim>
+    void
+    read_particle_file(const std::string &          filename,
+                       const std::string &          name,
+                       std::vector<Point<dim>> &    positions,
+                       std::vector<double> &        volumes)
+    {
+      std::ifstream in(filename);
+      DCMPM_CHECK_INPUT(in.good(),
+                        "Cannot open the particle file <"
+                          << filename << "> (" << name << "/Particle file).");
+      std::string  line;
+      unsigned int line_number = 0;
+      while (std::getline(in, line))
+        {
+          ++line_number;
+          const std::size_t start = line.find_first_not_of(" \t");
+          if (start == std::string::npos || line[start] == '#')
+            continue;
+          std::istringstream  fields(line);
+          std::vector<double> values;
+          double              value;
+          while (fields >> value)
+            values.push_back(value);
+          DCMPM_CHECK_INPUT(fields.eof() &&
+                              (values.size() == dim ||
+                               values.size() == dim + 1),
+                            "Line " << line_number << " of particle file <"
+                                    << filename << ">: expected " << dim
+                                    << " coordinates and optionally a "
+                                       "volume.");
+          positions.push_back(to_point<dim>(values));
+          volumes.push_back(values.size() == dim + 1 ? values[dim] : -1.0);
+        }
+    }
+  } // namespace
+
+
+
+  template <int dim>
+  void
+  create_particles(const Parameters &         parameters,
+                   const BackgroundGrid<dim> &grid,
+                   ParticleStore<dim> &       particles)
+  {
+    for (unsigned int b = 0; b < parameters.bodies.size(); ++b)
+      {
+        const BodyParameters &body = parameters.bodies[b];
+        const std::string     name = "Body " + std::to_string(b);
+        const unsigned int    n_before = particles.size();
+        const std::unique_ptr<Function<dim>> initial_velocity =
+          parse_expression<dim>(body.initial_velocity,
+                                body.constants,
+                                dim,
+                                false,
+                                name + "/Initial velocity");
+        Vector<double> u_values(dim);
+        const auto     add = [&](const Point<dim> & x,
+                             const Point<dim> & xi,
+                             const unsigned int c,
+                             const double       region_volume) {
+          initial_velocity->vector_value(x, u_values);
+          Tensor<1, dim> u;
+          for (unsigned int d = 0; d < dim; ++d)
+            u[d] = u_values[d];
+          const double v = body.volume_fraction * region_volume;
+          particles.add(x, xi, c, u, body.density * v, v, b);
+        };
+
+        if (body.region == RegionType::file)
+          {
+            const std::string filename =
+              parameters.resolve_path(body.particle_file);
+            std::vector<Point<dim>> positions;
+            std::vector<double>     volumes;
+            read_particle_file(filename, name, positions, volumes);
+            for (unsigned int k = 0; k < positions.size(); ++k)
+              {
+                unsigned int c;
+                Point<dim>   xi;
+                DCMPM_CHECK_INPUT(
+                  grid.locate(positions[k], numbers::invalid_unsigned_int, c, xi),
+                  name << ": particle " << k << " at (" << positions[k]
+                       << ") from <" << filename
+                       << "> lies outside the mesh.");
+                const double volume =
+                  (volumes[k] >= 0 ? volumes[k] : body.particle_volume);
+                DCMPM_CHECK_INPUT(volume > 0,
+                                  name << ": particle " << k
+                                       << " has no volume: give a volume "
+                                          "column or 'Particle volume'.");
+                add(positions[k], xi, c, volume);
+              }
+          }
+        else
+          {
+            const auto         inside = region_test<dim>(body, name);
+            const unsigned int n      = body.particles_per_direction;
+            const unsigned int n_sub  = Utilities::fixed_power<dim>(n);
+            double             values[Q1<dim>::n_nodes];
+            Tensor<1, dim>     gradients[Q1<dim>::n_nodes];
+            for (unsigned int c = 0; c < grid.n_cells(); ++c)
+              for (unsigned int k = 0; k < n_sub; ++k)
+                {
+                  Point<dim>   xi;
+                  unsigned int rest = k;
+                  for (unsigned int d = 0; d < dim; ++d)
+                    {
+                      xi[d] = (rest % n + 0.5) / n;
+                      rest /= n;
+                    }
+                  const Point<dim> x = grid.map_to_real(c, xi);
+                  if (!inside(x))
+                    continue;
+                  const double jacobian =
+                    grid.shape_values_and_gradients(c, xi, values, gradients);
+                  add(x, xi, c, std::abs(jacobian) / n_sub);
+                }
+          }
+        DCMPM_CHECK_INPUT(particles.size() > n_before,
+                          name << " holds no particle: its region does not "
+                                  "overlap the mesh.");
+      }
+    particles.sort_by_cell(grid.n_cells());
+  }
+
+
+
+  template <int dim>
+  std::vector<LinearElastic<dim>>
+  create_materials(const Parameters &parameters)
+  {
+    std::vector<LinearElastic<dim>> materials;
+    for (const BodyParameters &body : parameters.bodies)
+      {
+        LinearElastic<dim> m;
+        m.density        = body.density;
+        m.youngs_modulus = body.youngs_modulus;
+        m.poisson_ratio  = body.poisson_ratio;
+        materials.push_back(m);
+      }
+    return materials;
+  }
+
+
+
+  template void
+  create_particles<1>(const Parameters &,
+                      const BackgroundGrid<1> &,
+                      ParticleStore<1> &);
+  template void
+  create_particles<2>(const Parameters &,
+                      const BackgroundGrid<2> &,
+                      ParticleStore<2> &);
+  template void
+  create_particles<3>(const Parameters &,
+                      const BackgroundGrid<3> &,
+                      ParticleStore<3> &);
+  template std::vector<LinearElastic<1>>
+  create_materials<1>(const Parameters &);
+  template std::vector<LinearElastic<2>>
+  create_materials<2>(const Parameters &);
+  template std::vector<LinearElastic<3>>
+  create_materials<3>(const Parameters &);
+} // namespace dcmpm

@@ -1,0 +1,126 @@
+#include <dcmpm/background_grid.h>
+#include <dcmpm/boundary_conditions.h>
+
+#include <deal.II/base/quadrature_lib.h>
+
+#include <deal.II/dofs/dof_handler.h>
+
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_q1.h>
+
+#include <map>
+
+namespace dcmpm
+{
+  template <int dim>
+  BoundaryConditions<dim>::BoundaryConditions(
+    const BackgroundGrid<dim> &grid,
+    const BoundaryParameters & parameters)
+  {
+    if (parameters.conditions.empty())
+      return;
+
+    const DoFHandler<dim> &dof_handler = grid.get_dof_handler();
+    MappingQ1<dim>         mapping;
+    FEFaceValues<dim>      face_values(mapping,
+                                  dof_handler.get_fe(),
+                                  QGauss<dim - 1>(1),
+                                  update_normal_vectors);
+
+    std::vector<bool>                                 is_fixed(grid.n_nodes());
+    std::map<unsigned int, std::vector<Tensor<1, dim>>> node_normals;
+    std::vector<types::global_dof_index> dofs(dof_handler.get_fe().n_dofs_per_cell());
+
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      {
+        if (!cell->is_locally_owned() || !cell->at_boundary())
+          continue;
+        cell->get_dof_indices(dofs);
+        for (const unsigned int f : cell->face_indices())
+          {
+            if (!cell->face(f)->at_boundary())
+              continue;
+            const auto condition =
+              parameters.conditions.find(cell->face(f)->boundary_id());
+            if (condition == parameters.conditions.end() ||
+                condition->second == BoundaryType::free)
+              continue;
+            face_values.reinit(cell, f);
+            const Tensor<1, dim> normal = face_values.normal_vector(0);
+            for (const unsigned int v : cell->face(f)->vertex_indices())
+              {
+                const unsigned int node =
+                  dofs[GeometryInfo<dim>::face_to_cell_vertices(f, v)];
+                if (condition->second == BoundaryType::fixed)
+                  is_fixed[node] = true;
+                else
+                  node_normals[node].push_back(normal);
+              }
+          }
+      }
+
+    for (unsigned int i = 0; i < grid.n_nodes(); ++i)
+      if (is_fixed[i])
+        fixed_nodes.push_back(i);
+
+    normal_offsets.push_back(0);
+    for (const auto &[node, list] : node_normals)
+      {
+        if (is_fixed[node])
+          continue;
+        // Group nearly parallel normals (a smooth boundary) and keep one
+        // direction per group (a corner has several).
+        std::vector<Tensor<1, dim>> groups;
+        for (const Tensor<1, dim> &n : list)
+          {
+            bool merged = false;
+            for (Tensor<1, dim> &g : groups)
+              if (n * g / g.norm() > std::cos(M_PI / 6))
+                {
+                  g += n;
+                  merged = true;
+                  break;
+                }
+            if (!merged)
+              groups.push_back(n);
+          }
+        // Orthonormalise so that removing the components one after the
+        // other removes all of them.
+        std::vector<Tensor<1, dim>> basis;
+        for (Tensor<1, dim> g : groups)
+          {
+            for (const Tensor<1, dim> &e : basis)
+              g -= (g * e) * e;
+            if (g.norm() > 1e-8 && basis.size() < dim)
+              basis.push_back(g / g.norm());
+          }
+        slip_nodes.push_back(node);
+        for (const Tensor<1, dim> &e : basis)
+          normals.push_back(e);
+        normal_offsets.push_back(normals.size());
+      }
+  }
+
+
+
+  template <int dim>
+  void
+  BoundaryConditions<dim>::apply(std::vector<Tensor<1, dim>> &velocity) const
+  {
+    for (const unsigned int i : fixed_nodes)
+      velocity[i] = 0;
+    for (unsigned int k = 0; k < slip_nodes.size(); ++k)
+      {
+        Tensor<1, dim> &u = velocity[slip_nodes[k]];
+        for (unsigned int e = normal_offsets[k]; e < normal_offsets[k + 1]; ++e)
+          u -= (u * normals[e]) * normals[e];
+      }
+  }
+
+
+
+  template class BoundaryConditions<1>;
+  template class BoundaryConditions<2>;
+  template class BoundaryConditions<3>;
+} // namespace dcmpm

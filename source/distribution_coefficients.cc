@@ -1,0 +1,146 @@
+#include <dcmpm/distribution_coefficients.h>
+
+#include <cmath>
+
+namespace dcmpm
+{
+  void
+  DistributionCoefficients::compute(const std::vector<double> &      node_mass,
+                                    const std::vector<unsigned int> &offsets,
+                                    const std::vector<unsigned int> &indices,
+                                    const double threshold,
+                                    const bool   enabled)
+  {
+    const unsigned int n_nodes = node_mass.size();
+    active                     = enabled;
+    small_nodes.clear();
+    small_flag.assign(n_nodes, false);
+    ratio.assign(n_nodes, 1.0);
+    smallest_ratio = 1.0;
+    row_offsets.assign(1, 0);
+    row_nodes.clear();
+    row_values.clear();
+
+    for (unsigned int l = 0; l < n_nodes; ++l)
+      {
+        double largest = node_mass[l];
+        for (unsigned int k = offsets[l]; k < offsets[l + 1]; ++k)
+          largest = std::max(largest, node_mass[indices[k]]);
+        // A node without mass next to nodes without mass is outside the
+        // material: nothing to do there.
+        if (!(largest > 0))
+          continue;
+        ratio[l] = node_mass[l] / largest;
+        if (node_mass[l] > 0)
+          smallest_ratio = std::min(smallest_ratio, ratio[l]);
+        if (!(node_mass[l] < threshold * largest))
+          continue;
+
+        small_nodes.push_back(l);
+        small_flag[l] = true;
+        if (!enabled)
+          continue;
+
+        // Eq. (41): C_li proportional to sqrt(m_i) over {l} U N(l); the row
+        // from the sparsity pattern already contains l itself.
+        double sum = 0;
+        for (unsigned int k = offsets[l]; k < offsets[l + 1]; ++k)
+          sum += std::sqrt(node_mass[indices[k]]);
+        for (unsigned int k = offsets[l]; k < offsets[l + 1]; ++k)
+          {
+            const unsigned int i = indices[k];
+            if (node_mass[i] > 0)
+              {
+                row_nodes.push_back(i);
+                row_values.push_back(std::sqrt(node_mass[i]) / sum);
+              }
+          }
+        row_offsets.push_back(row_nodes.size());
+      }
+  }
+
+
+
+  template <int dim>
+  void
+  DistributionCoefficients::distribute_forces(
+    std::vector<Tensor<1, dim>> &force) const
+  {
+    if (!active || small_nodes.empty())
+      return;
+    // f_new = f + sum over small l of (C_l. - e_l) f_l, with the f_l taken
+    // before any of them is moved.
+    std::vector<Tensor<1, dim>> moved(small_nodes.size());
+    for (unsigned int k = 0; k < small_nodes.size(); ++k)
+      {
+        moved[k] = force[small_nodes[k]];
+        force[small_nodes[k]] = 0;
+      }
+    for (unsigned int k = 0; k < small_nodes.size(); ++k)
+      for (unsigned int e = row_offsets[k]; e < row_offsets[k + 1]; ++e)
+        force[row_nodes[e]] += row_values[e] * moved[k];
+  }
+
+
+
+  template <int dim>
+  void
+  DistributionCoefficients::weight_velocities(
+    const std::vector<Tensor<1, dim>> &velocity,
+    std::vector<Tensor<1, dim>> &      weighted) const
+  {
+    weighted = velocity;
+    if (!active)
+      return;
+    for (unsigned int k = 0; k < small_nodes.size(); ++k)
+      {
+        Tensor<1, dim> sum;
+        for (unsigned int e = row_offsets[k]; e < row_offsets[k + 1]; ++e)
+          sum += row_values[e] * velocity[row_nodes[e]];
+        weighted[small_nodes[k]] = sum;
+      }
+  }
+
+
+
+  double
+  DistributionCoefficients::coefficient(const unsigned int l,
+                                        const unsigned int i) const
+  {
+    if (active && is_small(l))
+      {
+        const unsigned int k =
+          std::lower_bound(small_nodes.begin(), small_nodes.end(), l) -
+          small_nodes.begin();
+        for (unsigned int e = row_offsets[k]; e < row_offsets[k + 1]; ++e)
+          if (row_nodes[e] == i)
+            return row_values[e];
+        return 0.0;
+      }
+    return (l == i ? 1.0 : 0.0);
+  }
+
+
+
+  template void
+  DistributionCoefficients::distribute_forces<1>(
+    std::vector<Tensor<1, 1>> &) const;
+  template void
+  DistributionCoefficients::distribute_forces<2>(
+    std::vector<Tensor<1, 2>> &) const;
+  template void
+  DistributionCoefficients::distribute_forces<3>(
+    std::vector<Tensor<1, 3>> &) const;
+  template void
+  DistributionCoefficients::weight_velocities<1>(
+    const std::vector<Tensor<1, 1>> &,
+    std::vector<Tensor<1, 1>> &) const;
+  template void
+  DistributionCoefficients::weight_velocities<2>(
+    const std::vector<Tensor<1, 2>> &,
+    std::vector<Tensor<1, 2>> &) const;
+  template void
+  DistributionCoefficients::weight_velocities<3>(
+    const std::vector<Tensor<1, 3>> &,
+    std::vector<Tensor<1, 3>> &) const;
+} // namespace dcmpm

@@ -1,0 +1,186 @@
+#include <dcmpm/background_grid.h>
+#include <dcmpm/distribution_coefficients.h>
+#include <dcmpm/exceptions.h>
+#include <dcmpm/node_fields.h>
+#include <dcmpm/output.h>
+#include <dcmpm/particle_store.h>
+
+#include <deal.II/base/data_out_base.h>
+
+#include <deal.II/dofs/dof_handler.h>
+
+#include <deal.II/lac/vector.h>
+
+#include <deal.II/numerics/data_out.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace dcmpm
+{
+  namespace
+  {
+    std::string
+    numbered(const std::string &base, const unsigned int n)
+    {
+      std::ostringstream name;
+      name << base << '-' << std::setw(5) << std::setfill('0') << n << ".vtu";
+      return name.str();
+    }
+
+    void
+    write_pvd(const std::string &                                 filename,
+              const std::vector<std::pair<double, std::string>> &records)
+    {
+      std::ofstream out(filename);
+      DataOutBase::write_pvd_record(out, records);
+    }
+
+    const char *axes = "xyz";
+  } // namespace
+
+
+
+  template <int dim>
+  OutputWriter<dim>::OutputWriter(const OutputParameters &parameters)
+    : parameters(parameters)
+  {
+    std::error_code error;
+    std::filesystem::create_directories(parameters.directory, error);
+    DCMPM_CHECK_INPUT(!error,
+                      "Cannot create the output directory <"
+                        << parameters.directory << ">: " << error.message()
+                        << ".");
+  }
+
+
+
+  template <int dim>
+  void
+  OutputWriter<dim>::write(const unsigned int              step,
+                           const double                    time,
+                           const BackgroundGrid<dim> &     grid,
+                           const ParticleStore<dim> &      particles,
+                           const NodeFields<dim> &         nodes,
+                           const DistributionCoefficients &coefficients)
+  {
+    (void)step;
+    if (parameters.write_particles)
+      {
+        const std::string name = numbered("particles", n_written);
+        write_particles(parameters.directory + "/" + name, particles);
+        particle_records.emplace_back(time, name);
+        write_pvd(parameters.directory + "/particles.pvd", particle_records);
+      }
+    if (parameters.write_grid)
+      {
+        const std::string name = numbered("grid", n_written);
+        write_grid(parameters.directory + "/" + name, grid, nodes, coefficients);
+        grid_records.emplace_back(time, name);
+        write_pvd(parameters.directory + "/grid.pvd", grid_records);
+      }
+    ++n_written;
+  }
+
+
+
+  template <int dim>
+  void
+  OutputWriter<dim>::write_particles(const std::string &        filename,
+                                     const ParticleStore<dim> &particles) const
+  {
+    // Field layout: velocity (dim), stress (dim*dim, as a full tensor so that
+    // ParaView shows it as one), mass, volume, body, id.
+    std::vector<std::string> names;
+    for (unsigned int d = 0; d < dim; ++d)
+      names.push_back("velocity");
+    for (unsigned int a = 0; a < dim; ++a)
+      for (unsigned int b = 0; b < dim; ++b)
+        names.push_back("stress");
+    for (const char *name : {"mass", "volume", "body", "id"})
+      names.emplace_back(name);
+    std::vector<
+      std::tuple<unsigned int,
+                 unsigned int,
+                 std::string,
+                 DataComponentInterpretation::DataComponentInterpretation>>
+      vector_ranges;
+    vector_ranges.emplace_back(0,
+                               dim - 1,
+                               "velocity",
+                               DataComponentInterpretation::component_is_part_of_vector);
+    vector_ranges.emplace_back(
+      dim,
+      dim + dim * dim - 1,
+      "stress",
+      DataComponentInterpretation::component_is_part_of_tensor);
+
+    std::vector<DataOutBase::Patch<0, dim>> patches(particles.size());
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      {
+        DataOutBase::Patch<0, dim> &patch = patches[p];
+        patch.vertices[0]                 = particles.position[p];
+        patch.patch_index                 = p;
+        patch.data.reinit(names.size(), 1);
+        unsigned int k = 0;
+        for (unsigned int d = 0; d < dim; ++d)
+          patch.data(k++, 0) = particles.velocity[p][d];
+        for (unsigned int a = 0; a < dim; ++a)
+          for (unsigned int b = 0; b < dim; ++b)
+            patch.data(k++, 0) = particles.stress[p][a][b];
+        patch.data(k++, 0) = particles.mass[p];
+        patch.data(k++, 0) = particles.volume[p];
+        patch.data(k++, 0) = particles.body[p];
+        patch.data(k++, 0) = particles.id[p];
+      }
+    std::ofstream out(filename);
+    DCMPM_CHECK_INPUT(out.good(), "Cannot write <" << filename << ">.");
+    DataOutBase::write_vtu(patches,
+                           names,
+                           vector_ranges,
+                           DataOutBase::VtkFlags(),
+                           out);
+  }
+
+
+
+  template <int dim>
+  void
+  OutputWriter<dim>::write_grid(const std::string &              filename,
+                                const BackgroundGrid<dim> &      grid,
+                                const NodeFields<dim> &          nodes,
+                                const DistributionCoefficients &coefficients) const
+  {
+    const unsigned int     n = grid.n_nodes();
+    Vector<double>         mass(n), small(n), ratio(n);
+    std::vector<Vector<double>> velocity(dim, Vector<double>(n));
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        mass[i]  = nodes.mass[i];
+        small[i] = coefficients.is_small(i) ? 1 : 0;
+        ratio[i] = coefficients.mass_ratio(i);
+        for (unsigned int d = 0; d < dim; ++d)
+          velocity[d][i] = nodes.lagrangian_velocity[i][d];
+      }
+    DataOut<dim> data_out;
+    data_out.attach_dof_handler(grid.get_dof_handler());
+    data_out.add_data_vector(mass, "node_mass");
+    data_out.add_data_vector(small, "small_node");
+    data_out.add_data_vector(ratio, "node_mass_ratio");
+    for (unsigned int d = 0; d < dim; ++d)
+      data_out.add_data_vector(velocity[d],
+                               std::string("node_velocity_") + axes[d]);
+    data_out.build_patches();
+    std::ofstream out(filename);
+    DCMPM_CHECK_INPUT(out.good(), "Cannot write <" << filename << ">.");
+    data_out.write_vtu(out);
+  }
+
+
+
+  template class OutputWriter<1>;
+  template class OutputWriter<2>;
+  template class OutputWriter<3>;
+} // namespace dcmpm

@@ -1,0 +1,654 @@
+#include <dcmpm/exceptions.h>
+#include <dcmpm/parameters.h>
+
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/patterns.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace dcmpm
+{
+  using namespace dealii;
+
+  namespace
+  {
+    const std::string list_of_doubles_doc =
+      " Give one value per space dimension, separated by commas.";
+
+    void
+    declare_body(ParameterHandler &prm)
+    {
+      prm.declare_entry(
+        "Region",
+        "box",
+        Patterns::Selection("box|sphere|annulus|expression|file"),
+        "The region this body fills. 'box' uses the box corners, 'sphere' "
+        "the center and radius (a disk in 2D, an interval in 1D), 'annulus' "
+        "the center, inner and outer radius (a spherical shell in 3D), "
+        "'expression' fills where the region expression is positive, and "
+        "'file' reads one particle position per line from the particle "
+        "file.");
+      prm.declare_entry("Box lower corner",
+                        "0, 0, 0",
+                        Patterns::List(Patterns::Double(), 1, 3),
+                        "Lower corner of a box region." + list_of_doubles_doc);
+      prm.declare_entry("Box upper corner",
+                        "1, 1, 1",
+                        Patterns::List(Patterns::Double(), 1, 3),
+                        "Upper corner of a box region." + list_of_doubles_doc);
+      prm.declare_entry("Center",
+                        "0, 0, 0",
+                        Patterns::List(Patterns::Double(), 1, 3),
+                        "Center of a sphere or annulus region." +
+                          list_of_doubles_doc);
+      prm.declare_entry("Radius",
+                        "1",
+                        Patterns::Double(0),
+                        "Radius of a sphere region; outer radius of an "
+                        "annulus region.");
+      prm.declare_entry("Inner radius",
+                        "0",
+                        Patterns::Double(0),
+                        "Inner radius of an annulus region.");
+      prm.declare_entry("Region expression",
+                        "1",
+                        Patterns::Anything(),
+                        "For Region = expression: particles are placed where "
+                        "this function of x, y, z is positive.");
+      prm.declare_entry(
+        "Particle file",
+        "",
+        Patterns::Anything(),
+        "For Region = file: a text file with one particle per line, dim "
+        "coordinates optionally followed by the particle's region volume. "
+        "Lines starting with # are comments. Relative to the parameter "
+        "file's directory.");
+      prm.declare_entry("Particle volume",
+                        "0",
+                        Patterns::Double(0),
+                        "For Region = file: the region volume (length in 1D, "
+                        "area in 2D) of each particle when the file has no "
+                        "volume column.");
+      prm.declare_entry(
+        "Particles per cell per direction",
+        "2",
+        Patterns::Integer(1, 20),
+        "For box, sphere, annulus and expression regions: each cell is "
+        "divided into n^dim sub-cells; a particle sits at every sub-cell "
+        "centre that lies inside the region and carries the sub-cell's "
+        "volume.");
+      prm.declare_entry("Density",
+                        "1",
+                        Patterns::Double(),
+                        "Material density rho^0 (mass per volume). Particle "
+                        "mass = density * volume fraction * region volume.");
+      prm.declare_entry(
+        "Volume fraction",
+        "1",
+        Patterns::Double(),
+        "Fraction theta of the region volume occupied by the material (the "
+        "paper's theta). The particle's material volume is theta times its "
+        "region volume; the rest is void.");
+      prm.declare_entry("Young's modulus",
+                        "1",
+                        Patterns::Double(),
+                        "Young's modulus E of the linear elastic material. "
+                        "In 1D the stress is E times the strain.");
+      prm.declare_entry("Poisson's ratio",
+                        "0",
+                        Patterns::Double(),
+                        "Poisson's ratio nu, in [0, 0.5). 2D is plane "
+                        "strain. Not used in 1D.");
+      prm.declare_entry("Initial velocity",
+                        "0; 0; 0",
+                        Patterns::Anything(),
+                        "Initial velocity, dim components separated by ';', "
+                        "as functions of x, y, z (deal.II FunctionParser "
+                        "syntax). Extra components are ignored.");
+      prm.declare_entry("Constants",
+                        "",
+                        Patterns::Anything(),
+                        "Constants for the expressions of this body, as "
+                        "'name=value, name=value'.");
+    }
+
+    std::vector<double>
+    get_doubles(const ParameterHandler &prm, const std::string &name)
+    {
+      std::vector<double> values;
+      for (const std::string &s :
+           Utilities::split_string_list(prm.get(name), ','))
+        values.push_back(Utilities::string_to_double(s));
+      return values;
+    }
+
+    void
+    check_length(const std::vector<double> &values,
+                 const unsigned int         dim,
+                 const std::string &        name)
+    {
+      DCMPM_CHECK_INPUT(values.size() == dim,
+                        "Parameter '" << name << "' has " << values.size()
+                                      << " value(s) but Dimension = " << dim
+                                      << ": give one value per direction.");
+    }
+
+    // ParameterHandler::parse_input() with deal.II's multi-line errors folded
+    // into our one-line InputError.
+    void
+    parse_text(ParameterHandler & prm,
+               const std::string &text,
+               const std::string &filename,
+               const bool         skip_undefined)
+    {
+      std::istringstream in(text);
+      try
+        {
+          prm.parse_input(in, filename, "", skip_undefined);
+        }
+      catch (const ExceptionBase &exc)
+        {
+          throw InputError(one_line_message(exc));
+        }
+    }
+  } // namespace
+
+
+
+  void
+  Parameters::declare(ParameterHandler &prm, const unsigned int n_bodies)
+  {
+    prm.declare_entry("Dimension",
+                      "2",
+                      Patterns::Integer(1, 3),
+                      "Space dimension of the run: 1, 2 or 3.");
+
+    prm.enter_subsection("Simulation");
+    {
+      prm.declare_entry("End time",
+                        "1",
+                        Patterns::Double(0),
+                        "The run stops at this simulated time.");
+      prm.declare_entry("Time step mode",
+                        "fixed",
+                        Patterns::Selection("fixed|cfl"),
+                        "'fixed' uses 'Time step'; 'cfl' sets every step to "
+                        "CFL number * h_min / max_p (c_p + |u_p|) with c_p "
+                        "the dilatational wave speed of the particle's "
+                        "material.");
+      prm.declare_entry("Time step",
+                        "1e-3",
+                        Patterns::Double(0),
+                        "The time step for 'Time step mode = fixed'.");
+      prm.declare_entry("CFL number",
+                        "0.5",
+                        Patterns::Double(0),
+                        "The CFL number for 'Time step mode = cfl'.");
+      prm.declare_entry("Maximum number of steps",
+                        "0",
+                        Patterns::Integer(0),
+                        "Stop after this many steps even if the end time is "
+                        "not reached; 0 means no limit.");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Mesh");
+    {
+      prm.declare_entry("Type",
+                        "box",
+                        Patterns::Selection("box|gmsh"),
+                        "'box': a subdivided box whose boundary ids are 0 "
+                        "(x = lower), 1 (x = upper), 2 (y = lower), 3, 4 "
+                        "(z = lower), 5. 'gmsh': read 'Gmsh file' with "
+                        "deal.II's GridIn; boundary ids are the physical "
+                        "tags of the file.");
+      prm.declare_entry("Box lower corner",
+                        "0, 0, 0",
+                        Patterns::List(Patterns::Double(), 1, 3),
+                        "Lower corner of the box." + list_of_doubles_doc);
+      prm.declare_entry("Box upper corner",
+                        "1, 1, 1",
+                        Patterns::List(Patterns::Double(), 1, 3),
+                        "Upper corner of the box." + list_of_doubles_doc);
+      prm.declare_entry("Subdivisions",
+                        "10",
+                        Patterns::List(Patterns::Integer(1), 1, 3),
+                        "Cells per direction of the box: one value for all "
+                        "directions or one per direction.");
+      prm.declare_entry("Gmsh file",
+                        "",
+                        Patterns::Anything(),
+                        "Mesh file (.msh) for 'Type = gmsh', relative to "
+                        "the parameter file's directory.");
+      prm.declare_entry("Global refinements",
+                        "0",
+                        Patterns::Integer(0, 12),
+                        "Uniform refinements of the mesh.");
+      prm.declare_entry("Random distortion",
+                        "0",
+                        Patterns::Double(0, 0.4),
+                        "Move interior vertices randomly by up to this "
+                        "fraction of the local cell size (deal.II's "
+                        "GridTools::distort_random, fixed seed): makes a "
+                        "non-Cartesian mesh for testing the general "
+                        "mapping path.");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Algorithm");
+    {
+      prm.declare_entry(
+        "Small mass algorithm",
+        "distribution coefficients",
+        Patterns::Selection("none|distribution coefficients"),
+        "'distribution coefficients' moves the internal force of small-mass "
+        "nodes to their neighbours in proportion to sqrt(mass) (the paper's "
+        "eqs. 18 and 41) and weights the velocities used for the stress "
+        "update the same way (eq. 29). 'none' is the original MPM.");
+      prm.declare_entry("Small mass threshold",
+                        "0.04",
+                        Patterns::Double(0, 1),
+                        "The paper's alpha: node l is small when m_l < alpha "
+                        "* max_{j in N(l)} m_j, N(l) the nodes sharing a "
+                        "cell with l.");
+      prm.declare_entry("Mass matrix",
+                        "lumped",
+                        Patterns::Selection("lumped"),
+                        "The mass matrix of the node equations: 'lumped' "
+                        "(the row-sum diagonal, eq. 7).");
+      prm.declare_entry("Particles leaving the mesh",
+                        "error",
+                        Patterns::Selection("error|remove"),
+                        "'error' stops the run naming the particle; "
+                        "'remove' deletes such particles and reports how "
+                        "many were removed.");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Boundary conditions");
+    {
+      prm.declare_entry(
+        "Velocity conditions",
+        "",
+        Patterns::Map(Patterns::Integer(0, 255),
+                      Patterns::Selection("fixed|slip|free")),
+        "Velocity condition per boundary id, e.g. '0: fixed, 2: slip'. "
+        "'fixed' sets the node velocity to zero, 'slip' its component "
+        "normal to the boundary, 'free' nothing. Ids not listed are free.");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Body force");
+    {
+      prm.declare_entry("Expression",
+                        "0; 0; 0",
+                        Patterns::Anything(),
+                        "Specific body force (acceleration), dim components "
+                        "separated by ';', as functions of x, y, z and t. "
+                        "Applied at the nodes as m_i b(x_i, t) (eq. 6). "
+                        "Extra components are ignored.");
+      prm.declare_entry("Constants",
+                        "",
+                        Patterns::Anything(),
+                        "Constants for the expression, as 'g=9.81, ...'.");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Bodies");
+    {
+      prm.declare_entry("Number of bodies",
+                        "1",
+                        Patterns::Integer(1, 100),
+                        "How many subsections 'Body 0', 'Body 1', ... "
+                        "follow.");
+    }
+    prm.leave_subsection();
+
+    for (unsigned int b = 0; b < n_bodies; ++b)
+      {
+        prm.enter_subsection("Body " + std::to_string(b));
+        declare_body(prm);
+        prm.leave_subsection();
+      }
+
+    prm.enter_subsection("Output");
+    {
+      prm.declare_entry("Directory",
+                        "results",
+                        Patterns::Anything(),
+                        "Directory for VTU/PVD files and history.csv, "
+                        "created if missing, relative to the working "
+                        "directory.");
+      prm.declare_entry("Output interval",
+                        "0",
+                        Patterns::Double(0),
+                        "Simulated time between particle and grid "
+                        "snapshots; 0 writes only the first and last step.");
+      prm.declare_entry("Write particles",
+                        "true",
+                        Patterns::Bool(),
+                        "Write particles.pvd and particles-NNNNN.vtu.");
+      prm.declare_entry("Write grid",
+                        "true",
+                        Patterns::Bool(),
+                        "Write grid.pvd and grid-NNNNN.vtu with the node "
+                        "mass, velocity and small-node flag.");
+      prm.declare_entry("History interval",
+                        "1",
+                        Patterns::Integer(1),
+                        "Steps between rows of history.csv; the last step "
+                        "is always written.");
+      prm.declare_entry("Progress",
+                        "true",
+                        Patterns::Bool(),
+                        "Print about ten progress lines during the run.");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Stability monitor");
+    {
+      prm.declare_entry(
+        "Energy growth tolerance",
+        "0.05",
+        Patterns::Double(0),
+        "The run stops as unstable when the total energy (kinetic + strain "
+        "- external work) exceeds its initial value by this fraction of the "
+        "largest energy seen so far, or when any value is not finite.");
+    }
+    prm.leave_subsection();
+  }
+
+
+
+  void
+  Parameters::parse(ParameterHandler &prm)
+  {
+    simulation.dimension = prm.get_integer("Dimension");
+    const unsigned int dim = simulation.dimension;
+
+    prm.enter_subsection("Simulation");
+    {
+      simulation.end_time = prm.get_double("End time");
+      simulation.time_step_mode =
+        (prm.get("Time step mode") == "cfl" ? TimeStepMode::cfl :
+                                              TimeStepMode::fixed);
+      simulation.time_step  = prm.get_double("Time step");
+      simulation.cfl_number = prm.get_double("CFL number");
+      simulation.max_steps  = prm.get_integer("Maximum number of steps");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Mesh");
+    {
+      mesh.type         = prm.get("Type");
+      mesh.lower_corner = get_doubles(prm, "Box lower corner");
+      mesh.upper_corner = get_doubles(prm, "Box upper corner");
+      mesh.subdivisions.clear();
+      for (const double n : get_doubles(prm, "Subdivisions"))
+        mesh.subdivisions.push_back(static_cast<unsigned int>(n));
+      if (mesh.subdivisions.size() == 1)
+        mesh.subdivisions.resize(dim, mesh.subdivisions[0]);
+      mesh.gmsh_file          = prm.get("Gmsh file");
+      mesh.global_refinements = prm.get_integer("Global refinements");
+      mesh.random_distortion  = prm.get_double("Random distortion");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Algorithm");
+    {
+      algorithm.small_mass_algorithm =
+        (prm.get("Small mass algorithm") == "none" ?
+           SmallMassAlgorithm::none :
+           SmallMassAlgorithm::distribution_coefficients);
+      algorithm.small_mass_threshold = prm.get_double("Small mass threshold");
+      algorithm.leaving_policy =
+        (prm.get("Particles leaving the mesh") == "remove" ?
+           LeavingPolicy::remove :
+           LeavingPolicy::error);
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Boundary conditions");
+    {
+      boundary.conditions.clear();
+      for (const std::string &pair :
+           Utilities::split_string_list(prm.get("Velocity conditions"), ','))
+        {
+          const std::vector<std::string> key_value =
+            Utilities::split_string_list(pair, ':');
+          const unsigned int id = Utilities::string_to_int(key_value[0]);
+          const std::string &type = key_value[1];
+          boundary.conditions[id] =
+            (type == "fixed" ?
+               BoundaryType::fixed :
+               (type == "slip" ? BoundaryType::slip : BoundaryType::free));
+        }
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Body force");
+    {
+      body_force.expression = prm.get("Expression");
+      body_force.constants  = prm.get("Constants");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Bodies");
+    const unsigned int n_bodies = prm.get_integer("Number of bodies");
+    prm.leave_subsection();
+
+    bodies.resize(n_bodies);
+    for (unsigned int b = 0; b < n_bodies; ++b)
+      {
+        BodyParameters &body = bodies[b];
+        prm.enter_subsection("Body " + std::to_string(b));
+        const std::string region = prm.get("Region");
+        body.region =
+          (region == "box" ?
+             RegionType::box :
+             region == "sphere" ?
+             RegionType::sphere :
+             region == "annulus" ?
+             RegionType::annulus :
+             region == "expression" ? RegionType::expression :
+                                      RegionType::file);
+        body.box_lower               = get_doubles(prm, "Box lower corner");
+        body.box_upper               = get_doubles(prm, "Box upper corner");
+        body.center                  = get_doubles(prm, "Center");
+        body.radius                  = prm.get_double("Radius");
+        body.inner_radius            = prm.get_double("Inner radius");
+        body.region_expression       = prm.get("Region expression");
+        body.particle_file           = prm.get("Particle file");
+        body.particle_volume         = prm.get_double("Particle volume");
+        body.particles_per_direction =
+          prm.get_integer("Particles per cell per direction");
+        body.density          = prm.get_double("Density");
+        body.volume_fraction  = prm.get_double("Volume fraction");
+        body.youngs_modulus   = prm.get_double("Young's modulus");
+        body.poisson_ratio    = prm.get_double("Poisson's ratio");
+        body.initial_velocity = prm.get("Initial velocity");
+        body.constants        = prm.get("Constants");
+        prm.leave_subsection();
+      }
+
+    prm.enter_subsection("Output");
+    {
+      output.directory        = prm.get("Directory");
+      output.output_interval  = prm.get_double("Output interval");
+      output.write_particles  = prm.get_bool("Write particles");
+      output.write_grid       = prm.get_bool("Write grid");
+      output.history_interval = prm.get_integer("History interval");
+      output.progress         = prm.get_bool("Progress");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Stability monitor");
+    stability.energy_growth_tolerance =
+      prm.get_double("Energy growth tolerance");
+    prm.leave_subsection();
+  }
+
+
+
+  void
+  Parameters::check() const
+  {
+    const unsigned int dim = simulation.dimension;
+    DCMPM_CHECK_INPUT(simulation.end_time > 0,
+                      "Simulation/End time must be positive.");
+    if (simulation.time_step_mode == TimeStepMode::fixed)
+      DCMPM_CHECK_INPUT(simulation.time_step > 0,
+                        "Simulation/Time step must be positive.");
+    else
+      DCMPM_CHECK_INPUT(simulation.cfl_number > 0 &&
+                          simulation.cfl_number <= 1,
+                        "Simulation/CFL number must lie in (0, 1], not "
+                          << simulation.cfl_number << ".");
+
+    if (mesh.type == "box")
+      {
+        check_length(mesh.lower_corner, dim, "Mesh/Box lower corner");
+        check_length(mesh.upper_corner, dim, "Mesh/Box upper corner");
+        DCMPM_CHECK_INPUT(mesh.subdivisions.size() == dim,
+                          "Parameter 'Mesh/Subdivisions' has "
+                            << mesh.subdivisions.size()
+                            << " values but Dimension = " << dim
+                            << ": give one value or one per direction.");
+        for (unsigned int d = 0; d < dim; ++d)
+          DCMPM_CHECK_INPUT(mesh.upper_corner[d] > mesh.lower_corner[d],
+                            "Mesh/Box upper corner must exceed the lower "
+                            "corner in every direction (direction "
+                              << d << ").");
+      }
+    else
+      DCMPM_CHECK_INPUT(!mesh.gmsh_file.empty(),
+                        "Mesh/Type = gmsh needs 'Gmsh file'.");
+
+    for (unsigned int b = 0; b < bodies.size(); ++b)
+      {
+        const BodyParameters &body = bodies[b];
+        const std::string     name = "Body " + std::to_string(b);
+        DCMPM_CHECK_INPUT(body.density > 0,
+                          name << "/Density must be positive, not "
+                               << body.density << ".");
+        DCMPM_CHECK_INPUT(body.volume_fraction > 0 &&
+                            body.volume_fraction <= 1,
+                          name << "/Volume fraction must lie in (0, 1], not "
+                               << body.volume_fraction << ".");
+        DCMPM_CHECK_INPUT(body.youngs_modulus > 0,
+                          name << "/Young's modulus must be positive, not "
+                               << body.youngs_modulus << ".");
+        DCMPM_CHECK_INPUT(body.poisson_ratio >= 0 && body.poisson_ratio < 0.5,
+                          name << "/Poisson's ratio must lie in [0, 0.5), not "
+                               << body.poisson_ratio << ".");
+        switch (body.region)
+          {
+            case RegionType::box:
+              check_length(body.box_lower, dim, name + "/Box lower corner");
+              check_length(body.box_upper, dim, name + "/Box upper corner");
+              break;
+            case RegionType::sphere:
+              check_length(body.center, dim, name + "/Center");
+              DCMPM_CHECK_INPUT(body.radius > 0,
+                                name << "/Radius must be positive.");
+              break;
+            case RegionType::annulus:
+              check_length(body.center, dim, name + "/Center");
+              DCMPM_CHECK_INPUT(body.radius > body.inner_radius,
+                                name << "/Radius must exceed the inner "
+                                        "radius of the annulus.");
+              break;
+            case RegionType::expression:
+              break;
+            case RegionType::file:
+              DCMPM_CHECK_INPUT(!body.particle_file.empty(),
+                                name << "/Region = file needs 'Particle "
+                                        "file'.");
+              break;
+          }
+      }
+  }
+
+
+
+  std::string
+  Parameters::resolve_path(const std::string &name) const
+  {
+    if (name.empty() || name[0] == '/')
+      return name;
+    return input_directory + "/" + name;
+  }
+
+
+
+  namespace
+  {
+    // The two passes of Parameters::read_file(): the first reads only the
+    // entries that decide what the second declares (the number of body
+    // subsections), skipping everything else; the second parses strictly.
+    Parameters
+    read_text(const std::string &text,
+              const std::string &filename,
+              const std::string &input_directory)
+    {
+      unsigned int n_bodies = 1;
+      {
+        ParameterHandler prm;
+        prm.declare_entry("Dimension", "2", Patterns::Integer(1, 3));
+        prm.enter_subsection("Bodies");
+        prm.declare_entry("Number of bodies", "1", Patterns::Integer(1, 100));
+        prm.leave_subsection();
+        parse_text(prm, text, filename, true);
+        prm.enter_subsection("Bodies");
+        n_bodies = prm.get_integer("Number of bodies");
+        prm.leave_subsection();
+      }
+      ParameterHandler prm;
+      Parameters::declare(prm, n_bodies);
+      parse_text(prm, text, filename, false);
+      Parameters parameters;
+      parameters.input_directory = input_directory;
+      parameters.parse(prm);
+      parameters.check();
+      return parameters;
+    }
+  } // namespace
+
+
+
+  Parameters
+  Parameters::read_string(const std::string &text,
+                          const std::string &input_directory)
+  {
+    return read_text(text, "parameter string", input_directory);
+  }
+
+
+
+  Parameters
+  Parameters::read_file(const std::string &filename)
+  {
+    std::ifstream in(filename);
+    DCMPM_CHECK_INPUT(in.good(), "Cannot open parameter file <" << filename
+                                                                << ">.");
+    std::ostringstream text;
+    text << in.rdbuf();
+    const std::size_t slash = filename.find_last_of('/');
+    return read_text(text.str(),
+                     filename,
+                     slash == std::string::npos ? std::string(".") :
+                                                  filename.substr(0, slash));
+  }
+
+
+
+  void
+  print_parameters(std::ostream &out)
+  {
+    ParameterHandler prm;
+    Parameters::declare(prm, 1);
+    prm.print_parameters(out, ParameterHandler::Text);
+  }
+} // namespace dcmpm
