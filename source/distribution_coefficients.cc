@@ -1,5 +1,6 @@
 #include <dcmpm/distribution_coefficients.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace dcmpm
@@ -12,8 +13,8 @@ namespace dcmpm
                                     const bool   enabled)
   {
     const unsigned int n_nodes = node_mass.size();
-    active                     = enabled;
     small_nodes.clear();
+    treated_nodes.clear();
     small_flag.assign(n_nodes, false);
     ratio.assign(n_nodes, 1.0);
     smallest_ratio = 1.0;
@@ -36,10 +37,19 @@ namespace dcmpm
         if (!(node_mass[l] < threshold * largest))
           continue;
 
-        small_nodes.push_back(l);
-        small_flag[l] = true;
+        // A massless node next to the material is below the threshold too.
+        // Its force is zero unless a particle sits exactly on the far face
+        // of its cell (S_l = 0 but grad S_l != 0); giving it a row moves
+        // that force instead of losing it, so momentum stays exact. It is
+        // not counted or flagged as small: nothing about it is "small".
+        if (node_mass[l] > 0)
+          {
+            small_nodes.push_back(l);
+            small_flag[l] = true;
+          }
         if (!enabled)
           continue;
+        treated_nodes.push_back(l);
 
         // Eq. (41): C_li proportional to sqrt(m_i) over {l} U N(l); the row
         // from the sparsity pattern already contains l itself.
@@ -66,17 +76,17 @@ namespace dcmpm
   DistributionCoefficients::distribute_forces(
     std::vector<Tensor<1, dim>> &force) const
   {
-    if (!active || small_nodes.empty())
+    if (treated_nodes.empty())
       return;
-    // f_new = f + sum over small l of (C_l. - e_l) f_l, with the f_l taken
+    // f_new = f + sum over treated l of (C_l. - e_l) f_l, with the f_l taken
     // before any of them is moved.
-    std::vector<Tensor<1, dim>> moved(small_nodes.size());
-    for (unsigned int k = 0; k < small_nodes.size(); ++k)
+    std::vector<Tensor<1, dim>> moved(treated_nodes.size());
+    for (unsigned int k = 0; k < treated_nodes.size(); ++k)
       {
-        moved[k] = force[small_nodes[k]];
-        force[small_nodes[k]] = 0;
+        moved[k]                = force[treated_nodes[k]];
+        force[treated_nodes[k]] = 0;
       }
-    for (unsigned int k = 0; k < small_nodes.size(); ++k)
+    for (unsigned int k = 0; k < treated_nodes.size(); ++k)
       for (unsigned int e = row_offsets[k]; e < row_offsets[k + 1]; ++e)
         force[row_nodes[e]] += row_values[e] * moved[k];
   }
@@ -90,14 +100,12 @@ namespace dcmpm
     std::vector<Tensor<1, dim>> &      weighted) const
   {
     weighted = velocity;
-    if (!active)
-      return;
-    for (unsigned int k = 0; k < small_nodes.size(); ++k)
+    for (unsigned int k = 0; k < treated_nodes.size(); ++k)
       {
         Tensor<1, dim> sum;
         for (unsigned int e = row_offsets[k]; e < row_offsets[k + 1]; ++e)
           sum += row_values[e] * velocity[row_nodes[e]];
-        weighted[small_nodes[k]] = sum;
+        weighted[treated_nodes[k]] = sum;
       }
   }
 
@@ -107,11 +115,11 @@ namespace dcmpm
   DistributionCoefficients::coefficient(const unsigned int l,
                                         const unsigned int i) const
   {
-    if (active && is_small(l))
+    const auto row =
+      std::lower_bound(treated_nodes.begin(), treated_nodes.end(), l);
+    if (row != treated_nodes.end() && *row == l)
       {
-        const unsigned int k =
-          std::lower_bound(small_nodes.begin(), small_nodes.end(), l) -
-          small_nodes.begin();
+        const unsigned int k = row - treated_nodes.begin();
         for (unsigned int e = row_offsets[k]; e < row_offsets[k + 1]; ++e)
           if (row_nodes[e] == i)
             return row_values[e];

@@ -57,7 +57,8 @@ namespace dcmpm
     weight_velocities(const std::vector<Tensor<1, dim>> &velocity,
                       std::vector<Tensor<1, dim>> &      weighted) const;
 
-    /// Nodes below the threshold (whether or not the DCA is enabled).
+    /// Nodes with mass below the threshold (whether or not the DCA is
+    /// enabled).
     unsigned int
     n_small_nodes() const
     {
@@ -97,12 +98,15 @@ namespace dcmpm
     coefficient(const unsigned int l, const unsigned int i) const;
 
   private:
-    bool                      active = false;
+    /// Nodes with mass below the threshold.
     std::vector<unsigned int> small_nodes;
+    /// Nodes with a row of C other than delta: the small nodes and the
+    /// massless nodes next to the material, when the DCA is enabled.
+    std::vector<unsigned int> treated_nodes;
     std::vector<bool>         small_flag;
     std::vector<double>       ratio;
     double                    smallest_ratio = 1;
-    // Row k of C belongs to small_nodes[k]: entries row_offsets[k] ...
+    // Row k of C belongs to treated_nodes[k]: entries row_offsets[k] ...
     std::vector<unsigned int> row_offsets;
     std::vector<unsigned int> row_nodes;
     std::vector<double>       row_values;
