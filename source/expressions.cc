@@ -6,6 +6,7 @@
 #include <deal.II/lac/vector.h>
 #include <deal.II/base/utilities.h>
 
+#include <iostream>
 #include <sstream>
 
 namespace dcmpm
@@ -47,6 +48,10 @@ namespace dcmpm
       }
 
     auto function = std::make_unique<FunctionParser<dim>>(n_components);
+    // deal.II's FunctionParser prints muparser's report to std::cerr before
+    // it throws; we report the error ourselves, on one line.
+    std::ostringstream muted;
+    std::streambuf *   cerr_buffer = std::cerr.rdbuf(muted.rdbuf());
     try
       {
         function->initialize(FunctionParser<dim>::default_variable_names() +
@@ -57,9 +62,11 @@ namespace dcmpm
         // muparser reports unknown variables only on first evaluation.
         Vector<double> values(n_components);
         function->vector_value(Point<dim>(), values);
+        std::cerr.rdbuf(cerr_buffer);
       }
     catch (const ExceptionBase &exc)
       {
+        std::cerr.rdbuf(cerr_buffer);
         throw InputError(what + " = '" + expression +
                          "' cannot be parsed: " + one_line_message(exc));
       }

@@ -129,7 +129,9 @@ namespace dcmpm
                  const unsigned int         dim,
                  const std::string &        name)
     {
-      DCMPM_CHECK_INPUT(values.size() == dim,
+      // More values than directions are allowed (and ignored) so that the
+      // defaults "0, 0, 0" serve every dimension.
+      DCMPM_CHECK_INPUT(values.size() >= dim,
                         "Parameter '" << name << "' has " << values.size()
                                       << " value(s) but Dimension = " << dim
                                       << ": give one value per direction.");
@@ -511,7 +513,7 @@ namespace dcmpm
       {
         check_length(mesh.lower_corner, dim, "Mesh/Box lower corner");
         check_length(mesh.upper_corner, dim, "Mesh/Box upper corner");
-        DCMPM_CHECK_INPUT(mesh.subdivisions.size() == dim,
+        DCMPM_CHECK_INPUT(mesh.subdivisions.size() >= dim,
                           "Parameter 'Mesh/Subdivisions' has "
                             << mesh.subdivisions.size()
                             << " values but Dimension = " << dim
