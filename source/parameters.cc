@@ -15,7 +15,8 @@ namespace dcmpm
   namespace
   {
     const std::string list_of_doubles_doc =
-      " Give one value per space dimension, separated by commas.";
+      " Give one value per space dimension, separated by commas; values "
+      "past the dimension are ignored.";
 
     void
     declare_body(ParameterHandler &prm)
