@@ -354,11 +354,14 @@ namespace dcmpm
     {
       prm.declare_entry(
         "Energy growth tolerance",
-        "0.05",
+        "0.2",
         Patterns::Double(0),
         "The run stops as unstable when the total energy (kinetic + strain "
         "- external work) exceeds its initial value by this fraction of the "
-        "largest energy seen so far, or when any value is not finite.");
+        "largest energy seen so far, or when any value is not finite. The "
+        "explicit scheme's energy oscillates by O(omega dt) without growing "
+        "(a few per cent at CFL 0.3 after a sudden start); a blow-up grows "
+        "exponentially, so the default 0.2 separates the two.");
     }
     prm.leave_subsection();
   }

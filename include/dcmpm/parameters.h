@@ -167,7 +167,7 @@ namespace dcmpm
   struct StabilityParameters
   {
     /// Relative growth of the total energy that counts as a blow-up.
-    double energy_growth_tolerance = 0.05;
+    double energy_growth_tolerance = 0.2;
   };
 
   /**
