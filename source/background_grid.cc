@@ -4,19 +4,15 @@
 #include <deal.II/base/geometry_info.h>
 
 #include <deal.II/distributed/tria.h>
-
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/dofs/dof_tools.h>
-
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/mapping_q1.h>
-
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_in.h>
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/grid/grid_tools_cache.h>
 #include <deal.II/grid/tria.h>
-
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 
 #include <fstream>
@@ -26,10 +22,10 @@ namespace dcmpm
   template <int dim>
   struct BackgroundGrid<dim>::DealIIObjects
   {
-    std::unique_ptr<Triangulation<dim>> triangulation;
-    FE_Q<dim>                           fe{1};
-    std::unique_ptr<DoFHandler<dim>>    dof_handler;
-    MappingQ1<dim>                      mapping;
+    std::unique_ptr<Triangulation<dim>>    triangulation;
+    FE_Q<dim>                              fe{1};
+    std::unique_ptr<DoFHandler<dim>>       dof_handler;
+    MappingQ1<dim>                         mapping;
     std::unique_ptr<GridTools::Cache<dim>> cache;
     std::vector<typename Triangulation<dim>::active_cell_iterator> cells;
   };
@@ -38,7 +34,7 @@ namespace dcmpm
 
   template <int dim>
   BackgroundGrid<dim>::BackgroundGrid(const MeshParameters &parameters,
-                                      const std::string &   input_directory,
+                                      const std::string    &input_directory,
                                       const MPI_Comm        communicator)
     : deal(std::make_unique<DealIIObjects>())
   {
@@ -66,8 +62,11 @@ namespace dcmpm
             upper[d]       = parameters.upper_corner[d];
             repetitions[d] = parameters.subdivisions[d];
           }
-        GridGenerator::subdivided_hyper_rectangle(
-          tria, repetitions, lower, upper, /*colorize=*/true);
+        GridGenerator::subdivided_hyper_rectangle(tria,
+                                                  repetitions,
+                                                  lower,
+                                                  upper,
+                                                  /*colorize=*/true);
       }
     else
       {
@@ -101,8 +100,7 @@ namespace dcmpm
 
     deal->dof_handler = std::make_unique<DoFHandler<dim>>(tria);
     deal->dof_handler->distribute_dofs(deal->fe);
-    deal->cache =
-      std::make_unique<GridTools::Cache<dim>>(tria, deal->mapping);
+    deal->cache = std::make_unique<GridTools::Cache<dim>>(tria, deal->mapping);
 
     cache_cell_data();
   }
@@ -157,12 +155,13 @@ namespace dcmpm
         cell->get_dof_indices(dofs);
         for (unsigned int v = 0; v < nodes_per_cell; ++v)
           {
-            cell_nodes_[c][v]          = dofs[v];
-            vertices[c][v]             = cell->vertex(v);
-            node_positions[dofs[v]]    = cell->vertex(v);
+            cell_nodes_[c][v]       = dofs[v];
+            vertices[c][v]          = cell->vertex(v);
+            node_positions[dofs[v]] = cell->vertex(v);
           }
-        measures[c]   = cell->measure();
-        min_cell_size = std::min(min_cell_size, cell->minimum_vertex_distance());
+        measures[c] = cell->measure();
+        min_cell_size =
+          std::min(min_cell_size, cell->minimum_vertex_distance());
 
         // Axis-aligned box: every vertex is lower + bits(v) * size.
         const Point<dim> lower = vertices[c][0];
@@ -176,8 +175,8 @@ namespace dcmpm
               if (std::abs(vertices[c][v][d] - expected) > tol)
                 box = false;
             }
-        cartesian[c] = box;
-        all_cartesian = all_cartesian && box;
+        cartesian[c]    = box;
+        all_cartesian   = all_cartesian && box;
         lower_corner[c] = lower;
         for (unsigned int d = 0; d < dim; ++d)
           inverse_size[c][d] = 1.0 / (upper[d] - lower[d]);
@@ -190,7 +189,8 @@ namespace dcmpm
       {
         std::vector<unsigned int> &list = neighbours[c];
         for (unsigned int v = 0; v < nodes_per_cell; ++v)
-          for (const auto &other : vertex_to_cells[deal->cells[c]->vertex_index(v)])
+          for (const auto &other :
+               vertex_to_cells[deal->cells[c]->vertex_index(v)])
             if (other->active_cell_index() != c)
               list.push_back(other->active_cell_index());
         std::sort(list.begin(), list.end());
@@ -216,7 +216,7 @@ namespace dcmpm
   template <int dim>
   Point<dim>
   BackgroundGrid<dim>::map_to_real(const unsigned int c,
-                                   const Point<dim> & xi) const
+                                   const Point<dim>  &xi) const
   {
     if (cartesian[c])
       {
@@ -238,8 +238,8 @@ namespace dcmpm
   template <int dim>
   bool
   BackgroundGrid<dim>::reference_point(const unsigned int c,
-                                       const Point<dim> & x,
-                                       Point<dim> &       xi) const
+                                       const Point<dim>  &x,
+                                       Point<dim>        &xi) const
   {
     constexpr double tolerance = 1e-10;
     if (cartesian[c])
@@ -298,9 +298,9 @@ namespace dcmpm
   double
   BackgroundGrid<dim>::shape_values_and_gradients(
     const unsigned int c,
-    const Point<dim> & xi,
-    double *           values,
-    Tensor<1, dim> *   gradients) const
+    const Point<dim>  &xi,
+    double            *values,
+    Tensor<1, dim>    *gradients) const
   {
     Q1<dim>::evaluate(xi, values, gradients);
     if (cartesian[c])
@@ -328,10 +328,10 @@ namespace dcmpm
 
   template <int dim>
   bool
-  BackgroundGrid<dim>::locate(const Point<dim> & x,
+  BackgroundGrid<dim>::locate(const Point<dim>  &x,
                               const unsigned int hint,
-                              unsigned int &     cell,
-                              Point<dim> &       xi) const
+                              unsigned int      &cell,
+                              Point<dim>        &xi) const
   {
     if (hint < n_cells())
       {

@@ -5,9 +5,9 @@
 #include <dcmpm/particle_store.h>
 
 #include <deal.II/base/function.h>
+#include <deal.II/base/numbers.h>
 
 #include <deal.II/lac/vector.h>
-#include <deal.II/base/numbers.h>
 
 #include <fstream>
 #include <functional>
@@ -83,10 +83,10 @@ namespace dcmpm
     // Positions (and optional volumes) from a text file.
     template <int dim>
     void
-    read_particle_file(const std::string &          filename,
-                       const std::string &          name,
-                       std::vector<Point<dim>> &    positions,
-                       std::vector<double> &        volumes)
+    read_particle_file(const std::string       &filename,
+                       const std::string       &name,
+                       std::vector<Point<dim>> &positions,
+                       std::vector<double>     &volumes)
     {
       std::ifstream in(filename);
       DCMPM_CHECK_INPUT(in.good(),
@@ -105,9 +105,8 @@ namespace dcmpm
           double              value;
           while (fields >> value)
             values.push_back(value);
-          DCMPM_CHECK_INPUT(fields.eof() &&
-                              (values.size() == dim ||
-                               values.size() == dim + 1),
+          DCMPM_CHECK_INPUT(fields.eof() && (values.size() == dim ||
+                                             values.size() == dim + 1),
                             "Line " << line_number << " of particle file <"
                                     << filename << ">: expected " << dim
                                     << " coordinates and optionally a "
@@ -122,15 +121,15 @@ namespace dcmpm
 
   template <int dim>
   void
-  create_particles(const Parameters &         parameters,
+  create_particles(const Parameters          &parameters,
                    const BackgroundGrid<dim> &grid,
-                   ParticleStore<dim> &       particles)
+                   ParticleStore<dim>        &particles)
   {
     for (unsigned int b = 0; b < parameters.bodies.size(); ++b)
       {
-        const BodyParameters &body = parameters.bodies[b];
-        const std::string     name = "Body " + std::to_string(b);
-        const unsigned int    n_before = particles.size();
+        const BodyParameters                &body = parameters.bodies[b];
+        const std::string                    name = "Body " + std::to_string(b);
+        const unsigned int                   n_before = particles.size();
         const std::unique_ptr<Function<dim>> initial_velocity =
           parse_expression<dim>(body.initial_velocity,
                                 body.constants,
@@ -138,8 +137,8 @@ namespace dcmpm
                                 false,
                                 name + "/Initial velocity");
         Vector<double> u_values(dim);
-        const auto     add = [&](const Point<dim> & x,
-                             const Point<dim> & xi,
+        const auto     add = [&](const Point<dim>  &x,
+                             const Point<dim>  &xi,
                              const unsigned int c,
                              const double       region_volume) {
           initial_velocity->vector_value(x, u_values);
@@ -161,11 +160,13 @@ namespace dcmpm
               {
                 unsigned int c;
                 Point<dim>   xi;
-                DCMPM_CHECK_INPUT(
-                  grid.locate(positions[k], numbers::invalid_unsigned_int, c, xi),
-                  name << ": particle " << k << " at (" << positions[k]
-                       << ") from <" << filename
-                       << "> lies outside the mesh.");
+                DCMPM_CHECK_INPUT(grid.locate(positions[k],
+                                              numbers::invalid_unsigned_int,
+                                              c,
+                                              xi),
+                                  name << ": particle " << k << " at ("
+                                       << positions[k] << ") from <" << filename
+                                       << "> lies outside the mesh.");
                 const double volume =
                   (volumes[k] >= 0 ? volumes[k] : body.particle_volume);
                 DCMPM_CHECK_INPUT(volume > 0,

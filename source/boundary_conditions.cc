@@ -4,7 +4,6 @@
 #include <deal.II/base/quadrature_lib.h>
 
 #include <deal.II/dofs/dof_handler.h>
-
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q1.h>
@@ -16,7 +15,7 @@ namespace dcmpm
   template <int dim>
   BoundaryConditions<dim>::BoundaryConditions(
     const BackgroundGrid<dim> &grid,
-    const BoundaryParameters & parameters)
+    const BoundaryParameters  &parameters)
   {
     if (parameters.conditions.empty())
       return;
@@ -28,9 +27,10 @@ namespace dcmpm
                                   QGauss<dim - 1>(1),
                                   update_normal_vectors);
 
-    std::vector<bool>                                 is_fixed(grid.n_nodes());
+    std::vector<bool> is_fixed(grid.n_nodes());
     std::map<unsigned int, std::vector<Tensor<1, dim>>> node_normals;
-    std::vector<types::global_dof_index> dofs(dof_handler.get_fe().n_dofs_per_cell());
+    std::vector<types::global_dof_index>                dofs(
+      dof_handler.get_fe().n_dofs_per_cell());
 
     for (const auto &cell : dof_handler.active_cell_iterators())
       {

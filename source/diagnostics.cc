@@ -23,7 +23,8 @@ namespace dcmpm
     external_work = work;
     for (unsigned int p = 0; p < particles.size(); ++p)
       {
-        kinetic += 0.5 * particles.mass[p] * particles.velocity[p].norm_square();
+        kinetic +=
+          0.5 * particles.mass[p] * particles.velocity[p].norm_square();
         strain += particles.strain_energy[p];
         mass += particles.mass[p];
         momentum += particles.mass[p] * particles.velocity[p];
@@ -44,8 +45,8 @@ namespace dcmpm
   StabilityMonitor<dim>::initialize(const EnergyBalance<dim> &energies)
   {
     initial_total = energies.total();
-    largest_scale = energies.kinetic + energies.strain +
-                    std::abs(energies.external_work);
+    largest_scale =
+      energies.kinetic + energies.strain + std::abs(energies.external_work);
   }
 
 
@@ -55,18 +56,17 @@ namespace dcmpm
   StabilityMonitor<dim>::check(const unsigned int              step,
                                const double                    time,
                                const double                    dt,
-                               const EnergyBalance<dim> &      energies,
-                               const NodeFields<dim> &         nodes,
-                               const BackgroundGrid<dim> &     grid,
+                               const EnergyBalance<dim>       &energies,
+                               const NodeFields<dim>          &nodes,
+                               const BackgroundGrid<dim>      &grid,
                                const DistributionCoefficients &coefficients,
                                const bool                      dca_enabled)
   {
     const double scale =
       energies.kinetic + energies.strain + std::abs(energies.external_work);
     const bool finite = std::isfinite(scale) && std::isfinite(energies.total());
-    const bool growing =
-      finite && energies.total() - initial_total >
-                  tolerance * std::max(largest_scale, scale);
+    const bool growing = finite && energies.total() - initial_total >
+                                     tolerance * std::max(largest_scale, scale);
     if (finite && !growing)
       {
         largest_scale = std::max(largest_scale, scale);

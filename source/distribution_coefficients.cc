@@ -6,11 +6,11 @@
 namespace dcmpm
 {
   void
-  DistributionCoefficients::compute(const std::vector<double> &      node_mass,
+  DistributionCoefficients::compute(const std::vector<double>       &node_mass,
                                     const std::vector<unsigned int> &offsets,
                                     const std::vector<unsigned int> &indices,
-                                    const double threshold,
-                                    const bool   enabled)
+                                    const double                     threshold,
+                                    const bool                       enabled)
   {
     const unsigned int n_nodes = node_mass.size();
     small_nodes.clear();
@@ -97,7 +97,7 @@ namespace dcmpm
   void
   DistributionCoefficients::weight_velocities(
     const std::vector<Tensor<1, dim>> &velocity,
-    std::vector<Tensor<1, dim>> &      weighted) const
+    std::vector<Tensor<1, dim>>       &weighted) const
   {
     weighted = velocity;
     for (unsigned int k = 0; k < treated_nodes.size(); ++k)

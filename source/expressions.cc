@@ -2,9 +2,9 @@
 #include <dcmpm/expressions.h>
 
 #include <deal.II/base/function_parser.h>
+#include <deal.II/base/utilities.h>
 
 #include <deal.II/lac/vector.h>
-#include <deal.II/base/utilities.h>
 
 #include <iostream>
 #include <sstream>
@@ -51,7 +51,7 @@ namespace dcmpm
     // deal.II's FunctionParser prints muparser's report to std::cerr before
     // it throws; we report the error ourselves, on one line.
     std::ostringstream muted;
-    std::streambuf *   cerr_buffer = std::cerr.rdbuf(muted.rdbuf());
+    std::streambuf    *cerr_buffer = std::cerr.rdbuf(muted.rdbuf());
     try
       {
         function->initialize(FunctionParser<dim>::default_variable_names() +

@@ -8,5 +8,6 @@ main(int argc, char **argv)
   // One thread per process: the particle loops are serial and MPI is the
   // way to use more cores.
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  return dcmpm::run_application(std::vector<std::string>(argv + 1, argv + argc));
+  return dcmpm::run_application(
+    std::vector<std::string>(argv + 1, argv + argc));
 }

@@ -8,9 +8,7 @@
 #include <deal.II/base/data_out_base.h>
 
 #include <deal.II/dofs/dof_handler.h>
-
 #include <deal.II/lac/vector.h>
-
 #include <deal.II/numerics/data_out.h>
 
 #include <filesystem>
@@ -31,7 +29,7 @@ namespace dcmpm
     }
 
     void
-    write_pvd(const std::string &                                 filename,
+    write_pvd(const std::string                                 &filename,
               const std::vector<std::pair<double, std::string>> &records)
     {
       std::ofstream out(filename);
@@ -61,9 +59,9 @@ namespace dcmpm
   void
   OutputWriter<dim>::write(const unsigned int              step,
                            const double                    time,
-                           const BackgroundGrid<dim> &     grid,
-                           const ParticleStore<dim> &      particles,
-                           const NodeFields<dim> &         nodes,
+                           const BackgroundGrid<dim>      &grid,
+                           const ParticleStore<dim>       &particles,
+                           const NodeFields<dim>          &nodes,
                            const DistributionCoefficients &coefficients)
   {
     (void)step;
@@ -77,7 +75,10 @@ namespace dcmpm
     if (parameters.write_grid)
       {
         const std::string name = numbered("grid", n_written);
-        write_grid(parameters.directory + "/" + name, grid, nodes, coefficients);
+        write_grid(parameters.directory + "/" + name,
+                   grid,
+                   nodes,
+                   coefficients);
         grid_records.emplace_back(time, name);
         write_pvd(parameters.directory + "/grid.pvd", grid_records);
       }
@@ -88,7 +89,7 @@ namespace dcmpm
 
   template <int dim>
   void
-  OutputWriter<dim>::write_particles(const std::string &        filename,
+  OutputWriter<dim>::write_particles(const std::string        &filename,
                                      const ParticleStore<dim> &particles) const
   {
     // Field layout: velocity (dim), stress (dim*dim, as a full tensor so that
@@ -107,10 +108,11 @@ namespace dcmpm
                  std::string,
                  DataComponentInterpretation::DataComponentInterpretation>>
       vector_ranges;
-    vector_ranges.emplace_back(0,
-                               dim - 1,
-                               "velocity",
-                               DataComponentInterpretation::component_is_part_of_vector);
+    vector_ranges.emplace_back(
+      0,
+      dim - 1,
+      "velocity",
+      DataComponentInterpretation::component_is_part_of_vector);
     vector_ranges.emplace_back(
       dim,
       dim + dim * dim - 1,
@@ -148,13 +150,14 @@ namespace dcmpm
 
   template <int dim>
   void
-  OutputWriter<dim>::write_grid(const std::string &              filename,
-                                const BackgroundGrid<dim> &      grid,
-                                const NodeFields<dim> &          nodes,
-                                const DistributionCoefficients &coefficients) const
+  OutputWriter<dim>::write_grid(
+    const std::string              &filename,
+    const BackgroundGrid<dim>      &grid,
+    const NodeFields<dim>          &nodes,
+    const DistributionCoefficients &coefficients) const
   {
-    const unsigned int     n = grid.n_nodes();
-    Vector<double>         mass(n), small(n), ratio(n);
+    const unsigned int          n = grid.n_nodes();
+    Vector<double>              mass(n), small(n), ratio(n);
     std::vector<Vector<double>> velocity(dim, Vector<double>(n));
     for (unsigned int i = 0; i < n; ++i)
       {

@@ -128,7 +128,7 @@ namespace dcmpm
     void
     check_length(const std::vector<double> &values,
                  const unsigned int         dim,
-                 const std::string &        name)
+                 const std::string         &name)
     {
       // More values than directions are allowed (and ignored) so that the
       // defaults "0, 0, 0" serve every dimension.
@@ -141,7 +141,7 @@ namespace dcmpm
     // ParameterHandler::parse_input() with deal.II's multi-line errors folded
     // into our one-line InputError.
     void
-    parse_text(ParameterHandler & prm,
+    parse_text(ParameterHandler  &prm,
                const std::string &text,
                const std::string &filename,
                const bool         skip_undefined)
@@ -371,7 +371,7 @@ namespace dcmpm
   void
   Parameters::parse(ParameterHandler &prm)
   {
-    simulation.dimension = prm.get_integer("Dimension");
+    simulation.dimension   = prm.get_integer("Dimension");
     const unsigned int dim = simulation.dimension;
 
     prm.enter_subsection("Simulation");
@@ -424,7 +424,7 @@ namespace dcmpm
         {
           const std::vector<std::string> key_value =
             Utilities::split_string_list(pair, ':');
-          const unsigned int id = Utilities::string_to_int(key_value[0]);
+          const unsigned int id   = Utilities::string_to_int(key_value[0]);
           const std::string &type = key_value[1];
           boundary.conditions[id] =
             (type == "fixed" ?
@@ -451,23 +451,19 @@ namespace dcmpm
         BodyParameters &body = bodies[b];
         prm.enter_subsection("Body " + std::to_string(b));
         const std::string region = prm.get("Region");
-        body.region =
-          (region == "box" ?
-             RegionType::box :
-             region == "sphere" ?
-             RegionType::sphere :
-             region == "annulus" ?
-             RegionType::annulus :
-             region == "expression" ? RegionType::expression :
-                                      RegionType::file);
-        body.box_lower               = get_doubles(prm, "Box lower corner");
-        body.box_upper               = get_doubles(prm, "Box upper corner");
-        body.center                  = get_doubles(prm, "Center");
-        body.radius                  = prm.get_double("Radius");
-        body.inner_radius            = prm.get_double("Inner radius");
-        body.region_expression       = prm.get("Region expression");
-        body.particle_file           = prm.get("Particle file");
-        body.particle_volume         = prm.get_double("Particle volume");
+        body.region              = (region == "box"     ? RegionType::box :
+                                    region == "sphere"  ? RegionType::sphere :
+                                    region == "annulus" ? RegionType::annulus :
+                                    region == "expression" ? RegionType::expression :
+                                                             RegionType::file);
+        body.box_lower           = get_doubles(prm, "Box lower corner");
+        body.box_upper           = get_doubles(prm, "Box upper corner");
+        body.center              = get_doubles(prm, "Center");
+        body.radius              = prm.get_double("Radius");
+        body.inner_radius        = prm.get_double("Inner radius");
+        body.region_expression   = prm.get("Region expression");
+        body.particle_file       = prm.get("Particle file");
+        body.particle_volume     = prm.get_double("Particle volume");
         body.particles_per_direction =
           prm.get_integer("Particles per cell per direction");
         body.density          = prm.get_double("Density");
@@ -508,8 +504,7 @@ namespace dcmpm
       DCMPM_CHECK_INPUT(simulation.time_step > 0,
                         "Simulation/Time step must be positive.");
     else
-      DCMPM_CHECK_INPUT(simulation.cfl_number > 0 &&
-                          simulation.cfl_number <= 1,
+      DCMPM_CHECK_INPUT(simulation.cfl_number > 0 && simulation.cfl_number <= 1,
                         "Simulation/CFL number must lie in (0, 1], not "
                           << simulation.cfl_number << ".");
 
@@ -539,8 +534,7 @@ namespace dcmpm
         DCMPM_CHECK_INPUT(body.density > 0,
                           name << "/Density must be positive, not "
                                << body.density << ".");
-        DCMPM_CHECK_INPUT(body.volume_fraction > 0 &&
-                            body.volume_fraction <= 1,
+        DCMPM_CHECK_INPUT(body.volume_fraction > 0 && body.volume_fraction <= 1,
                           name << "/Volume fraction must lie in (0, 1], not "
                                << body.volume_fraction << ".");
         DCMPM_CHECK_INPUT(body.youngs_modulus > 0,
@@ -637,8 +631,8 @@ namespace dcmpm
   Parameters::read_file(const std::string &filename)
   {
     std::ifstream in(filename);
-    DCMPM_CHECK_INPUT(in.good(), "Cannot open parameter file <" << filename
-                                                                << ">.");
+    DCMPM_CHECK_INPUT(in.good(),
+                      "Cannot open parameter file <" << filename << ">.");
     std::ostringstream text;
     text << in.rdbuf();
     const std::size_t slash = filename.find_last_of('/');

@@ -9,8 +9,8 @@ namespace dcmpm
 {
   template <int dim>
   void
-  ParticleStore<dim>::add(const Point<dim> &    x,
-                          const Point<dim> &    xi,
+  ParticleStore<dim>::add(const Point<dim>     &x,
+                          const Point<dim>     &xi,
                           const unsigned int    cell_index,
                           const Tensor<1, dim> &u,
                           const double          m,
@@ -35,7 +35,7 @@ namespace dcmpm
   template <int dim>
   template <typename T>
   void
-  ParticleStore<dim>::permute(std::vector<T> &                 array,
+  ParticleStore<dim>::permute(std::vector<T>                  &array,
                               const std::vector<unsigned int> &new_to_old)
   {
     std::vector<T> sorted(new_to_old.size());
@@ -84,7 +84,8 @@ namespace dcmpm
       return;
 
     order.resize(n);
-    std::vector<unsigned int> next(cell_offsets.begin(), cell_offsets.end() - 1);
+    std::vector<unsigned int> next(cell_offsets.begin(),
+                                   cell_offsets.end() - 1);
     for (unsigned int p = 0; p < n; ++p)
       order[next[cell[p]]++] = p;
 

@@ -6,9 +6,9 @@
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/function.h>
+#include <deal.II/base/timer.h>
 
 #include <deal.II/lac/vector.h>
-#include <deal.II/base/timer.h>
 
 #include <cctype>
 #include <iomanip>
@@ -190,9 +190,8 @@ namespace dcmpm
     for (unsigned int i = 0; i < grid.n_nodes(); ++i)
       if (nodes.mass[i] > 0)
         nodes.lagrangian_velocity[i] =
-          nodes.velocity[i] +
-          (dt / nodes.mass[i]) *
-            (nodes.internal_force[i] + nodes.external_force[i]);
+          nodes.velocity[i] + (dt / nodes.mass[i]) * (nodes.internal_force[i] +
+                                                      nodes.external_force[i]);
     boundary_conditions.apply(nodes.lagrangian_velocity);
 
     // Work of the body forces over the step with the mid-step velocity
@@ -304,7 +303,7 @@ namespace dcmpm
   RunSummary
   Simulator<dim>::run()
   {
-    const bool         root = (Utilities::MPI::this_mpi_process(communicator) == 0);
+    const bool root = (Utilities::MPI::this_mpi_process(communicator) == 0);
     ConditionalOStream pcout(std::cout, root && parameters.output.progress);
     OutputWriter<dim>  writer(parameters.output);
     History<dim>       history(parameters.output.directory + "/history.csv");
@@ -313,9 +312,8 @@ namespace dcmpm
       timer->enable_output();
 
     const SimulationParameters &s = parameters.simulation;
-    const bool                  dca =
-      parameters.algorithm.small_mass_algorithm ==
-      SmallMassAlgorithm::distribution_coefficients;
+    const bool dca                = parameters.algorithm.small_mass_algorithm ==
+                     SmallMassAlgorithm::distribution_coefficients;
     pcout << "dcmpm: " << dim << "D, " << grid.n_cells() << " cells, "
           << grid.n_nodes() << " nodes, " << particles.size()
           << " particles, lumped mass, ";
@@ -345,11 +343,11 @@ namespace dcmpm
                   coefficients.n_small_nodes(),
                   particles.size());
 
-    const double initial_total   = energies.total();
-    double       particle_steps  = 0;
-    double       next_output     = parameters.output.output_interval;
-    double       next_progress   = 0.1 * s.end_time;
-    bool         written_last    = true;
+    const double initial_total  = energies.total();
+    double       particle_steps = 0;
+    double       next_output    = parameters.output.output_interval;
+    double       next_progress  = 0.1 * s.end_time;
+    bool         written_last   = true;
     while (!finished())
       {
         particle_steps += particles.size();
@@ -373,10 +371,10 @@ namespace dcmpm
           }
         if (time >= next_progress * (1 - 1e-12) || finished())
           {
-            pcout << "step " << std::setw(8) << step << "  t = " << std::setw(11)
-                  << std::setprecision(4) << std::scientific << time
-                  << "  dt = " << last_time_step << "  K = " << energies.kinetic
-                  << "  U = " << energies.strain
+            pcout << "step " << std::setw(8) << step
+                  << "  t = " << std::setw(11) << std::setprecision(4)
+                  << std::scientific << time << "  dt = " << last_time_step
+                  << "  K = " << energies.kinetic << "  U = " << energies.strain
                   << "  K+U-W = " << energies.total()
                   << "  small nodes = " << coefficients.n_small_nodes()
                   << std::defaultfloat << "  wall " << std::setprecision(3)
@@ -389,22 +387,22 @@ namespace dcmpm
       writer.write(step, time, grid, particles, nodes, coefficients);
 
     RunSummary summary;
-    summary.n_steps             = step;
-    summary.final_time          = time;
-    summary.wall_time           = wall_timer.wall_time();
-    summary.particle_steps      = particle_steps;
-    summary.n_removed_particles = n_removed;
-    const double scale = std::max(std::abs(initial_total), 1e-300);
+    summary.n_steps               = step;
+    summary.final_time            = time;
+    summary.wall_time             = wall_timer.wall_time();
+    summary.particle_steps        = particle_steps;
+    summary.n_removed_particles   = n_removed;
+    const double scale            = std::max(std::abs(initial_total), 1e-300);
     summary.relative_energy_drift = (energies.total() - initial_total) / scale;
 
     pcout << "Finished " << step << " steps to t = " << time << " in "
-          << summary.wall_time << " s: "
-          << std::setprecision(3)
+          << summary.wall_time << " s: " << std::setprecision(3)
           << particle_steps / std::max(summary.wall_time, 1e-9)
           << " particle-steps/s; relative change of K+U-W: "
           << summary.relative_energy_drift;
     if (n_removed > 0)
-      pcout << "; " << n_removed << " particle(s) left the mesh and were removed";
+      pcout << "; " << n_removed
+            << " particle(s) left the mesh and were removed";
     pcout << '\n';
     if (parameters.output.progress && root)
       timer->print_summary();

@@ -7,7 +7,7 @@ namespace dcmpm
   template <int dim>
   void
   Transfer<dim>::evaluate_shape_functions(const BackgroundGrid<dim> &grid,
-                                          const ParticleStore<dim> & particles)
+                                          const ParticleStore<dim>  &particles)
   {
     const unsigned int n = particles.size();
     values.resize(n * nodes_per_cell);
@@ -24,16 +24,16 @@ namespace dcmpm
   template <int dim>
   void
   Transfer<dim>::particles_to_grid(const BackgroundGrid<dim> &grid,
-                                   const ParticleStore<dim> & particles,
-                                   NodeFields<dim> &          nodes) const
+                                   const ParticleStore<dim>  &particles,
+                                   NodeFields<dim>           &nodes) const
   {
     for (unsigned int p = 0; p < particles.size(); ++p)
       {
-        const auto &         cell_nodes = grid.cell_nodes(particles.cell[p]);
-        const double *       N          = &values[p * nodes_per_cell];
-        const Tensor<1, dim> *dN        = &gradients[p * nodes_per_cell];
-        const double          m         = particles.mass[p];
-        const Tensor<1, dim>  mu        = m * particles.velocity[p];
+        const auto           &cell_nodes = grid.cell_nodes(particles.cell[p]);
+        const double         *N          = &values[p * nodes_per_cell];
+        const Tensor<1, dim> *dN         = &gradients[p * nodes_per_cell];
+        const double          m          = particles.mass[p];
+        const Tensor<1, dim>  mu         = m * particles.velocity[p];
         // -v_p sigma_p, so that the force is (v sigma) applied to grad S.
         const Tensor<2, dim> vs =
           -particles.volume[p] * Tensor<2, dim>(particles.stress[p]);
@@ -52,14 +52,14 @@ namespace dcmpm
   template <int dim>
   void
   Transfer<dim>::grid_to_particles(const BackgroundGrid<dim> &grid,
-                                   const NodeFields<dim> &    nodes,
+                                   const NodeFields<dim>     &nodes,
                                    const double               dt,
-                                   ParticleStore<dim> &       particles) const
+                                   ParticleStore<dim>        &particles) const
   {
     for (unsigned int p = 0; p < particles.size(); ++p)
       {
-        const auto &   cell_nodes = grid.cell_nodes(particles.cell[p]);
-        const double * N          = &values[p * nodes_per_cell];
+        const auto    &cell_nodes = grid.cell_nodes(particles.cell[p]);
+        const double  *N          = &values[p * nodes_per_cell];
         Tensor<1, dim> du, u_mean;
         for (unsigned int v = 0; v < nodes_per_cell; ++v)
           {
@@ -79,29 +79,30 @@ namespace dcmpm
   template <int dim>
   double
   Transfer<dim>::update_stresses(
-    const BackgroundGrid<dim> &             grid,
-    const NodeFields<dim> &                 nodes,
+    const BackgroundGrid<dim>             &grid,
+    const NodeFields<dim>                 &nodes,
     const std::vector<LinearElastic<dim>> &materials,
-    const double                            dt,
-    ParticleStore<dim> &                    particles) const
+    const double                           dt,
+    ParticleStore<dim>                    &particles) const
   {
     double added_energy = 0;
     for (unsigned int p = 0; p < particles.size(); ++p)
       {
-        const auto &          cell_nodes = grid.cell_nodes(particles.cell[p]);
+        const auto           &cell_nodes = grid.cell_nodes(particles.cell[p]);
         const Tensor<1, dim> *dN         = &gradients[p * nodes_per_cell];
         Tensor<2, dim>        L;
         for (unsigned int v = 0; v < nodes_per_cell; ++v)
           L += outer_product(nodes.weighted_velocity[cell_nodes[v]], dN[v]);
 
         const double energy_density =
-          materials[particles.body[p]].update_stress(particles.stress[p], L, dt);
+          materials[particles.body[p]].update_stress(particles.stress[p],
+                                                     L,
+                                                     dt);
         const double energy = particles.volume[p] * energy_density;
         particles.strain_energy[p] += energy;
         added_energy += energy;
 
-        const Tensor<2, dim> increment =
-          unit_symmetric_tensor<dim>() + dt * L;
+        const Tensor<2, dim> increment = unit_symmetric_tensor<dim>() + dt * L;
         particles.volume[p] *= determinant(increment);
         particles.deformation_gradient[p] =
           increment * particles.deformation_gradient[p];

@@ -70,8 +70,8 @@ namespace bar
       for (unsigned int k = 2; k < times.size(); ++k)
         if ((displacements[k - 1] > 0) != (displacements[k] > 0))
           {
-            const double s = displacements[k - 1] /
-                             (displacements[k - 1] - displacements[k]);
+            const double s =
+              displacements[k - 1] / (displacements[k - 1] - displacements[k]);
             crossings.push_back(times[k - 1] + s * (times[k] - times[k - 1]));
           }
       if (crossings.size() < 2)

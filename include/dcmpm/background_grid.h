@@ -52,7 +52,7 @@ namespace dcmpm
      * relative to @p input_directory.
      */
     BackgroundGrid(const MeshParameters &parameters,
-                   const std::string &   input_directory,
+                   const std::string    &input_directory,
                    const MPI_Comm        communicator);
 
     ~BackgroundGrid();
@@ -134,8 +134,8 @@ namespace dcmpm
      */
     bool
     reference_point(const unsigned int c,
-                    const Point<dim> & x,
-                    Point<dim> &       xi) const;
+                    const Point<dim>  &x,
+                    Point<dim>        &xi) const;
 
     /**
      * Shape values and real-space gradients at reference point @p xi of
@@ -143,9 +143,9 @@ namespace dcmpm
      */
     double
     shape_values_and_gradients(const unsigned int c,
-                               const Point<dim> & xi,
-                               double *           values,
-                               Tensor<1, dim> *   gradients) const;
+                               const Point<dim>  &xi,
+                               double            *values,
+                               Tensor<1, dim>    *gradients) const;
 
     /**
      * Find the cell holding @p x: first @p hint, then the cells sharing a
@@ -153,10 +153,10 @@ namespace dcmpm
      * Returns false if @p x is outside the mesh.
      */
     bool
-    locate(const Point<dim> & x,
+    locate(const Point<dim>  &x,
            const unsigned int hint,
-           unsigned int &     cell,
-           Point<dim> &       xi) const;
+           unsigned int      &cell,
+           Point<dim>        &xi) const;
 
     /// Cells sharing at least one vertex with cell @p c (without c).
     const std::vector<unsigned int> &

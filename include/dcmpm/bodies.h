@@ -25,9 +25,9 @@ namespace dcmpm
    */
   template <int dim>
   void
-  create_particles(const Parameters &         parameters,
+  create_particles(const Parameters          &parameters,
                    const BackgroundGrid<dim> &grid,
-                   ParticleStore<dim> &       particles);
+                   ParticleStore<dim>        &particles);
 
   /// The material of each body, indexed by body id.
   template <int dim>

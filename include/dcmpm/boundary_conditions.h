@@ -27,7 +27,7 @@ namespace dcmpm
   {
   public:
     BoundaryConditions(const BackgroundGrid<dim> &grid,
-                       const BoundaryParameters & parameters);
+                       const BoundaryParameters  &parameters);
 
     /// Impose the conditions on node velocities (or momenta).
     void

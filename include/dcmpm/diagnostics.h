@@ -73,9 +73,9 @@ namespace dcmpm
     check(const unsigned int              step,
           const double                    time,
           const double                    dt,
-          const EnergyBalance<dim> &      energies,
-          const NodeFields<dim> &         nodes,
-          const BackgroundGrid<dim> &     grid,
+          const EnergyBalance<dim>       &energies,
+          const NodeFields<dim>          &nodes,
+          const BackgroundGrid<dim>      &grid,
           const DistributionCoefficients &coefficients,
           const bool                      dca_enabled);
 

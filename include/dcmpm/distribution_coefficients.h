@@ -34,7 +34,7 @@ namespace dcmpm
      * without the DCA report how many nodes it would have treated.
      */
     void
-    compute(const std::vector<double> &      node_mass,
+    compute(const std::vector<double>       &node_mass,
             const std::vector<unsigned int> &offsets,
             const std::vector<unsigned int> &indices,
             const double                     threshold,
@@ -55,7 +55,7 @@ namespace dcmpm
     template <int dim>
     void
     weight_velocities(const std::vector<Tensor<1, dim>> &velocity,
-                      std::vector<Tensor<1, dim>> &      weighted) const;
+                      std::vector<Tensor<1, dim>>       &weighted) const;
 
     /// Nodes with mass below the threshold (whether or not the DCA is
     /// enabled).

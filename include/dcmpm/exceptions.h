@@ -85,18 +85,16 @@ namespace dcmpm
  * Throw an InputError with the streamed message when @p cond is false.
  * Used for user errors in Release builds too, like deal.II's AssertThrow.
  */
-#define DCMPM_CHECK_INPUT(cond, message)             \
-  do                                                 \
-    {                                                \
-      if (!(cond))                                   \
-        {                                            \
-          std::ostringstream dcmpm_check_stream_;    \
-          dcmpm_check_stream_ << message;            \
-          throw ::dcmpm::InputError(                 \
-            dcmpm_check_stream_.str());              \
-        }                                            \
-    }                                                \
-  while (false)
+#define DCMPM_CHECK_INPUT(cond, message)                        \
+  do                                                            \
+    {                                                           \
+      if (!(cond))                                              \
+        {                                                       \
+          std::ostringstream dcmpm_check_stream_;               \
+          dcmpm_check_stream_ << message;                       \
+          throw ::dcmpm::InputError(dcmpm_check_stream_.str()); \
+        }                                                       \
+  } while (false)
 
 } // namespace dcmpm
 

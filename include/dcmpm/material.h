@@ -65,10 +65,10 @@ namespace dcmpm
      */
     double
     update_stress(SymmetricTensor<2, dim> &stress,
-                  const Tensor<2, dim> &   L,
+                  const Tensor<2, dim>    &L,
                   const double             dt) const
     {
-      const SymmetricTensor<2, dim> D = symmetrize(L);
+      const SymmetricTensor<2, dim> D          = symmetrize(L);
       const SymmetricTensor<2, dim> old_stress = stress;
       if (dim == 1)
         stress += (dt * youngs_modulus) * D;

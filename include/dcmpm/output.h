@@ -34,9 +34,9 @@ namespace dcmpm
     void
     write(const unsigned int              step,
           const double                    time,
-          const BackgroundGrid<dim> &     grid,
-          const ParticleStore<dim> &      particles,
-          const NodeFields<dim> &         nodes,
+          const BackgroundGrid<dim>      &grid,
+          const ParticleStore<dim>       &particles,
+          const NodeFields<dim>          &nodes,
           const DistributionCoefficients &coefficients);
 
     /// The output directory.
@@ -47,19 +47,19 @@ namespace dcmpm
     }
 
   private:
-    OutputParameters                           parameters;
-    unsigned int                               n_written = 0;
+    OutputParameters                            parameters;
+    unsigned int                                n_written = 0;
     std::vector<std::pair<double, std::string>> particle_records;
     std::vector<std::pair<double, std::string>> grid_records;
 
     void
-    write_particles(const std::string &        filename,
+    write_particles(const std::string        &filename,
                     const ParticleStore<dim> &particles) const;
 
     void
-    write_grid(const std::string &              filename,
-               const BackgroundGrid<dim> &      grid,
-               const NodeFields<dim> &          nodes,
+    write_grid(const std::string              &filename,
+               const BackgroundGrid<dim>      &grid,
+               const NodeFields<dim>          &nodes,
                const DistributionCoefficients &coefficients) const;
   };
 } // namespace dcmpm

@@ -104,8 +104,8 @@ namespace dcmpm
     SmallMassAlgorithm small_mass_algorithm =
       SmallMassAlgorithm::distribution_coefficients;
     /// The paper's alpha: a node is small when m_l < alpha max_{N(l)} m_j.
-    double small_mass_threshold = 0.04;
-    LeavingPolicy leaving_policy = LeavingPolicy::error;
+    double        small_mass_threshold = 0.04;
+    LeavingPolicy leaving_policy       = LeavingPolicy::error;
   };
 
   /// Subsection "Boundary conditions".
@@ -127,23 +127,23 @@ namespace dcmpm
   /// Subsection "Body <n>".
   struct BodyParameters
   {
-    RegionType region = RegionType::box;
+    RegionType          region = RegionType::box;
     std::vector<double> box_lower;
     std::vector<double> box_upper;
     std::vector<double> center;
-    double radius       = 0.0;
-    double inner_radius = 0.0;
+    double              radius       = 0.0;
+    double              inner_radius = 0.0;
     /// Inside where the expression (in x, y, z) is positive.
     std::string region_expression;
     /// Positions, one particle per line, relative to the parameter file.
     std::string particle_file;
     /// Region volume of each particle from a file (before volume fraction).
-    double particle_volume = 0.0;
+    double       particle_volume         = 0.0;
     unsigned int particles_per_direction = 2;
-    double density         = 1.0;
-    double volume_fraction = 1.0;
-    double youngs_modulus  = 1.0;
-    double poisson_ratio   = 0.0;
+    double       density                 = 1.0;
+    double       volume_fraction         = 1.0;
+    double       youngs_modulus          = 1.0;
+    double       poisson_ratio           = 0.0;
     /// dim components separated by ';', in x, y, z.
     std::string initial_velocity = "0; 0; 0";
     std::string constants;

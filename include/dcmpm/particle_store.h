@@ -62,8 +62,8 @@ namespace dcmpm
 
     /// Append one particle; call sort_by_cell() after adding.
     void
-    add(const Point<dim> &    x,
-        const Point<dim> &    xi,
+    add(const Point<dim>     &x,
+        const Point<dim>     &xi,
         const unsigned int    cell_index,
         const Tensor<1, dim> &u,
         const double          m,
@@ -89,7 +89,8 @@ namespace dcmpm
      * cell.
      */
     bool
-    relocate(const BackgroundGrid<dim> &grid, std::vector<unsigned int> &outside);
+    relocate(const BackgroundGrid<dim> &grid,
+             std::vector<unsigned int> &outside);
 
     /// Remove the particles whose indices are in @p indices (sorted).
     void

@@ -33,9 +33,7 @@ namespace dcmpm
      * all shape functions at the reference point @p xi.
      */
     static inline void
-    evaluate(const Point<dim> &xi,
-             double *          values,
-             Tensor<1, dim> *  gradients)
+    evaluate(const Point<dim> &xi, double *values, Tensor<1, dim> *gradients)
     {
       double linear[dim][2];
       for (unsigned int d = 0; d < dim; ++d)

@@ -27,11 +27,11 @@ namespace dcmpm
   /// What a finished run reports.
   struct RunSummary
   {
-    unsigned int n_steps              = 0;
-    double       final_time           = 0;
-    double       wall_time            = 0;
-    double       particle_steps       = 0;
-    unsigned int n_removed_particles  = 0;
+    unsigned int n_steps               = 0;
+    double       final_time            = 0;
+    double       wall_time             = 0;
+    double       particle_steps        = 0;
+    unsigned int n_removed_particles   = 0;
     double       relative_energy_drift = 0;
   };
 

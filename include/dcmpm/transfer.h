@@ -29,7 +29,7 @@ namespace dcmpm
     /// Cache S_i(x_p) and grad S_i(x_p) for every particle.
     void
     evaluate_shape_functions(const BackgroundGrid<dim> &grid,
-                             const ParticleStore<dim> & particles);
+                             const ParticleStore<dim>  &particles);
 
     /**
      * P2G: the lumped mass m_i (eq. 7), the momentum sum_p m_p u_p S_i
@@ -38,8 +38,8 @@ namespace dcmpm
      */
     void
     particles_to_grid(const BackgroundGrid<dim> &grid,
-                      const ParticleStore<dim> & particles,
-                      NodeFields<dim> &          nodes) const;
+                      const ParticleStore<dim>  &particles,
+                      NodeFields<dim>           &nodes) const;
 
     /**
      * G2P: u_p += sum_i (u_i^L - u_i^n) S_i(x_p^n) (eq. 10) and
@@ -48,9 +48,9 @@ namespace dcmpm
      */
     void
     grid_to_particles(const BackgroundGrid<dim> &grid,
-                      const NodeFields<dim> &    nodes,
+                      const NodeFields<dim>     &nodes,
                       const double               dt,
-                      ParticleStore<dim> &       particles) const;
+                      ParticleStore<dim>        &particles) const;
 
     /**
      * Stress update after the Lagrangian step (section 4.2, end): the
@@ -61,11 +61,11 @@ namespace dcmpm
      * energy. Returns the strain energy added in this step.
      */
     double
-    update_stresses(const BackgroundGrid<dim> &             grid,
-                    const NodeFields<dim> &                 nodes,
+    update_stresses(const BackgroundGrid<dim>             &grid,
+                    const NodeFields<dim>                 &nodes,
                     const std::vector<LinearElastic<dim>> &materials,
-                    const double                            dt,
-                    ParticleStore<dim> &                    particles) const;
+                    const double                           dt,
+                    ParticleStore<dim>                    &particles) const;
 
     /// S_i(x_p) for particle @p p (nodes_per_cell values).
     const double *

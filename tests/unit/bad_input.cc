@@ -5,10 +5,10 @@
 
 #include <dcmpm/application.h>
 
-#include "../tests.h"
-
 #include <fstream>
 #include <sstream>
+
+#include "../tests.h"
 
 using namespace dealii;
 using namespace dcmpm;
@@ -44,7 +44,7 @@ end
   run_file(const std::string &name, const bool log_message = true)
   {
     std::ostringstream captured;
-    std::streambuf *   old = std::cerr.rdbuf(captured.rdbuf());
+    std::streambuf    *old  = std::cerr.rdbuf(captured.rdbuf());
     const int          code = run_application({name});
     std::cerr.rdbuf(old);
     std::string message = captured.str();
@@ -107,9 +107,10 @@ main(int argc, char **argv)
               "set Subdivisions = 4",
               "set Type = gmsh\n  set Gmsh file = missing.msh"));
   run("body_outside.prm",
-      replace(valid_case,
-              "set Box lower corner = 0.2, 0.2\n  set Box upper corner = 0.6, 0.6",
-              "set Box lower corner = 2, 2\n  set Box upper corner = 3, 3"));
+      replace(
+        valid_case,
+        "set Box lower corner = 0.2, 0.2\n  set Box upper corner = 0.6, 0.6",
+        "set Box lower corner = 2, 2\n  set Box upper corner = 3, 3"));
   run("bad_expression.prm",
       replace(valid_case,
               "set Density = 1",
@@ -130,7 +131,7 @@ main(int argc, char **argv)
   run_file("no-such-file.prm");
   {
     std::ostringstream captured;
-    std::streambuf *   old  = std::cerr.rdbuf(captured.rdbuf());
+    std::streambuf    *old  = std::cerr.rdbuf(captured.rdbuf());
     const int          code = run_application({"--no-such-option"});
     std::cerr.rdbuf(old);
     deallog << "--no-such-option: exit code " << code << std::endl;
@@ -143,9 +144,10 @@ main(int argc, char **argv)
   bar_text = replace(bar_text,
                      "set Small mass algorithm = distribution coefficients",
                      "set Small mass algorithm = none");
-  bar_text = replace(bar_text,
-                     "data/vibrating_bar_1d_particles.txt",
-                     SOURCE_DIR "/../../prm/data/vibrating_bar_1d_particles.txt");
+  bar_text =
+    replace(bar_text,
+            "data/vibrating_bar_1d_particles.txt",
+            SOURCE_DIR "/../../prm/data/vibrating_bar_1d_particles.txt");
   bar_text = replace(bar_text, "results-vibrating-bar-1d", "results-unstable");
   bar_text = replace(bar_text,
                      "set History interval = 1",

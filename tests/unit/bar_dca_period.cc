@@ -3,10 +3,10 @@
 // with period within 1 % of 4 L / c and amplitude within 3 % of the
 // wave-equation solution (see ../bar_wave.h).
 
+#include <iostream>
+
 #include "../bar_wave.h"
 #include "../tests.h"
-
-#include <iostream>
 
 using namespace dcmpm;
 
@@ -18,7 +18,7 @@ main(int argc, char **argv)
 
   const Parameters parameters =
     Parameters::read_file(SOURCE_DIR "/../../prm/vibrating_bar_1d.prm");
-  Simulator<1> simulator(parameters);
+  Simulator<1>      simulator(parameters);
   const bar::Record record = bar::run_and_record(simulator, 80);
 
   const double period    = record.measured_period();

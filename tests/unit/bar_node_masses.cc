@@ -38,6 +38,6 @@ main(int argc, char **argv)
                 << std::endl;
     }
   // 81 particles of mass 0.012375.
-  deallog << "total node mass " << total << " (81 * 0.012375 = "
-          << 81 * 0.012375 << ")" << std::endl;
+  deallog << "total node mass " << total
+          << " (81 * 0.012375 = " << 81 * 0.012375 << ")" << std::endl;
 }

@@ -7,10 +7,10 @@
 
 #include <dcmpm/exceptions.h>
 
+#include <iostream>
+
 #include "../bar_wave.h"
 #include "../tests.h"
-
-#include <iostream>
 
 using namespace dcmpm;
 
@@ -56,8 +56,7 @@ main(int argc, char **argv)
     const bar::Record record    = bar::run_and_record(simulator, 80);
     const double      period    = record.measured_period();
     const double      amplitude = record.measured_amplitude();
-    std::cout << "period " << period << " amplitude " << amplitude
-              << std::endl;
+    std::cout << "period " << period << " amplitude " << amplitude << std::endl;
     deallog << "dt = 1e-9 without DCA reached t = 2e-5: "
             << yes_no(simulator.get_time() >= 2e-5 * (1 - 1e-9)) << std::endl;
     deallog << "period within 1 %: "

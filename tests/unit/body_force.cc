@@ -7,9 +7,9 @@
 
 #include <dcmpm/simulator.h>
 
-#include "../tests.h"
-
 #include <iostream>
+
+#include "../tests.h"
 
 using namespace dcmpm;
 
@@ -19,7 +19,7 @@ main(int argc, char **argv)
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   initlog();
 
-  const Parameters parameters = Parameters::read_string(R"(
+  const Parameters      parameters = Parameters::read_string(R"(
 set Dimension = 2
 subsection Simulation
   set End time = 0.2
@@ -44,16 +44,16 @@ subsection Body 0
   set Initial velocity = 0.5; 1.0
 end
 )");
-  Simulator<2>       simulator(parameters);
-  const auto        &particles = simulator.get_particles();
-  const double       mass      = simulator.get_energies().mass;
-  const double       e0        = simulator.get_energies().total();
+  Simulator<2>          simulator(parameters);
+  const auto           &particles = simulator.get_particles();
+  const double          mass      = simulator.get_energies().mass;
+  const double          e0        = simulator.get_energies().total();
   std::vector<Point<2>> x0(particles.size());
   for (unsigned int p = 0; p < particles.size(); ++p)
     x0[particles.id[p]] = particles.position[p];
 
   const Tensor<1, 2> b({0.3, -9.81}), u0({0.5, 1.0});
-  double position_error = 0, velocity_error = 0, momentum_error = 0,
+  double             position_error = 0, velocity_error = 0, momentum_error = 0,
          energy_error = 0, largest_stress = 0;
   while (!simulator.finished())
     {
@@ -65,7 +65,8 @@ end
           position_error =
             std::max(position_error, particles.position[p].distance(exact));
           velocity_error =
-            std::max(velocity_error, (particles.velocity[p] - (u0 + b * t)).norm());
+            std::max(velocity_error,
+                     (particles.velocity[p] - (u0 + b * t)).norm());
           largest_stress = std::max(largest_stress, particles.stress[p].norm());
         }
       momentum_error = std::max(

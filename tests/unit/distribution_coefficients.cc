@@ -15,9 +15,9 @@
 #include <dcmpm/background_grid.h>
 #include <dcmpm/distribution_coefficients.h>
 
-#include "../tests.h"
-
 #include <random>
+
+#include "../tests.h"
 
 using namespace dcmpm;
 
@@ -84,7 +84,11 @@ main(int argc, char **argv)
             << u_hat[node[2]][0] - 2.2 / 2.1 << std::endl;
 
     DistributionCoefficients off;
-    off.compute(mass, grid.adjacency_offsets, grid.adjacency_indices, 0.04, false);
+    off.compute(mass,
+                grid.adjacency_offsets,
+                grid.adjacency_indices,
+                0.04,
+                false);
     deallog << "DCA off: small nodes counted " << off.n_small_nodes()
             << ", C_21 = " << off.coefficient(node[2], node[1])
             << ", C_22 = " << off.coefficient(node[2], node[2]) << std::endl;
@@ -118,8 +122,8 @@ main(int argc, char **argv)
                           grid.adjacency_offsets[l],
                         grid.adjacency_indices.begin() +
                           grid.adjacency_offsets[l + 1],
-                        i) != grid.adjacency_indices.begin() +
-                                grid.adjacency_offsets[l + 1];
+                        i) !=
+              grid.adjacency_indices.begin() + grid.adjacency_offsets[l + 1];
             if (value != 0 && !neighbour)
               ++outside_support;
             if (!c.is_small(l) && value != (i == l ? 1.0 : 0.0))

@@ -10,9 +10,9 @@
 
 #include <dcmpm/simulator.h>
 
-#include "../tests.h"
-
 #include <iostream>
+
+#include "../tests.h"
 
 using namespace dcmpm;
 
@@ -30,9 +30,11 @@ namespace
     return R"(
 set Dimension = 2
 subsection Simulation
-  set End time = )" + end + R"(
+  set End time = )" +
+           end + R"(
   set Time step mode = cfl
-  set CFL number = )" + cfl + R"(
+  set CFL number = )" +
+           cfl + R"(
 end
 subsection Mesh
   set Box lower corner = 0, 0
@@ -65,11 +67,11 @@ main(int argc, char **argv)
 
   for (const std::string algorithm : {"distribution coefficients", "none"})
     {
-      Simulator<2>         simulator(Parameters::read_string(disk_case(algorithm)));
-      const double         m0 = simulator.get_energies().mass;
-      const Tensor<1, 2>   p0 = simulator.get_energies().momentum;
-      double               mass_error = 0, momentum_error = 0;
-      unsigned int         steps_with_small_nodes = 0;
+      Simulator<2> simulator(Parameters::read_string(disk_case(algorithm)));
+      const double m0               = simulator.get_energies().mass;
+      const Tensor<1, 2> p0         = simulator.get_energies().momentum;
+      double             mass_error = 0, momentum_error = 0;
+      unsigned int       steps_with_small_nodes = 0;
       while (!simulator.finished())
         {
           simulator.advance();
@@ -96,7 +98,8 @@ main(int argc, char **argv)
     }
 
   {
-    Parameters parameters = Parameters::read_string(disk_case("distribution coefficients"));
+    Parameters parameters =
+      Parameters::read_string(disk_case("distribution coefficients"));
     parameters.bodies[0].region           = RegionType::box;
     parameters.bodies[0].box_lower        = {0.21, 0.33};
     parameters.bodies[0].box_upper        = {0.52, 0.61};
@@ -109,8 +112,7 @@ main(int argc, char **argv)
         for (const auto &s : simulator.get_particles().stress)
           largest_stress = std::max(largest_stress, s.norm());
       }
-    std::cout << "translation: largest stress " << largest_stress
-              << std::endl;
+    std::cout << "translation: largest stress " << largest_stress << std::endl;
     deallog << "rigid translation: largest |stress| / E below 1e-12: "
             << yes_no(largest_stress / 1000 < 1e-12) << std::endl;
   }

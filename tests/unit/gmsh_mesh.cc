@@ -38,7 +38,7 @@ end
 )",
     SOURCE_DIR "/../data");
   Simulator<2> simulator(parameters);
-  const auto & grid = simulator.get_grid();
+  const auto  &grid   = simulator.get_grid();
   double       volume = 0;
   for (const double v : simulator.get_particles().volume)
     volume += v;

@@ -3,15 +3,15 @@
 // each particle VTU holds every particle with the fields velocity (a
 // vector), stress (a tensor), mass, volume, body and id; with History
 // interval 3 the history has the rows of steps 0, 3, ..., 18 and the last
-// step 20, each with the 13 columns of a 2D run (step, time, dt, four energies, two
-// momentum components, mass, smallest mass ratio, small nodes, particles).
+// step 20, each with the 13 columns of a 2D run (step, time, dt, four energies,
+// two momentum components, mass, smallest mass ratio, small nodes, particles).
 
 #include <dcmpm/simulator.h>
 
-#include "../tests.h"
-
 #include <fstream>
 #include <sstream>
+
+#include "../tests.h"
 
 using namespace dcmpm;
 
@@ -31,7 +31,7 @@ namespace
   {
     unsigned int n = 0;
     for (std::size_t at = text.find(what); at != std::string::npos;
-         at          = text.find(what, at + 1))
+         at             = text.find(what, at + 1))
       ++n;
     return n;
   }
@@ -43,7 +43,7 @@ main(int argc, char **argv)
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   initlog();
 
-  Simulator<2> simulator(Parameters::read_string(R"(
+  Simulator<2>       simulator(Parameters::read_string(R"(
 set Dimension = 2
 subsection Simulation
   set End time = 0.2

@@ -19,7 +19,7 @@ main(int argc, char **argv)
 
   Simulator<1> simulator(
     Parameters::read_file(SOURCE_DIR "/../../prm/paper_example_1.prm"));
-  unsigned int removal_step = 0;
+  unsigned int removal_step   = 0;
   double       largest_stress = 0;
   while (!simulator.finished())
     {
@@ -31,9 +31,8 @@ main(int argc, char **argv)
     }
   const auto &particles = simulator.get_particles();
   deallog << "steps " << simulator.get_step() << ", particles left "
-          << particles.size() << ", removed "
-          << simulator.n_removed_particles() << " in step " << removal_step
-          << std::endl;
+          << particles.size() << ", removed " << simulator.n_removed_particles()
+          << " in step " << removal_step << std::endl;
   for (unsigned int p = 0; p < particles.size(); ++p)
     deallog << "particle " << particles.id[p] << " at "
             << particles.position[p][0] << " moving at "

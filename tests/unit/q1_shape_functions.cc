@@ -11,14 +11,13 @@
 #include <deal.II/base/quadrature.h>
 
 #include <deal.II/dofs/dof_handler.h>
-
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q1.h>
 
-#include "../tests.h"
-
 #include <random>
+
+#include "../tests.h"
 
 using namespace dcmpm;
 
@@ -42,8 +41,9 @@ check()
         {
           value_error =
             std::max(value_error, std::abs(values[i] - fe.shape_value(i, xi)));
-          gradient_error = std::max(
-            gradient_error, (gradients[i] - fe.shape_grad(i, xi)).norm());
+          gradient_error =
+            std::max(gradient_error,
+                     (gradients[i] - fe.shape_grad(i, xi)).norm());
         }
     }
 
@@ -54,7 +54,7 @@ check()
   mesh.random_distortion = 0.2;
   const BackgroundGrid<dim> grid(mesh, ".", MPI_COMM_WORLD);
   MappingQ1<dim>            mapping;
-  unsigned int              numbering_errors = 0;
+  unsigned int              numbering_errors    = 0;
   double                    real_gradient_error = 0, jacobian_error = 0;
   std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
   for (const auto &cell : grid.get_dof_handler().active_cell_iterators())
@@ -80,7 +80,8 @@ check()
       Tensor<1, dim> gradients[Q1<dim>::n_nodes];
       const double   det =
         grid.shape_values_and_gradients(c, xi, values, gradients);
-      jacobian_error = std::max(jacobian_error, std::abs(det - fe_values.JxW(0)));
+      jacobian_error =
+        std::max(jacobian_error, std::abs(det - fe_values.JxW(0)));
       for (unsigned int i = 0; i < Q1<dim>::n_nodes; ++i)
         real_gradient_error =
           std::max(real_gradient_error,

@@ -8,14 +8,13 @@
 #include <dcmpm/particle_store.h>
 
 #include <deal.II/fe/mapping_q1.h>
-
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/grid/grid_tools_cache.h>
 #include <deal.II/grid/tria.h>
 
-#include "../tests.h"
-
 #include <random>
+
+#include "../tests.h"
 
 using namespace dcmpm;
 
@@ -79,22 +78,22 @@ check(const double distortion)
         }
       const Point<dim> &x  = particles.position[p];
       const Point<dim> &xi = particles.reference_position[p];
-      const auto        found =
-        GridTools::find_active_cell_around_point(cache, x);
+      const auto found     = GridTools::find_active_cell_around_point(cache, x);
       if (found.first->active_cell_index() != c)
         ++wrong_cell;
       for (unsigned int d = 0; d < dim; ++d)
         if (xi[d] < 0 || xi[d] > 1)
           ++bad_reference;
-      const Point<dim> mapped = mapping.transform_unit_to_real_cell(cells[c], xi);
+      const Point<dim> mapped =
+        mapping.transform_unit_to_real_cell(cells[c], xi);
       if (mapped.distance(x) > 1e-12)
         ++bad_map;
       if (c != old_cells[p])
         ++changed;
     }
   deallog << dim << "D, " << (distortion > 0 ? "distorted" : "Cartesian")
-          << " mesh: all cells Cartesian: " << yes_no(grid.all_cells_cartesian())
-          << std::endl;
+          << " mesh: all cells Cartesian: "
+          << yes_no(grid.all_cells_cartesian()) << std::endl;
   deallog << "  more than half of the particles changed cell: "
           << yes_no(changed > n / 2) << std::endl;
   deallog << "  particles in the wrong cell: " << wrong_cell << std::endl;
