@@ -1,5 +1,6 @@
 #include <dcmpm/application.h>
 #include <dcmpm/exceptions.h>
+#include <dcmpm/mass_solver.h>
 #include <dcmpm/parameters.h>
 #include <dcmpm/simulator.h>
 
@@ -12,12 +13,14 @@ namespace dcmpm
   namespace
   {
     const char *usage =
-      "Usage: dcmpm [--help | --print-parameters | FILE.prm]\n"
+      "Usage: dcmpm [--help | --print-parameters | FILE.prm [--set S/E=V]...]\n"
       "\n"
       "dcmpm runs the explicit material point method with the distribution\n"
       "coefficient algorithm for small-mass nodes on a deal.II mesh.\n"
       "\n"
       "  FILE.prm            run the case described by the parameter file\n"
+      "  --set S/E=V         then set entry E of subsection S to V, e.g.\n"
+      "                      --set 'Simulation/Time step=1e-8' (repeatable)\n"
       "  --print-parameters  print every parameter with its default and\n"
       "                      documentation (a template for FILE.prm)\n"
       "  --help              this text\n"
@@ -25,7 +28,7 @@ namespace dcmpm
       "Results (VTU/PVD for ParaView, history.csv) go to the directory\n"
       "named by 'subsection Output / set Directory'.\n"
       "Exit codes: 0 success, 2 bad input, 3 unstable run, 4 internal\n"
-      "error, 5 a particle left the mesh.\n";
+      "error, 5 a particle left the mesh, 6 a mass-matrix solve failed.\n";
 
     template <int dim>
     void
@@ -41,9 +44,9 @@ namespace dcmpm
   int
   run_application(const std::vector<std::string> &arguments)
   {
-    if (arguments.size() != 1)
+    if (arguments.empty())
       {
-        std::cerr << "dcmpm: error: expected one argument.\n" << usage;
+        std::cerr << "dcmpm: error: expected a parameter file.\n" << usage;
         return ExitCode::input_error;
       }
     const std::string &argument = arguments[0];
@@ -63,10 +66,23 @@ namespace dcmpm
                   << usage;
         return ExitCode::input_error;
       }
+    std::vector<std::string> overrides;
+    for (unsigned int k = 1; k < arguments.size(); ++k)
+      {
+        if (arguments[k] != "--set" || k + 1 == arguments.size())
+          {
+            std::cerr << "dcmpm: error: unexpected argument '" << arguments[k]
+                      << "' after the parameter file (only --set S/E=V "
+                         "may follow).\n";
+            return ExitCode::input_error;
+          }
+        overrides.push_back(arguments[++k]);
+      }
 
     try
       {
-        const Parameters parameters = Parameters::read_file(argument);
+        const Parameters parameters =
+          Parameters::read_file(argument, overrides);
         switch (parameters.simulation.dimension)
           {
             case 1:
@@ -95,6 +111,11 @@ namespace dcmpm
       {
         std::cerr << "dcmpm: error: " << e.what() << '\n';
         return ExitCode::particle_left_mesh;
+      }
+    catch (const SolverError &e)
+      {
+        std::cerr << "dcmpm: solver failure: " << e.what() << '\n';
+        return ExitCode::solver_failure;
       }
     catch (const dealii::ExceptionBase &e)
       {

@@ -108,8 +108,9 @@ namespace dcmpm
 
 
   template <int dim>
-  History<dim>::History(const std::string &filename)
+  History<dim>::History(const std::string &filename, const bool probe)
     : out(filename)
+    , probe(probe)
   {
     DCMPM_CHECK_INPUT(out.good(),
                       "Cannot write the history file <" << filename << ">.");
@@ -118,7 +119,12 @@ namespace dcmpm
     const char *axes = "xyz";
     for (unsigned int d = 0; d < dim; ++d)
       out << ",momentum_" << axes[d];
-    out << ",mass,smallest_mass_ratio,n_small_nodes,n_particles\n";
+    out << ",mass,smallest_mass_ratio,n_small_nodes,n_particles,dissipation,"
+           "cumulative_dissipation,cg_iterations,cg_residual";
+    if (probe)
+      for (unsigned int d = 0; d < dim; ++d)
+        out << ",probe_displacement_" << axes[d];
+    out << '\n';
     out << std::setprecision(12);
   }
 
@@ -130,17 +136,21 @@ namespace dcmpm
                       const double              time,
                       const double              dt,
                       const EnergyBalance<dim> &energies,
-                      const double              smallest_mass_ratio,
-                      const unsigned int        n_small_nodes,
-                      const unsigned int        n_particles)
+                      const StepRecord<dim> &   record)
   {
     out << step << ',' << time << ',' << dt << ',' << energies.kinetic << ','
         << energies.strain << ',' << energies.external_work << ','
         << energies.total();
     for (unsigned int d = 0; d < dim; ++d)
       out << ',' << energies.momentum[d];
-    out << ',' << energies.mass << ',' << smallest_mass_ratio << ','
-        << n_small_nodes << ',' << n_particles << '\n';
+    out << ',' << energies.mass << ',' << record.smallest_mass_ratio << ','
+        << record.n_small_nodes << ',' << record.n_particles << ','
+        << record.dissipation << ',' << record.cumulative_dissipation << ','
+        << record.cg_iterations << ',' << record.cg_residual;
+    if (probe)
+      for (unsigned int d = 0; d < dim; ++d)
+        out << ',' << record.probe_displacement[d];
+    out << '\n';
     out.flush();
   }
 
@@ -152,6 +162,9 @@ namespace dcmpm
   template class StabilityMonitor<1>;
   template class StabilityMonitor<2>;
   template class StabilityMonitor<3>;
+  template struct StepRecord<1>;
+  template struct StepRecord<2>;
+  template struct StepRecord<3>;
   template class History<1>;
   template class History<2>;
   template class History<3>;

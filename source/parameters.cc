@@ -256,17 +256,46 @@ namespace dcmpm
                         "The paper's alpha: node l is small when m_l < alpha "
                         "* max_{j in N(l)} m_j, N(l) the nodes sharing a "
                         "cell with l.");
-      prm.declare_entry("Mass matrix",
-                        "lumped",
-                        Patterns::Selection("lumped"),
-                        "The mass matrix of the node equations: 'lumped' "
-                        "(the row-sum diagonal, eq. 7).");
+      prm.declare_entry(
+        "Mass matrix",
+        "lumped",
+        Patterns::Selection("lumped|consistent"),
+        "The mass matrix of the node equations: 'lumped' (the row-sum "
+        "diagonal, eq. 7) or 'consistent' (m_ij = sum_p m_p S_i S_j, eq. 4, "
+        "assembled every step into a Trilinos matrix; the velocity "
+        "projection, eq. 12, and the Lagrangian update, eq. 19, are solved "
+        "by CG). See subsection 'Consistent mass'.");
       prm.declare_entry("Particles leaving the mesh",
                         "error",
                         Patterns::Selection("error|remove"),
                         "'error' stops the run naming the particle; "
                         "'remove' deletes such particles and reports how "
                         "many were removed.");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Consistent mass");
+    {
+      prm.declare_entry("CG tolerance",
+                        "1e-12",
+                        Patterns::Double(0),
+                        "CG stops when the residual is below this fraction of "
+                        "the norm of the right-hand side.");
+      prm.declare_entry("Maximum CG iterations",
+                        "1000",
+                        Patterns::Integer(1),
+                        "A solve that has not converged after this many "
+                        "iterations stops the run with an error.");
+      prm.declare_entry(
+        "Small mass remedy",
+        "lump small nodes",
+        Patterns::Selection("lump small nodes|none"),
+        "A particle-built consistent matrix is nearly singular at small-mass "
+        "nodes. 'lump small nodes' moves every entry m_lj coupling a small "
+        "node l (m_l < alpha max_{N(l)} m_j, as in the DCA) to the diagonals "
+        "m_ll and m_jj: the matrix stays symmetric and its row sums stay the "
+        "lumped masses, so momentum stays exact. 'none' uses the matrix as "
+        "assembled.");
     }
     prm.leave_subsection();
 
@@ -347,6 +376,13 @@ namespace dcmpm
                         "true",
                         Patterns::Bool(),
                         "Print about ten progress lines during the run.");
+      prm.declare_entry("Probe particle",
+                        "-1",
+                        Patterns::Integer(-1),
+                        "Id of a particle (its line in a particle file, or "
+                        "its order of creation) whose displacement from its "
+                        "initial position is written to history.csv as "
+                        "probe_displacement_x, ...; -1 for none.");
     }
     prm.leave_subsection();
 
@@ -413,6 +449,18 @@ namespace dcmpm
         (prm.get("Particles leaving the mesh") == "remove" ?
            LeavingPolicy::remove :
            LeavingPolicy::error);
+      algorithm.mass_matrix =
+        (prm.get("Mass matrix") == "consistent" ? MassMatrixType::consistent :
+                                                  MassMatrixType::lumped);
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Consistent mass");
+    {
+      consistent_mass.tolerance      = prm.get_double("CG tolerance");
+      consistent_mass.max_iterations = prm.get_integer("Maximum CG iterations");
+      consistent_mass.lump_small_nodes =
+        (prm.get("Small mass remedy") == "lump small nodes");
     }
     prm.leave_subsection();
 
@@ -483,6 +531,7 @@ namespace dcmpm
       output.write_grid       = prm.get_bool("Write grid");
       output.history_interval = prm.get_integer("History interval");
       output.progress         = prm.get_bool("Progress");
+      output.probe_particle   = prm.get_integer("Probe particle");
     }
     prm.leave_subsection();
 
@@ -588,10 +637,43 @@ namespace dcmpm
     // The two passes of Parameters::read_file(): the first reads only the
     // entries that decide what the second declares (the number of body
     // subsections), skipping everything else; the second parses strictly.
+    // Set "Subsection/Entry=value" in @p prm, checking the pattern.
+    void
+    apply_override(ParameterHandler &prm, const std::string &assignment)
+    {
+      const std::size_t equal = assignment.find('=');
+      DCMPM_CHECK_INPUT(equal != std::string::npos,
+                        "--set '" << assignment
+                                  << "' is not of the form "
+                                     "Subsection/Entry=value.");
+      std::vector<std::string> path =
+        Utilities::split_string_list(assignment.substr(0, equal), '/');
+      const std::string value =
+        Utilities::trim(assignment.substr(equal + 1));
+      const std::string entry = path.back();
+      path.pop_back();
+      for (const std::string &section : path)
+        prm.enter_subsection(section);
+      try
+        {
+          prm.set(entry, value);
+        }
+      catch (const ExceptionBase &exc)
+        {
+          for (unsigned int k = 0; k < path.size(); ++k)
+            prm.leave_subsection();
+          throw InputError("--set '" + assignment +
+                           "': " + one_line_message(exc));
+        }
+      for (unsigned int k = 0; k < path.size(); ++k)
+        prm.leave_subsection();
+    }
+
     Parameters
-    read_text(const std::string &text,
-              const std::string &filename,
-              const std::string &input_directory)
+    read_text(const std::string &             text,
+              const std::string &             filename,
+              const std::string &             input_directory,
+              const std::vector<std::string> &overrides = {})
     {
       unsigned int n_bodies = 1;
       {
@@ -608,6 +690,8 @@ namespace dcmpm
       ParameterHandler prm;
       Parameters::declare(prm, n_bodies);
       parse_text(prm, text, filename, false);
+      for (const std::string &assignment : overrides)
+        apply_override(prm, assignment);
       Parameters parameters;
       parameters.input_directory = input_directory;
       parameters.parse(prm);
@@ -630,6 +714,15 @@ namespace dcmpm
   Parameters
   Parameters::read_file(const std::string &filename)
   {
+    return read_file(filename, {});
+  }
+
+
+
+  Parameters
+  Parameters::read_file(const std::string &             filename,
+                        const std::vector<std::string> &overrides)
+  {
     std::ifstream in(filename);
     DCMPM_CHECK_INPUT(in.good(),
                       "Cannot open parameter file <" << filename << ">.");
@@ -639,7 +732,8 @@ namespace dcmpm
     return read_text(text.str(),
                      filename,
                      slash == std::string::npos ? std::string(".") :
-                                                  filename.substr(0, slash));
+                                                  filename.substr(0, slash),
+                     overrides);
   }
 
 

@@ -52,6 +52,10 @@ namespace dcmpm
     , grid(parameters.mesh, parameters.input_directory, communicator)
     , materials(create_materials<dim>(parameters))
     , boundary_conditions(grid, parameters.boundary)
+    , mass_solver(grid,
+                  parameters.algorithm.mass_matrix,
+                  parameters.consistent_mass,
+                  communicator)
     , monitor(parameters.stability)
   {
     DCMPM_CHECK_INPUT(parameters.simulation.dimension == dim,
@@ -74,9 +78,28 @@ namespace dcmpm
                                           TimerOutput::never,
                                           TimerOutput::wall_times);
 
+    if (parameters.output.probe_particle >= 0)
+      {
+        bool found = false;
+        for (unsigned int p = 0; p < particles.size(); ++p)
+          if (particles.id[p] ==
+              static_cast<unsigned int>(parameters.output.probe_particle))
+            {
+              probe_origin = particles.position[p];
+              found        = true;
+            }
+        DCMPM_CHECK_INPUT(found,
+                          "Output/Probe particle = "
+                            << parameters.output.probe_particle
+                            << " but there are only " << particles.size()
+                            << " particles (ids 0 to " << particles.size() - 1
+                            << ").");
+      }
+
     nodes.reinit(grid.n_nodes());
     energies.evaluate(particles, 0.0);
     monitor.initialize(energies);
+    update_record();
   }
 
 
@@ -137,10 +160,9 @@ namespace dcmpm
   void
   Simulator<dim>::compute_node_velocities()
   {
-    TimerOutput::Scope t(*timer, "2 node velocities");
-    for (unsigned int i = 0; i < grid.n_nodes(); ++i)
-      if (nodes.mass[i] > 0)
-        nodes.velocity[i] = nodes.momentum[i] / nodes.mass[i];
+    TimerOutput::Scope t(*timer, "3 mass solve: node velocities");
+    mass_solver.assemble(grid, particles, transfer, nodes, coefficients);
+    mass_solver.project_velocities(nodes);
     boundary_conditions.apply(nodes.velocity);
 
     // External force m_i b(x_i, t): stays at its node (not distributed).
@@ -170,7 +192,7 @@ namespace dcmpm
   void
   Simulator<dim>::apply_distribution_coefficients()
   {
-    TimerOutput::Scope t(*timer, "3 distribution coefficients");
+    TimerOutput::Scope t(*timer, "2 distribution coefficients");
     coefficients.compute(nodes.mass,
                          grid.adjacency_offsets,
                          grid.adjacency_indices,
@@ -209,7 +231,20 @@ namespace dcmpm
   Simulator<dim>::update_particles(const double dt)
   {
     TimerOutput::Scope t(*timer, "5 grid to particles");
-    transfer.grid_to_particles(grid, nodes, dt, particles);
+    const double particle_change =
+      transfer.grid_to_particles(grid, nodes, dt, particles);
+
+    // The mass-matrix dissipation (eqs. 36-37): with u_p^{n+1} - u_p^n =
+    // sum_i du_i S_i, the kinetic energy changes by
+    // sum_i (u_i^n + du_i/2) . (M du)_i - D, D = (du . M du - sum_p m_p
+    // |du_p|^2) / 2, which is zero for the particle-built consistent matrix
+    // and the D of eq. (37) for the lumped one.
+    std::vector<Tensor<1, dim>> du(grid.n_nodes());
+    for (unsigned int i = 0; i < grid.n_nodes(); ++i)
+      du[i] = nodes.lagrangian_velocity[i] - nodes.velocity[i];
+    record.dissipation =
+      0.5 * (mass_solver.energy_norm(du, nodes.mass) - particle_change);
+    record.cumulative_dissipation += record.dissipation;
   }
 
 
@@ -285,8 +320,8 @@ namespace dcmpm
     last_time_step  = dt;
 
     map_particles_to_grid();
-    compute_node_velocities();
     apply_distribution_coefficients();
+    compute_node_velocities();
     update_lagrangian_velocities(dt);
     update_particles(dt);
     update_stresses(dt);
@@ -294,7 +329,26 @@ namespace dcmpm
 
     time += dt;
     ++step;
+    update_record();
     monitor_stability(dt);
+  }
+
+
+
+  template <int dim>
+  void
+  Simulator<dim>::update_record()
+  {
+    record.smallest_mass_ratio = coefficients.smallest_mass_ratio();
+    record.n_small_nodes       = coefficients.n_small_nodes();
+    record.n_particles         = particles.size();
+    record.cg_iterations       = mass_solver.last_iterations();
+    record.cg_residual         = mass_solver.last_residual();
+    if (parameters.output.probe_particle >= 0)
+      for (unsigned int p = 0; p < particles.size(); ++p)
+        if (particles.id[p] ==
+            static_cast<unsigned int>(parameters.output.probe_particle))
+          record.probe_displacement = particles.position[p] - probe_origin;
   }
 
 
@@ -306,7 +360,8 @@ namespace dcmpm
     const bool root = (Utilities::MPI::this_mpi_process(communicator) == 0);
     ConditionalOStream pcout(std::cout, root && parameters.output.progress);
     OutputWriter<dim>  writer(parameters.output);
-    History<dim>       history(parameters.output.directory + "/history.csv");
+    History<dim>       history(parameters.output.directory + "/history.csv",
+                         parameters.output.probe_particle >= 0);
     Timer              wall_timer;
     if (parameters.output.progress)
       timer->enable_output();
@@ -315,8 +370,12 @@ namespace dcmpm
     const bool dca                = parameters.algorithm.small_mass_algorithm ==
                      SmallMassAlgorithm::distribution_coefficients;
     pcout << "dcmpm: " << dim << "D, " << grid.n_cells() << " cells, "
-          << grid.n_nodes() << " nodes, " << particles.size()
-          << " particles, lumped mass, ";
+          << grid.n_nodes() << " nodes, " << particles.size() << " particles, "
+          << (mass_solver.is_consistent() ?
+                (parameters.consistent_mass.lump_small_nodes ?
+                   "consistent mass (small nodes lumped), " :
+                   "consistent mass, ") :
+                "lumped mass, ");
     if (dca)
       pcout << "distribution coefficients (alpha = "
             << parameters.algorithm.small_mass_threshold << ")";
@@ -331,17 +390,12 @@ namespace dcmpm
 
     // Node fields of the initial state, for the first snapshot.
     map_particles_to_grid();
-    compute_node_velocities();
     apply_distribution_coefficients();
+    compute_node_velocities();
     nodes.lagrangian_velocity = nodes.velocity;
+    update_record();
     writer.write(0, 0.0, grid, particles, nodes, coefficients);
-    history.write(0,
-                  0.0,
-                  0.0,
-                  energies,
-                  coefficients.smallest_mass_ratio(),
-                  coefficients.n_small_nodes(),
-                  particles.size());
+    history.write(0, 0.0, 0.0, energies, record);
 
     const double initial_total  = energies.total();
     double       particle_steps = 0;
@@ -354,13 +408,7 @@ namespace dcmpm
         advance();
         written_last = false;
         if (step % parameters.output.history_interval == 0 || finished())
-          history.write(step,
-                        time,
-                        last_time_step,
-                        energies,
-                        coefficients.smallest_mass_ratio(),
-                        coefficients.n_small_nodes(),
-                        particles.size());
+          history.write(step, time, last_time_step, energies, record);
         if (parameters.output.output_interval > 0 &&
             time >= next_output * (1 - 1e-12))
           {

@@ -50,12 +50,13 @@ namespace dcmpm
 
 
   template <int dim>
-  void
+  double
   Transfer<dim>::grid_to_particles(const BackgroundGrid<dim> &grid,
                                    const NodeFields<dim>     &nodes,
                                    const double               dt,
                                    ParticleStore<dim>        &particles) const
   {
+    double change = 0;
     for (unsigned int p = 0; p < particles.size(); ++p)
       {
         const auto    &cell_nodes = grid.cell_nodes(particles.cell[p]);
@@ -71,7 +72,9 @@ namespace dcmpm
           }
         particles.velocity[p] += du;
         particles.position[p] += (0.5 * dt) * u_mean;
+        change += particles.mass[p] * du.norm_square();
       }
+    return change;
   }
 
 

@@ -86,6 +86,29 @@ namespace dcmpm
   };
 
   /**
+   * What a step reports besides the energies: one row of history.csv.
+   */
+  template <int dim>
+  struct StepRecord
+  {
+    /// Smallest m_l / max_{N(l)} m_j over nodes with mass.
+    double smallest_mass_ratio = 1;
+    /// Nodes with 0 < m_l < alpha max_{N(l)} m_j.
+    unsigned int n_small_nodes = 0;
+    unsigned int n_particles   = 0;
+    /// The mass-matrix dissipation D of this step (eqs. 36-37 for lumped
+    /// mass): 1/2 (du . M du - sum_p m_p |du_p|^2) >= 0.
+    double dissipation = 0;
+    /// D summed over all steps so far.
+    double cumulative_dissipation = 0;
+    /// CG iterations of the step (consistent mass) and largest residual.
+    unsigned int cg_iterations = 0;
+    double       cg_residual   = 0;
+    /// Displacement of the probe particle, if there is one.
+    Tensor<1, dim> probe_displacement;
+  };
+
+  /**
    * The CSV history, one row per step or per chosen interval. Each row is
    * flushed so that the file stays valid when a run stops early.
    */
@@ -93,8 +116,9 @@ namespace dcmpm
   class History
   {
   public:
-    /// Open @p filename and write the header.
-    explicit History(const std::string &filename);
+    /// Open @p filename and write the header; with @p probe the columns
+    /// probe_displacement_x, ... follow.
+    History(const std::string &filename, const bool probe);
 
     /// One row.
     void
@@ -102,12 +126,11 @@ namespace dcmpm
           const double              time,
           const double              dt,
           const EnergyBalance<dim> &energies,
-          const double              smallest_mass_ratio,
-          const unsigned int        n_small_nodes,
-          const unsigned int        n_particles);
+          const StepRecord<dim> &   record);
 
   private:
     std::ofstream out;
+    bool          probe;
   };
 } // namespace dcmpm
 

@@ -33,6 +33,8 @@ namespace dcmpm
     constexpr int internal_error = 4;
     /// A particle left the mesh under 'Particles leaving the mesh = error'.
     constexpr int particle_left_mesh = 5;
+    /// A consistent-mass CG solve did not converge.
+    constexpr int solver_failure = 6;
   } // namespace ExitCode
 
   /**

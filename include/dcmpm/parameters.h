@@ -32,6 +32,15 @@ namespace dcmpm
     distribution_coefficients
   };
 
+  /// The mass matrix of the node equations.
+  enum class MassMatrixType
+  {
+    /// m_ij = m_i delta_ij (eq. 8).
+    lumped,
+    /// m_ij = sum_p m_p S_i(x_p) S_j(x_p) (eq. 4), solved by CG.
+    consistent
+  };
+
   /// What happens to a particle whose new position lies outside the mesh.
   enum class LeavingPolicy
   {
@@ -105,7 +114,19 @@ namespace dcmpm
       SmallMassAlgorithm::distribution_coefficients;
     /// The paper's alpha: a node is small when m_l < alpha max_{N(l)} m_j.
     double        small_mass_threshold = 0.04;
-    LeavingPolicy leaving_policy       = LeavingPolicy::error;
+    LeavingPolicy  leaving_policy       = LeavingPolicy::error;
+    MassMatrixType mass_matrix          = MassMatrixType::lumped;
+  };
+
+  /// Subsection "Consistent mass".
+  struct ConsistentMassParameters
+  {
+    /// CG stops when the residual is below this fraction of the right side.
+    double tolerance = 1e-12;
+    /// CG gives up (and the run stops with an error) after this many steps.
+    unsigned int max_iterations = 1000;
+    /// Lump the rows and columns of small-mass nodes into the diagonal.
+    bool lump_small_nodes = true;
   };
 
   /// Subsection "Boundary conditions".
@@ -161,6 +182,8 @@ namespace dcmpm
     unsigned int history_interval = 1;
     /// Progress lines on screen during the run (about ten).
     bool progress = true;
+    /// Id of a particle whose displacement goes into the history; -1: none.
+    int probe_particle = -1;
   };
 
   /// Subsection "Stability monitor".
@@ -179,6 +202,7 @@ namespace dcmpm
     SimulationParameters        simulation;
     MeshParameters              mesh;
     AlgorithmParameters         algorithm;
+    ConsistentMassParameters    consistent_mass;
     BoundaryParameters          boundary;
     BodyForceParameters         body_force;
     std::vector<BodyParameters> bodies;
@@ -206,6 +230,15 @@ namespace dcmpm
      */
     static Parameters
     read_file(const std::string &filename);
+
+    /**
+     * Like read_file(), then set the entries given as "Subsection/Entry=value"
+     * (as `dcmpm case.prm --set ...` does); each is checked against its
+     * pattern.
+     */
+    static Parameters
+    read_file(const std::string &             filename,
+              const std::vector<std::string> &overrides);
 
     /// Same as read_file() but from a string; for tests.
     static Parameters

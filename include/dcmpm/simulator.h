@@ -5,6 +5,7 @@
 #include <dcmpm/boundary_conditions.h>
 #include <dcmpm/diagnostics.h>
 #include <dcmpm/distribution_coefficients.h>
+#include <dcmpm/mass_solver.h>
 #include <dcmpm/material.h>
 #include <dcmpm/node_fields.h>
 #include <dcmpm/parameters.h>
@@ -40,13 +41,18 @@ namespace dcmpm
    * of DESIGN.md section 1, called in the paper's order by advance():
    *
    *  1. map_particles_to_grid():       node mass (7), momentum, force (5)
-   *  2. compute_node_velocities():     u^n = momentum / mass (13), BCs
-   *  3. apply_distribution_coefficients(): small nodes, f <- C^T f (18, 41)
-   *  4. update_lagrangian_velocities(): u^L = u^n + dt f / m (9, 19), BCs
-   *  5. update_particles():            velocities (10), positions (11)
+   *  2. apply_distribution_coefficients(): small nodes, f <- C^T f (18, 41)
+   *  3. compute_node_velocities():     mass matrix, u^n (12 or 13), BCs,
+   *                                    body force
+   *  4. update_lagrangian_velocities(): u^L = u^n + M^-1 dt f (9, 19), BCs
+   *  5. update_particles():            velocities (10), positions (11), D
    *  6. update_stresses():             from C u^L (28, 29)
    *  7. relocate_particles():          new cells, the leaving policy
    *  8. monitor_stability():           energies, blow-up detection
+   *
+   * Steps 2 and 3 only need the node masses of step 1, so the order between
+   * them is free; the DCA comes first because the consistent mass matrix's
+   * small-mass remedy uses its classification of small nodes.
    */
   template <int dim>
   class Simulator
@@ -125,6 +131,20 @@ namespace dcmpm
       return coefficients;
     }
 
+    /// The mass matrix solves.
+    const MassSolver<dim> &
+    get_mass_solver() const
+    {
+      return mass_solver;
+    }
+
+    /// The history record of the last step (D, CG statistics, probe).
+    const StepRecord<dim> &
+    get_step_record() const
+    {
+      return record;
+    }
+
     /// The energy balance after the last step.
     const EnergyBalance<dim> &
     get_energies() const
@@ -148,6 +168,10 @@ namespace dcmpm
     BoundaryConditions<dim>         boundary_conditions;
     NodeFields<dim>                 nodes;
     DistributionCoefficients        coefficients;
+    MassSolver<dim>                 mass_solver;
+    StepRecord<dim>                 record;
+    /// Initial position of the probe particle.
+    Point<dim> probe_origin;
     Transfer<dim>                   transfer;
     EnergyBalance<dim>              energies;
     StabilityMonitor<dim>           monitor;
@@ -191,6 +215,10 @@ namespace dcmpm
 
     void
     monitor_stability(const double dt);
+
+    /// Fill the statistics of @p record that describe the current state.
+    void
+    update_record();
   };
 } // namespace dcmpm
 

@@ -44,9 +44,10 @@ namespace dcmpm
     /**
      * G2P: u_p += sum_i (u_i^L - u_i^n) S_i(x_p^n) (eq. 10) and
      * x_p += dt/2 sum_i (u_i^L + u_i^n) S_i(x_p^n) (eq. 11): positions move
-     * with the unweighted velocities.
+     * with the unweighted velocities. Returns sum_p m_p |u_p^{n+1} - u_p^n|^2,
+     * the particle side of the energy identity (25).
      */
-    void
+    double
     grid_to_particles(const BackgroundGrid<dim> &grid,
                       const NodeFields<dim>     &nodes,
                       const double               dt,

@@ -1,0 +1,132 @@
+#ifndef dcmpm_mass_solver_h
+#define dcmpm_mass_solver_h
+
+#include <dcmpm/node_fields.h>
+#include <dcmpm/parameters.h>
+
+#include <deal.II/base/mpi.h>
+
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+namespace dcmpm
+{
+  template <int dim>
+  class BackgroundGrid;
+  template <int dim>
+  class ParticleStore;
+  template <int dim>
+  class Transfer;
+  class DistributionCoefficients;
+
+  /**
+   * A consistent-mass solve that did not converge. The executable exits
+   * with ExitCode::solver_failure; a quietly wrong velocity is never used.
+   */
+  class SolverError : public std::runtime_error
+  {
+  public:
+    explicit SolverError(const std::string &message)
+      : std::runtime_error(message)
+    {}
+  };
+
+  /**
+   * The two node solves of a step behind one interface, for the lumped or
+   * the consistent mass matrix:
+   *  - the velocity projection sum_j m_ij u_j^n = sum_p m_p u_p S_i
+   *    (eq. 12; lumped: eq. 13),
+   *  - the Lagrangian update sum_j m_ij (u_j^L - u_j^n) = dt f_i
+   *    (eq. 19; lumped: eq. 9).
+   *
+   * The consistent matrix m_ij = sum_p m_p S_i(x_p) S_j(x_p) (eq. 4) is
+   * assembled every step into a TrilinosWrappers::SparseMatrix on the Q1
+   * sparsity pattern, cell by cell; each component is solved by CG with a
+   * Jacobi preconditioner, starting from the lumped solution. Near
+   * small-mass nodes this matrix is nearly singular; with the remedy, every
+   * entry m_lj coupling a small node l to another node j is moved to the
+   * diagonals m_ll and m_jj when the cell matrices are added, which keeps the
+   * matrix symmetric and its row sums equal to the lumped masses.
+   * Rows of massless nodes are set to the identity (their velocity is zero).
+   */
+  template <int dim>
+  class MassSolver
+  {
+  public:
+    MassSolver(const BackgroundGrid<dim> &     grid,
+               const MassMatrixType            type,
+               const ConsistentMassParameters &parameters,
+               const MPI_Comm                  communicator);
+
+    ~MassSolver();
+
+    /// Build the consistent matrix (nothing for lumped).
+    void
+    assemble(const BackgroundGrid<dim> &     grid,
+             const ParticleStore<dim> &      particles,
+             const Transfer<dim> &           transfer,
+             const NodeFields<dim> &         nodes,
+             const DistributionCoefficients &coefficients);
+
+    /// nodes.velocity from nodes.momentum.
+    void
+    project_velocities(NodeFields<dim> &nodes);
+
+    /**
+     * nodes.lagrangian_velocity = nodes.velocity + du with
+     * M du = dt (internal_force + external_force).
+     */
+    void
+    solve_lagrangian_velocities(NodeFields<dim> &nodes, const double dt);
+
+    /// sum_i du_i . (M du)_i, for the energy identities and D.
+    double
+    energy_norm(const std::vector<Tensor<1, dim>> &du,
+                const std::vector<double> &        lumped_mass) const;
+
+    /// Entry m_ij of the matrix in use (lumped: m_i delta_ij); for tests.
+    double
+    entry(const unsigned int i,
+          const unsigned int j,
+          const NodeFields<dim> &nodes) const;
+
+    /// Whether the consistent matrix is used.
+    bool
+    is_consistent() const
+    {
+      return type == MassMatrixType::consistent;
+    }
+
+    /// CG iterations of the last step (all solves and components).
+    unsigned int
+    last_iterations() const
+    {
+      return iterations;
+    }
+
+    /// The largest final CG residual of the last step, relative to the
+    /// right-hand side.
+    double
+    last_residual() const
+    {
+      return residual;
+    }
+
+  private:
+    struct TrilinosObjects;
+    std::unique_ptr<TrilinosObjects> trilinos;
+    MassMatrixType                   type;
+    ConsistentMassParameters         parameters;
+    unsigned int                     iterations = 0;
+    double                           residual   = 0;
+
+    void
+    solve(const std::vector<Tensor<1, dim>> &rhs,
+          const std::vector<double> &        lumped_mass,
+          std::vector<Tensor<1, dim>> &      solution,
+          const char *                       what);
+  };
+} // namespace dcmpm
+
+#endif

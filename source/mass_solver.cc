@@ -1,0 +1,271 @@
+#include <dcmpm/background_grid.h>
+#include <dcmpm/distribution_coefficients.h>
+#include <dcmpm/mass_solver.h>
+#include <dcmpm/particle_store.h>
+#include <dcmpm/transfer.h>
+
+#include <deal.II/base/index_set.h>
+
+#include <deal.II/dofs/dof_handler.h>
+
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/solver_cg.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <sstream>
+
+namespace dcmpm
+{
+  template <int dim>
+  struct MassSolver<dim>::TrilinosObjects
+  {
+    IndexSet                               owned;
+    TrilinosWrappers::SparseMatrix         matrix;
+    TrilinosWrappers::PreconditionJacobi   preconditioner;
+    mutable TrilinosWrappers::MPI::Vector  x, b;
+  };
+
+
+
+  template <int dim>
+  MassSolver<dim>::MassSolver(const BackgroundGrid<dim> &     grid,
+                              const MassMatrixType            type,
+                              const ConsistentMassParameters &parameters,
+                              const MPI_Comm                  communicator)
+    : type(type)
+    , parameters(parameters)
+  {
+    if (type != MassMatrixType::consistent)
+      return;
+    trilinos        = std::make_unique<TrilinosObjects>();
+    trilinos->owned = grid.get_dof_handler().locally_owned_dofs();
+    DynamicSparsityPattern dsp(grid.n_nodes());
+    for (unsigned int i = 0; i < grid.n_nodes(); ++i)
+      for (unsigned int k = grid.adjacency_offsets[i];
+           k < grid.adjacency_offsets[i + 1];
+           ++k)
+        dsp.add(i, grid.adjacency_indices[k]);
+    trilinos->matrix.reinit(trilinos->owned, dsp, communicator);
+    trilinos->x.reinit(trilinos->owned, communicator);
+    trilinos->b.reinit(trilinos->owned, communicator);
+  }
+
+
+
+  template <int dim>
+  MassSolver<dim>::~MassSolver() = default;
+
+
+
+  template <int dim>
+  void
+  MassSolver<dim>::assemble(const BackgroundGrid<dim> &     grid,
+                            const ParticleStore<dim> &      particles,
+                            const Transfer<dim> &           transfer,
+                            const NodeFields<dim> &         nodes,
+                            const DistributionCoefficients &coefficients)
+  {
+    if (type != MassMatrixType::consistent)
+      return;
+    constexpr unsigned int n = Q1<dim>::n_nodes;
+    TrilinosWrappers::SparseMatrix &matrix = trilinos->matrix;
+    matrix = 0;
+
+    FullMatrix<double>                   local(n, n);
+    std::vector<types::global_dof_index> indices(n);
+    for (unsigned int c = 0; c < grid.n_cells(); ++c)
+      {
+        const unsigned int first = particles.cell_offsets[c];
+        const unsigned int last  = particles.cell_offsets[c + 1];
+        if (first == last)
+          continue;
+        local = 0;
+        for (unsigned int p = first; p < last; ++p)
+          {
+            const double *S = transfer.shape_values(p);
+            const double  m = particles.mass[p];
+            for (unsigned int a = 0; a < n; ++a)
+              for (unsigned int b = 0; b < n; ++b)
+                local(a, b) += m * S[a] * S[b];
+          }
+        const auto &cell_nodes = grid.cell_nodes(c);
+        if (parameters.lump_small_nodes)
+          // The remedy, cell by cell: the sum over cells of what is moved
+          // is the global lumping of the rows and columns of small nodes,
+          // and it needs no access to rows owned by other processes.
+          for (unsigned int a = 0; a < n; ++a)
+            for (unsigned int b = 0; b < n; ++b)
+              if (a != b && (coefficients.is_small(cell_nodes[a]) ||
+                             coefficients.is_small(cell_nodes[b])))
+                {
+                  local(a, a) += local(a, b);
+                  local(a, b) = 0;
+                }
+        for (unsigned int a = 0; a < n; ++a)
+          indices[a] = cell_nodes[a];
+        matrix.add(indices, local);
+      }
+    matrix.compress(VectorOperation::add);
+
+    // Massless nodes: identity rows, so that the system is regular there.
+    for (const auto i : trilinos->owned)
+      if (!(nodes.mass[i] > 0))
+        matrix.set(i, i, 1.0);
+    matrix.compress(VectorOperation::insert);
+    trilinos->preconditioner.initialize(matrix);
+    iterations = 0;
+    residual   = 0;
+  }
+
+
+
+  template <int dim>
+  void
+  MassSolver<dim>::solve(const std::vector<Tensor<1, dim>> &rhs,
+                         const std::vector<double> &        lumped_mass,
+                         std::vector<Tensor<1, dim>> &      solution,
+                         const char *                       what)
+  {
+    TrilinosWrappers::MPI::Vector &x = trilinos->x;
+    TrilinosWrappers::MPI::Vector &b = trilinos->b;
+    for (unsigned int d = 0; d < dim; ++d)
+      {
+        // Start from the lumped solution, which differs from the
+        // consistent one by O(dx^2) (eq. 6 versus eq. 3).
+        for (const auto i : trilinos->owned)
+          {
+            const bool active = lumped_mass[i] > 0;
+            b[i]              = active ? rhs[i][d] : 0.0;
+            x[i]              = active ? rhs[i][d] / lumped_mass[i] : 0.0;
+          }
+        b.compress(VectorOperation::insert);
+        x.compress(VectorOperation::insert);
+        const double norm = b.l2_norm();
+        if (norm == 0)
+          {
+            for (const auto i : trilinos->owned)
+              solution[i][d] = 0;
+            continue;
+          }
+        SolverControl control(parameters.max_iterations,
+                              parameters.tolerance * norm,
+                              false,
+                              false);
+        SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
+        try
+          {
+            cg.solve(trilinos->matrix, x, b, trilinos->preconditioner);
+          }
+        catch (const SolverControl::NoConvergence &)
+          {
+            std::ostringstream message;
+            message << "The consistent-mass CG solve for the " << what
+                    << " did not converge: residual "
+                    << control.last_value() / norm
+                    << " (relative) after " << control.last_step()
+                    << " iterations, tolerance " << parameters.tolerance
+                    << ". Raise 'Consistent mass/Maximum CG iterations', "
+                       "loosen 'CG tolerance', or use 'Small mass remedy = "
+                       "lump small nodes'.";
+            throw SolverError(message.str());
+          }
+        iterations += control.last_step();
+        residual = std::max(residual, control.last_value() / norm);
+        for (const auto i : trilinos->owned)
+          solution[i][d] = x[i];
+      }
+  }
+
+
+
+  template <int dim>
+  void
+  MassSolver<dim>::project_velocities(NodeFields<dim> &nodes)
+  {
+    if (type != MassMatrixType::consistent)
+      {
+        for (unsigned int i = 0; i < nodes.mass.size(); ++i)
+          if (nodes.mass[i] > 0)
+            nodes.velocity[i] = nodes.momentum[i] / nodes.mass[i];
+        return;
+      }
+    solve(nodes.momentum, nodes.mass, nodes.velocity, "node velocities (eq. 12)");
+  }
+
+
+
+  template <int dim>
+  void
+  MassSolver<dim>::solve_lagrangian_velocities(NodeFields<dim> &nodes,
+                                               const double     dt)
+  {
+    const unsigned int n_nodes = nodes.mass.size();
+    if (type != MassMatrixType::consistent)
+      {
+        for (unsigned int i = 0; i < n_nodes; ++i)
+          if (nodes.mass[i] > 0)
+            nodes.lagrangian_velocity[i] =
+              nodes.velocity[i] +
+              (dt / nodes.mass[i]) *
+                (nodes.internal_force[i] + nodes.external_force[i]);
+        return;
+      }
+    std::vector<Tensor<1, dim>> impulse(n_nodes), du(n_nodes);
+    for (unsigned int i = 0; i < n_nodes; ++i)
+      impulse[i] = dt * (nodes.internal_force[i] + nodes.external_force[i]);
+    solve(impulse, nodes.mass, du, "Lagrangian velocities (eq. 19)");
+    for (unsigned int i = 0; i < n_nodes; ++i)
+      nodes.lagrangian_velocity[i] =
+        (nodes.mass[i] > 0 ? nodes.velocity[i] + du[i] : Tensor<1, dim>());
+  }
+
+
+
+  template <int dim>
+  double
+  MassSolver<dim>::energy_norm(const std::vector<Tensor<1, dim>> &du,
+                               const std::vector<double> &lumped_mass) const
+  {
+    double sum = 0;
+    if (type != MassMatrixType::consistent)
+      {
+        for (unsigned int i = 0; i < du.size(); ++i)
+          sum += lumped_mass[i] * du[i].norm_square();
+        return sum;
+      }
+    TrilinosWrappers::MPI::Vector &x   = trilinos->x;
+    TrilinosWrappers::MPI::Vector &y   = trilinos->b;
+    for (unsigned int d = 0; d < dim; ++d)
+      {
+        for (const auto i : trilinos->owned)
+          x[i] = du[i][d];
+        x.compress(VectorOperation::insert);
+        trilinos->matrix.vmult(y, x);
+        sum += x * y;
+      }
+    return sum;
+  }
+
+
+
+  template <int dim>
+  double
+  MassSolver<dim>::entry(const unsigned int     i,
+                         const unsigned int     j,
+                         const NodeFields<dim> &nodes) const
+  {
+    if (type != MassMatrixType::consistent)
+      return (i == j ? nodes.mass[i] : 0.0);
+    return trilinos->matrix.el(i, j);
+  }
+
+
+
+  template class MassSolver<1>;
+  template class MassSolver<2>;
+  template class MassSolver<3>;
+} // namespace dcmpm
