@@ -208,12 +208,8 @@ namespace dcmpm
   void
   Simulator<dim>::update_lagrangian_velocities(const double dt)
   {
-    TimerOutput::Scope t(*timer, "4 grid update");
-    for (unsigned int i = 0; i < grid.n_nodes(); ++i)
-      if (nodes.mass[i] > 0)
-        nodes.lagrangian_velocity[i] =
-          nodes.velocity[i] + (dt / nodes.mass[i]) * (nodes.internal_force[i] +
-                                                      nodes.external_force[i]);
+    TimerOutput::Scope t(*timer, "4 mass solve: Lagrangian velocities");
+    mass_solver.solve_lagrangian_velocities(nodes, dt);
     boundary_conditions.apply(nodes.lagrangian_velocity);
 
     // Work of the body forces over the step with the mid-step velocity
