@@ -99,8 +99,11 @@ namespace dcmpm
           // and it needs no access to rows owned by other processes.
           for (unsigned int a = 0; a < n; ++a)
             for (unsigned int b = 0; b < n; ++b)
-              if (a != b && (coefficients.is_small(cell_nodes[a]) ||
-                             coefficients.is_small(cell_nodes[b])))
+              if (a != b &&
+                  (coefficients.mass_ratio(cell_nodes[a]) <
+                     parameters.remedy_threshold ||
+                   coefficients.mass_ratio(cell_nodes[b]) <
+                     parameters.remedy_threshold))
                 {
                   local(a, a) += local(a, b);
                   local(a, b) = 0;

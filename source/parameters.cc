@@ -290,12 +290,20 @@ namespace dcmpm
         "Small mass remedy",
         "lump small nodes",
         Patterns::Selection("lump small nodes|none"),
-        "A particle-built consistent matrix is nearly singular at small-mass "
-        "nodes. 'lump small nodes' moves every entry m_lj coupling a small "
-        "node l (m_l < alpha max_{N(l)} m_j, as in the DCA) to the diagonals "
-        "m_ll and m_jj: the matrix stays symmetric and its row sums stay the "
-        "lumped masses, so momentum stays exact. 'none' uses the matrix as "
-        "assembled.");
+        "A particle-built consistent matrix is singular or nearly so at "
+        "nodes that few particles see. 'lump small nodes' moves every entry "
+        "m_lj coupling such a node l (m_l < Remedy threshold * "
+        "max_{N(l)} m_j) to the diagonals m_ll and m_jj: the matrix stays "
+        "symmetric and its row sums stay the lumped masses, so momentum "
+        "stays exact. 'none' uses the matrix as assembled.");
+      prm.declare_entry(
+        "Remedy threshold",
+        "0.3",
+        Patterns::Double(0, 1),
+        "Mass ratio below which 'lump small nodes' lumps a node. It is larger "
+        "than the DCA's 4 %: in 2D the particle-built matrix is too badly "
+        "conditioned for a stable explicit step already at nodes with ratios "
+        "of 0.05 to 0.2 (doc/mass_matrix.md has the measurements).");
     }
     prm.leave_subsection();
 
@@ -461,6 +469,7 @@ namespace dcmpm
       consistent_mass.max_iterations = prm.get_integer("Maximum CG iterations");
       consistent_mass.lump_small_nodes =
         (prm.get("Small mass remedy") == "lump small nodes");
+      consistent_mass.remedy_threshold = prm.get_double("Remedy threshold");
     }
     prm.leave_subsection();
 

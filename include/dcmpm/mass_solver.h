@@ -44,10 +44,11 @@ namespace dcmpm
    * assembled every step into a TrilinosWrappers::SparseMatrix on the Q1
    * sparsity pattern, cell by cell; each component is solved by CG with a
    * Jacobi preconditioner, starting from the lumped solution. Near
-   * small-mass nodes this matrix is nearly singular; with the remedy, every
-   * entry m_lj coupling a small node l to another node j is moved to the
-   * diagonals m_ll and m_jj when the cell matrices are added, which keeps the
-   * matrix symmetric and its row sums equal to the lumped masses.
+   * small-mass nodes this matrix is singular or nearly so; with the remedy,
+   * every entry m_lj coupling a node l whose mass ratio m_l / max_{N(l)} m_j
+   * is below the remedy threshold to another node j is moved to the
+   * diagonals m_ll and m_jj when the cell matrices are added, which keeps
+   * the matrix symmetric and its row sums equal to the lumped masses.
    * Rows of massless nodes are set to the identity (their velocity is zero).
    */
   template <int dim>

@@ -127,6 +127,8 @@ namespace dcmpm
     unsigned int max_iterations = 1000;
     /// Lump the rows and columns of small-mass nodes into the diagonal.
     bool lump_small_nodes = true;
+    /// Nodes with m_l < threshold * max_{N(l)} m_j are lumped.
+    double remedy_threshold = 0.3;
   };
 
   /// Subsection "Boundary conditions".

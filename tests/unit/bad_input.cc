@@ -185,4 +185,21 @@ main(int argc, char **argv)
   deallog << "particles.pvd is closed: "
           << yes_no(pvd_text.find("</VTKFile>") != std::string::npos)
           << std::endl;
+
+  // An impossible CG tolerance with a tiny iteration limit: exit code 6.
+  run("cg_fails.prm",
+      replace(bar_text, "results-unstable", "results-cg") +
+        "subsection Algorithm\n  set Mass matrix = consistent\n"
+        "  set Small mass algorithm = distribution coefficients\n"
+        "end\nsubsection Consistent mass\n  set CG tolerance = 1e-30\n"
+        "  set Maximum CG iterations = 2\nend\n",
+      false);
+  for (const std::string part :
+       {"dcmpm: solver failure: The consistent-mass CG solve for the node "
+        "velocities (eq. 12) did not converge: residual ",
+        " after 2 iterations, tolerance 1e-30. Raise 'Consistent "
+        "mass/Maximum CG iterations'"})
+    deallog << "  the message says '" << part
+            << "': " << yes_no(last_message.find(part) != std::string::npos)
+            << std::endl;
 }

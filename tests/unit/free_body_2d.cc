@@ -1,10 +1,13 @@
 // A free 2D elastic disk that spins and translates, placed off-centre so
-// that small-mass nodes occur along its edge. With the distribution
-// coefficients on and off:
+// that small-mass nodes occur along its edge. With lumped and consistent
+// mass (with the small-node remedy), the distribution coefficients on and
+// off:
 //  - total mass is constant to round-off (particle masses never change);
 //  - total momentum is constant to 1e-12 relative: no boundary, no body
 //    force, and every row of C sums to one (eq. 23), so the internal forces
-//    sum to zero (eq. 22).
+//    sum to zero (eq. 22); with consistent mass the momentum change is
+//    1^T M du = 1^T (dt f) because the row sums of M are the lumped masses,
+//    up to the CG residual (tolerance 1e-12).
 // A box translating rigidly stays stress-free to round-off: a uniform node
 // velocity has zero gradient, also after weighting with C.
 
@@ -65,37 +68,41 @@ main(int argc, char **argv)
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   initlog();
 
-  for (const std::string algorithm : {"distribution coefficients", "none"})
-    {
-      Simulator<2> simulator(Parameters::read_string(disk_case(algorithm)));
-      const double m0               = simulator.get_energies().mass;
-      const Tensor<1, 2> p0         = simulator.get_energies().momentum;
-      double             mass_error = 0, momentum_error = 0;
-      unsigned int       steps_with_small_nodes = 0;
-      while (!simulator.finished())
-        {
-          simulator.advance();
-          const auto &e = simulator.get_energies();
-          mass_error    = std::max(mass_error, std::abs(e.mass - m0) / m0);
-          momentum_error =
-            std::max(momentum_error, (e.momentum - p0).norm() / p0.norm());
-          if (simulator.get_coefficients().n_small_nodes() > 0)
-            ++steps_with_small_nodes;
-        }
-      std::cout << algorithm << ": steps " << simulator.get_step()
-                << " mass error " << mass_error << " momentum error "
-                << momentum_error << " steps with small nodes "
-                << steps_with_small_nodes << std::endl;
-      deallog << "Small mass algorithm = " << algorithm << std::endl;
-      deallog << "reached the end time: " << yes_no(simulator.finished())
-              << std::endl;
-      deallog << "small-mass nodes occurred: "
-              << yes_no(steps_with_small_nodes > 0) << std::endl;
-      deallog << "mass constant to 1e-14: " << yes_no(mass_error < 1e-14)
-              << std::endl;
-      deallog << "momentum constant to 1e-12: "
-              << yes_no(momentum_error < 1e-12) << std::endl;
-    }
+  for (const std::string mass : {"lumped", "consistent"})
+    for (const std::string algorithm : {"distribution coefficients", "none"})
+      {
+        Simulator<2>       simulator(Parameters::read_string(
+          disk_case(algorithm) +
+          "subsection Algorithm\n  set Mass matrix = " + mass + "\nend\n"));
+        const double       m0         = simulator.get_energies().mass;
+        const Tensor<1, 2> p0         = simulator.get_energies().momentum;
+        double             mass_error = 0, momentum_error = 0;
+        unsigned int       steps_with_small_nodes = 0;
+        while (!simulator.finished())
+          {
+            simulator.advance();
+            const auto &e = simulator.get_energies();
+            mass_error    = std::max(mass_error, std::abs(e.mass - m0) / m0);
+            momentum_error =
+              std::max(momentum_error, (e.momentum - p0).norm() / p0.norm());
+            if (simulator.get_coefficients().n_small_nodes() > 0)
+              ++steps_with_small_nodes;
+          }
+        std::cout << algorithm << ": steps " << simulator.get_step()
+                  << " mass error " << mass_error << " momentum error "
+                  << momentum_error << " steps with small nodes "
+                  << steps_with_small_nodes << std::endl;
+        deallog << "Mass matrix = " << mass
+                << ", Small mass algorithm = " << algorithm << std::endl;
+        deallog << "reached the end time: " << yes_no(simulator.finished())
+                << std::endl;
+        deallog << "small-mass nodes occurred: "
+                << yes_no(steps_with_small_nodes > 0) << std::endl;
+        deallog << "mass constant to 1e-14: " << yes_no(mass_error < 1e-14)
+                << std::endl;
+        deallog << "momentum constant to 1e-12: "
+                << yes_no(momentum_error < 1e-12) << std::endl;
+      }
 
   {
     Parameters parameters =
