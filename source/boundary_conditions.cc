@@ -120,6 +120,24 @@ namespace dcmpm
 
 
 
+  template <int dim>
+  std::vector<unsigned char>
+  BoundaryConditions<dim>::constrained_components(
+    const unsigned int n_nodes) const
+  {
+    std::vector<unsigned char> mask(n_nodes, 0);
+    for (const unsigned int i : fixed_nodes)
+      mask[i] = (1u << dim) - 1;
+    for (unsigned int k = 0; k < slip_nodes.size(); ++k)
+      for (unsigned int e = normal_offsets[k]; e < normal_offsets[k + 1]; ++e)
+        for (unsigned int d = 0; d < dim; ++d)
+          if (std::abs(std::abs(normals[e][d]) - 1) < 1e-12)
+            mask[slip_nodes[k]] |= (1u << d);
+    return mask;
+  }
+
+
+
   template class BoundaryConditions<1>;
   template class BoundaryConditions<2>;
   template class BoundaryConditions<3>;

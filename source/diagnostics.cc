@@ -120,7 +120,8 @@ namespace dcmpm
     for (unsigned int d = 0; d < dim; ++d)
       out << ",momentum_" << axes[d];
     out << ",mass,smallest_mass_ratio,n_small_nodes,n_particles,dissipation,"
-           "cumulative_dissipation,cg_iterations,cg_residual";
+           "cumulative_dissipation,cg_iterations,cg_residual,"
+           "staggered_total_energy";
     if (probe)
       for (unsigned int d = 0; d < dim; ++d)
         out << ",probe_displacement_" << axes[d];
@@ -146,7 +147,8 @@ namespace dcmpm
     out << ',' << energies.mass << ',' << record.smallest_mass_ratio << ','
         << record.n_small_nodes << ',' << record.n_particles << ','
         << record.dissipation << ',' << record.cumulative_dissipation << ','
-        << record.cg_iterations << ',' << record.cg_residual;
+        << record.cg_iterations << ',' << record.cg_residual << ','
+        << record.staggered_total_energy;
     if (probe)
       for (unsigned int d = 0; d < dim; ++d)
         out << ',' << record.probe_displacement[d];

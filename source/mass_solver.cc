@@ -31,12 +31,58 @@ namespace dcmpm
 
 
 
+  namespace
+  {
+    /**
+     * The mass matrix with the unknowns of one velocity component that a
+     * boundary condition prescribes to zero eliminated: those rows and
+     * columns act as the identity. CG on this operator, with zero right-hand
+     * side and starting value there, solves the reduced system.
+     */
+    class ConstrainedMatrix
+    {
+    public:
+      ConstrainedMatrix(const TrilinosWrappers::SparseMatrix &matrix,
+                        const std::vector<types::global_dof_index> &fixed)
+        : matrix(matrix)
+        , fixed(fixed)
+      {}
+
+      void
+      vmult(TrilinosWrappers::MPI::Vector &      dst,
+            const TrilinosWrappers::MPI::Vector &src) const
+      {
+        if (fixed.empty())
+          {
+            matrix.vmult(dst, src);
+            return;
+          }
+        tmp.reinit(src, false);
+        tmp = src;
+        for (const auto i : fixed)
+          tmp[i] = 0;
+        matrix.vmult(dst, tmp);
+        for (const auto i : fixed)
+          dst[i] = src[i];
+      }
+
+    private:
+      const TrilinosWrappers::SparseMatrix &        matrix;
+      const std::vector<types::global_dof_index> &fixed;
+      mutable TrilinosWrappers::MPI::Vector         tmp;
+    };
+  } // namespace
+
+
+
   template <int dim>
-  MassSolver<dim>::MassSolver(const BackgroundGrid<dim> &     grid,
-                              const MassMatrixType            type,
-                              const ConsistentMassParameters &parameters,
-                              const MPI_Comm                  communicator)
-    : type(type)
+  MassSolver<dim>::MassSolver(const BackgroundGrid<dim> &        grid,
+                              const MassMatrixType               type,
+                              const ConsistentMassParameters &   parameters,
+                              const std::vector<unsigned char> &constrained,
+                              const MPI_Comm                     communicator)
+    : constrained(constrained)
+    , type(type)
     , parameters(parameters)
   {
     if (type != MassMatrixType::consistent)
@@ -131,27 +177,40 @@ namespace dcmpm
   MassSolver<dim>::solve(const std::vector<Tensor<1, dim>> &rhs,
                          const std::vector<double> &        lumped_mass,
                          std::vector<Tensor<1, dim>> &      solution,
+                         std::vector<Tensor<1, dim>> &      previous,
                          const char *                       what)
   {
+    if (previous.size() != rhs.size())
+      previous.assign(rhs.size(), Tensor<1, dim>());
     TrilinosWrappers::MPI::Vector &x = trilinos->x;
     TrilinosWrappers::MPI::Vector &b = trilinos->b;
     for (unsigned int d = 0; d < dim; ++d)
       {
-        // Start from the lumped solution, which differs from the
-        // consistent one by O(dx^2) (eq. 6 versus eq. 3).
+        // Warm start: the previous step's solution where the node had
+        // mass then, the lumped solution (O(dx^2) from the consistent one,
+        // eq. 6 versus eq. 3) at nodes that just got mass.
         for (const auto i : trilinos->owned)
           {
             const bool active = lumped_mass[i] > 0;
             b[i]              = active ? rhs[i][d] : 0.0;
-            x[i]              = active ? rhs[i][d] / lumped_mass[i] : 0.0;
+            x[i]              = !active ? 0.0 :
+                                previous[i][d] != 0 ? previous[i][d] :
+                                                      rhs[i][d] / lumped_mass[i];
           }
+        std::vector<types::global_dof_index> fixed;
+        for (const auto i : trilinos->owned)
+          if (constrained[i] & (1u << d))
+            {
+              fixed.push_back(i);
+              b[i] = x[i] = 0;
+            }
         b.compress(VectorOperation::insert);
         x.compress(VectorOperation::insert);
         const double norm = b.l2_norm();
         if (norm == 0)
           {
             for (const auto i : trilinos->owned)
-              solution[i][d] = 0;
+              solution[i][d] = previous[i][d] = 0;
             continue;
           }
         SolverControl control(parameters.max_iterations,
@@ -161,7 +220,10 @@ namespace dcmpm
         SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
         try
           {
-            cg.solve(trilinos->matrix, x, b, trilinos->preconditioner);
+            cg.solve(ConstrainedMatrix(trilinos->matrix, fixed),
+                     x,
+                     b,
+                     trilinos->preconditioner);
           }
         catch (const SolverControl::NoConvergence &)
           {
@@ -179,7 +241,7 @@ namespace dcmpm
         iterations += control.last_step();
         residual = std::max(residual, control.last_value() / norm);
         for (const auto i : trilinos->owned)
-          solution[i][d] = x[i];
+          solution[i][d] = previous[i][d] = x[i];
       }
   }
 
@@ -196,7 +258,11 @@ namespace dcmpm
             nodes.velocity[i] = nodes.momentum[i] / nodes.mass[i];
         return;
       }
-    solve(nodes.momentum, nodes.mass, nodes.velocity, "node velocities (eq. 12)");
+    solve(nodes.momentum,
+          nodes.mass,
+          nodes.velocity,
+          previous_velocity,
+          "node velocities (eq. 12)");
   }
 
 
@@ -220,7 +286,11 @@ namespace dcmpm
     std::vector<Tensor<1, dim>> impulse(n_nodes), du(n_nodes);
     for (unsigned int i = 0; i < n_nodes; ++i)
       impulse[i] = dt * (nodes.internal_force[i] + nodes.external_force[i]);
-    solve(impulse, nodes.mass, du, "Lagrangian velocities (eq. 19)");
+    solve(impulse,
+          nodes.mass,
+          du,
+          previous_increment,
+          "Lagrangian velocities (eq. 19)");
     for (unsigned int i = 0; i < n_nodes; ++i)
       nodes.lagrangian_velocity[i] =
         (nodes.mass[i] > 0 ? nodes.velocity[i] + du[i] : Tensor<1, dim>());

@@ -55,6 +55,7 @@ namespace dcmpm
     , mass_solver(grid,
                   parameters.algorithm.mass_matrix,
                   parameters.consistent_mass,
+                  boundary_conditions.constrained_components(grid.n_nodes()),
                   communicator)
     , monitor(parameters.stability)
   {
@@ -99,6 +100,7 @@ namespace dcmpm
     nodes.reinit(grid.n_nodes());
     energies.evaluate(particles, 0.0);
     monitor.initialize(energies);
+    record.staggered_total_energy = energies.total();
     update_record();
   }
 
@@ -227,8 +229,13 @@ namespace dcmpm
   Simulator<dim>::update_particles(const double dt)
   {
     TimerOutput::Scope t(*timer, "5 grid to particles");
-    const double particle_change =
-      transfer.grid_to_particles(grid, nodes, dt, particles);
+    const auto sums = transfer.grid_to_particles(grid, nodes, dt, particles);
+    // The staggered energy sum_p m_p u_p^n . u_p^{n+1} / 2 + U^n - W^n is
+    // what this explicit scheme conserves (for a linear spring exactly, as
+    // the leapfrog method does); K + U - W at one instant oscillates about
+    // it by O(omega dt). U^n and W^n are still those of the step's start.
+    record.staggered_total_energy =
+      0.5 * sums.old_times_new + energies.strain - energies.external_work;
 
     // The mass-matrix dissipation (eqs. 36-37): with u_p^{n+1} - u_p^n =
     // sum_i du_i S_i, the kinetic energy changes by
@@ -239,7 +246,7 @@ namespace dcmpm
     for (unsigned int i = 0; i < grid.n_nodes(); ++i)
       du[i] = nodes.lagrangian_velocity[i] - nodes.velocity[i];
     record.dissipation =
-      0.5 * (mass_solver.energy_norm(du, nodes.mass) - particle_change);
+      0.5 * (mass_solver.energy_norm(du, nodes.mass) - sums.change_squared);
     record.cumulative_dissipation += record.dissipation;
   }
 

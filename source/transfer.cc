@@ -50,13 +50,13 @@ namespace dcmpm
 
 
   template <int dim>
-  double
+  typename Transfer<dim>::KineticSums
   Transfer<dim>::grid_to_particles(const BackgroundGrid<dim> &grid,
                                    const NodeFields<dim>     &nodes,
                                    const double               dt,
                                    ParticleStore<dim>        &particles) const
   {
-    double change = 0;
+    KineticSums sums;
     for (unsigned int p = 0; p < particles.size(); ++p)
       {
         const auto    &cell_nodes = grid.cell_nodes(particles.cell[p]);
@@ -70,11 +70,13 @@ namespace dcmpm
             du += N[v] * (uL - un);
             u_mean += N[v] * (uL + un);
           }
+        sums.change_squared += particles.mass[p] * du.norm_square();
+        sums.old_times_new +=
+          particles.mass[p] * (particles.velocity[p] * (particles.velocity[p] + du));
         particles.velocity[p] += du;
         particles.position[p] += (0.5 * dt) * u_mean;
-        change += particles.mass[p] * du.norm_square();
       }
-    return change;
+    return sums;
   }
 
 

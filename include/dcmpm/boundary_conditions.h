@@ -40,6 +40,16 @@ namespace dcmpm
       return fixed_nodes;
     }
 
+    /**
+     * For each node, bit d is set when velocity component d is zero by a
+     * condition: all components of fixed nodes, component d of slip nodes
+     * whose normal is the d-th axis. The consistent mass solve eliminates
+     * these components inside the linear system; slip conditions with other
+     * normals are imposed after the solve by apply().
+     */
+    std::vector<unsigned char>
+    constrained_components(const unsigned int n_nodes) const;
+
     /// Number of nodes with at least one constrained normal direction.
     unsigned int
     n_slip_nodes() const

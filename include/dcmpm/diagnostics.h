@@ -101,6 +101,11 @@ namespace dcmpm
     double dissipation = 0;
     /// D summed over all steps so far.
     double cumulative_dissipation = 0;
+    /// The staggered total energy of the step from t^n to t^{n+1}:
+    /// sum_p m_p u_p^n . u_p^{n+1} / 2 + U^n - W^n. The explicit scheme
+    /// conserves it (exactly for a linear oscillator, like leapfrog), while
+    /// K + U - W at one instant oscillates about it by O(omega dt).
+    double staggered_total_energy = 0;
     /// CG iterations of the step (consistent mass) and largest residual.
     unsigned int cg_iterations = 0;
     double       cg_residual   = 0;

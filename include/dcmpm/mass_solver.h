@@ -55,10 +55,17 @@ namespace dcmpm
   class MassSolver
   {
   public:
-    MassSolver(const BackgroundGrid<dim> &     grid,
-               const MassMatrixType            type,
-               const ConsistentMassParameters &parameters,
-               const MPI_Comm                  communicator);
+    /**
+     * @p constrained has, per node, bit d set when velocity component d is
+     * prescribed to zero (BoundaryConditions::constrained_components()); the
+     * consistent solves eliminate those unknowns, so that the projection
+     * (12) and the update (19) hold on the remaining ones.
+     */
+    MassSolver(const BackgroundGrid<dim> &        grid,
+               const MassMatrixType               type,
+               const ConsistentMassParameters &   parameters,
+               const std::vector<unsigned char> &constrained,
+               const MPI_Comm                     communicator);
 
     ~MassSolver();
 
@@ -117,15 +124,20 @@ namespace dcmpm
   private:
     struct TrilinosObjects;
     std::unique_ptr<TrilinosObjects> trilinos;
+    std::vector<unsigned char>       constrained;
     MassMatrixType                   type;
     ConsistentMassParameters         parameters;
     unsigned int                     iterations = 0;
     double                           residual   = 0;
 
+    /// The solutions of the previous step: the CG starting values.
+    std::vector<Tensor<1, dim>> previous_velocity, previous_increment;
+
     void
     solve(const std::vector<Tensor<1, dim>> &rhs,
           const std::vector<double> &        lumped_mass,
           std::vector<Tensor<1, dim>> &      solution,
+          std::vector<Tensor<1, dim>> &      previous,
           const char *                       what);
   };
 } // namespace dcmpm

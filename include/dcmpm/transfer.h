@@ -44,10 +44,18 @@ namespace dcmpm
     /**
      * G2P: u_p += sum_i (u_i^L - u_i^n) S_i(x_p^n) (eq. 10) and
      * x_p += dt/2 sum_i (u_i^L + u_i^n) S_i(x_p^n) (eq. 11): positions move
-     * with the unweighted velocities. Returns sum_p m_p |u_p^{n+1} - u_p^n|^2,
-     * the particle side of the energy identity (25).
+     * with the unweighted velocities. Returns the sums the energy
+     * bookkeeping needs.
      */
-    double
+    struct KineticSums
+    {
+      /// sum_p m_p |u_p^{n+1} - u_p^n|^2: the particle side of eq. (25).
+      double change_squared = 0;
+      /// sum_p m_p u_p^n . u_p^{n+1}: twice the staggered kinetic energy.
+      double old_times_new = 0;
+    };
+
+    KineticSums
     grid_to_particles(const BackgroundGrid<dim> &grid,
                       const NodeFields<dim>     &nodes,
                       const double               dt,
