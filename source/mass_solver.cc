@@ -8,6 +8,7 @@
 
 #include <deal.II/dofs/dof_handler.h>
 
+#include <deal.II/lac/diagonal_matrix.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/solver_cg.h>
@@ -25,7 +26,11 @@ namespace dcmpm
   {
     IndexSet                               owned;
     TrilinosWrappers::SparseMatrix         matrix;
-    TrilinosWrappers::PreconditionJacobi   preconditioner;
+    /// The inverse lumped masses: M_L^{-1} M has its spectrum in a fixed
+    /// interval (about [1/3, 1] per direction for Q1 on uniform particle
+    /// distributions), so CG needs a mesh-independent number of steps;
+    /// measured against Jacobi (diag m_ii) in doc/mass_matrix.md.
+    DiagonalMatrix<TrilinosWrappers::MPI::Vector> preconditioner;
     mutable TrilinosWrappers::MPI::Vector  x, b;
   };
 
@@ -165,7 +170,12 @@ namespace dcmpm
       if (!(nodes.mass[i] > 0))
         matrix.set(i, i, 1.0);
     matrix.compress(VectorOperation::insert);
-    trilinos->preconditioner.initialize(matrix);
+    TrilinosWrappers::MPI::Vector &inverse =
+      trilinos->preconditioner.get_vector();
+    inverse.reinit(trilinos->owned, matrix.get_mpi_communicator());
+    for (const auto i : trilinos->owned)
+      inverse[i] = (nodes.mass[i] > 0 ? 1.0 / nodes.mass[i] : 1.0);
+    inverse.compress(VectorOperation::insert);
     iterations = 0;
     residual   = 0;
   }
