@@ -137,7 +137,7 @@ namespace dcmpm
                       const double              time,
                       const double              dt,
                       const EnergyBalance<dim> &energies,
-                      const StepRecord<dim> &   record)
+                      const StepRecord<dim>    &record)
   {
     out << step << ',' << time << ',' << dt << ',' << energies.kinetic << ','
         << energies.strain << ',' << energies.external_work << ','

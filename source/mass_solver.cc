@@ -7,7 +7,6 @@
 #include <deal.II/base/index_set.h>
 
 #include <deal.II/dofs/dof_handler.h>
-
 #include <deal.II/lac/diagonal_matrix.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/full_matrix.h>
@@ -24,14 +23,14 @@ namespace dcmpm
   template <int dim>
   struct MassSolver<dim>::TrilinosObjects
   {
-    IndexSet                               owned;
-    TrilinosWrappers::SparseMatrix         matrix;
+    IndexSet                       owned;
+    TrilinosWrappers::SparseMatrix matrix;
     /// The inverse lumped masses: M_L^{-1} M has its spectrum in a fixed
     /// interval (about [1/3, 1] per direction for Q1 on uniform particle
     /// distributions), so CG needs a mesh-independent number of steps;
     /// measured against Jacobi (diag m_ii) in doc/mass_matrix.md.
     DiagonalMatrix<TrilinosWrappers::MPI::Vector> preconditioner;
-    mutable TrilinosWrappers::MPI::Vector  x, b;
+    mutable TrilinosWrappers::MPI::Vector         x, b;
   };
 
 
@@ -47,14 +46,14 @@ namespace dcmpm
     class ConstrainedMatrix
     {
     public:
-      ConstrainedMatrix(const TrilinosWrappers::SparseMatrix &matrix,
+      ConstrainedMatrix(const TrilinosWrappers::SparseMatrix       &matrix,
                         const std::vector<types::global_dof_index> &fixed)
         : matrix(matrix)
         , fixed(fixed)
       {}
 
       void
-      vmult(TrilinosWrappers::MPI::Vector &      dst,
+      vmult(TrilinosWrappers::MPI::Vector       &dst,
             const TrilinosWrappers::MPI::Vector &src) const
       {
         if (fixed.empty())
@@ -72,20 +71,20 @@ namespace dcmpm
       }
 
     private:
-      const TrilinosWrappers::SparseMatrix &        matrix;
+      const TrilinosWrappers::SparseMatrix       &matrix;
       const std::vector<types::global_dof_index> &fixed;
-      mutable TrilinosWrappers::MPI::Vector         tmp;
+      mutable TrilinosWrappers::MPI::Vector       tmp;
     };
   } // namespace
 
 
 
   template <int dim>
-  MassSolver<dim>::MassSolver(const BackgroundGrid<dim> &        grid,
-                              const MassMatrixType               type,
-                              const ConsistentMassParameters &   parameters,
+  MassSolver<dim>::MassSolver(const BackgroundGrid<dim>        &grid,
+                              const MassMatrixType              type,
+                              const ConsistentMassParameters   &parameters,
                               const std::vector<unsigned char> &constrained,
-                              const MPI_Comm                     communicator)
+                              const MPI_Comm                    communicator)
     : constrained(constrained)
     , type(type)
     , parameters(parameters)
@@ -114,17 +113,17 @@ namespace dcmpm
 
   template <int dim>
   void
-  MassSolver<dim>::assemble(const BackgroundGrid<dim> &     grid,
-                            const ParticleStore<dim> &      particles,
-                            const Transfer<dim> &           transfer,
-                            const NodeFields<dim> &         nodes,
+  MassSolver<dim>::assemble(const BackgroundGrid<dim>      &grid,
+                            const ParticleStore<dim>       &particles,
+                            const Transfer<dim>            &transfer,
+                            const NodeFields<dim>          &nodes,
                             const DistributionCoefficients &coefficients)
   {
     if (type != MassMatrixType::consistent)
       return;
-    constexpr unsigned int n = Q1<dim>::n_nodes;
+    constexpr unsigned int          n      = Q1<dim>::n_nodes;
     TrilinosWrappers::SparseMatrix &matrix = trilinos->matrix;
-    matrix = 0;
+    matrix                                 = 0;
 
     FullMatrix<double>                   local(n, n);
     std::vector<types::global_dof_index> indices(n);
@@ -150,11 +149,10 @@ namespace dcmpm
           // and it needs no access to rows owned by other processes.
           for (unsigned int a = 0; a < n; ++a)
             for (unsigned int b = 0; b < n; ++b)
-              if (a != b &&
-                  (coefficients.mass_ratio(cell_nodes[a]) <
-                     parameters.remedy_threshold ||
-                   coefficients.mass_ratio(cell_nodes[b]) <
-                     parameters.remedy_threshold))
+              if (a != b && (coefficients.mass_ratio(cell_nodes[a]) <
+                               parameters.remedy_threshold ||
+                             coefficients.mass_ratio(cell_nodes[b]) <
+                               parameters.remedy_threshold))
                 {
                   local(a, a) += local(a, b);
                   local(a, b) = 0;
@@ -185,10 +183,10 @@ namespace dcmpm
   template <int dim>
   void
   MassSolver<dim>::solve(const std::vector<Tensor<1, dim>> &rhs,
-                         const std::vector<double> &        lumped_mass,
-                         std::vector<Tensor<1, dim>> &      solution,
-                         std::vector<Tensor<1, dim>> &      previous,
-                         const char *                       what)
+                         const std::vector<double>         &lumped_mass,
+                         std::vector<Tensor<1, dim>>       &solution,
+                         std::vector<Tensor<1, dim>>       &previous,
+                         const char                        *what)
   {
     if (previous.size() != rhs.size())
       previous.assign(rhs.size(), Tensor<1, dim>());
@@ -203,7 +201,7 @@ namespace dcmpm
           {
             const bool active = lumped_mass[i] > 0;
             b[i]              = active ? rhs[i][d] : 0.0;
-            x[i]              = !active ? 0.0 :
+            x[i]              = !active             ? 0.0 :
                                 previous[i][d] != 0 ? previous[i][d] :
                                                       rhs[i][d] / lumped_mass[i];
           }
@@ -240,9 +238,9 @@ namespace dcmpm
             std::ostringstream message;
             message << "The consistent-mass CG solve for the " << what
                     << " did not converge: residual "
-                    << control.last_value() / norm
-                    << " (relative) after " << control.last_step()
-                    << " iterations, tolerance " << parameters.tolerance
+                    << control.last_value() / norm << " (relative) after "
+                    << control.last_step() << " iterations, tolerance "
+                    << parameters.tolerance
                     << ". Raise 'Consistent mass/Maximum CG iterations', "
                        "loosen 'CG tolerance', or use 'Small mass remedy = "
                        "lump small nodes'.";
@@ -320,8 +318,8 @@ namespace dcmpm
           sum += lumped_mass[i] * du[i].norm_square();
         return sum;
       }
-    TrilinosWrappers::MPI::Vector &x   = trilinos->x;
-    TrilinosWrappers::MPI::Vector &y   = trilinos->b;
+    TrilinosWrappers::MPI::Vector &x = trilinos->x;
+    TrilinosWrappers::MPI::Vector &y = trilinos->b;
     for (unsigned int d = 0; d < dim; ++d)
       {
         for (const auto i : trilinos->owned)

@@ -657,8 +657,7 @@ namespace dcmpm
                                      "Subsection/Entry=value.");
       std::vector<std::string> path =
         Utilities::split_string_list(assignment.substr(0, equal), '/');
-      const std::string value =
-        Utilities::trim(assignment.substr(equal + 1));
+      const std::string value = Utilities::trim(assignment.substr(equal + 1));
       const std::string entry = path.back();
       path.pop_back();
       for (const std::string &section : path)
@@ -679,9 +678,9 @@ namespace dcmpm
     }
 
     Parameters
-    read_text(const std::string &             text,
-              const std::string &             filename,
-              const std::string &             input_directory,
+    read_text(const std::string              &text,
+              const std::string              &filename,
+              const std::string              &input_directory,
               const std::vector<std::string> &overrides = {})
     {
       unsigned int n_bodies = 1;
@@ -729,7 +728,7 @@ namespace dcmpm
 
 
   Parameters
-  Parameters::read_file(const std::string &             filename,
+  Parameters::read_file(const std::string              &filename,
                         const std::vector<std::string> &overrides)
   {
     std::ifstream in(filename);

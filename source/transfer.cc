@@ -72,7 +72,8 @@ namespace dcmpm
           }
         sums.change_squared += particles.mass[p] * du.norm_square();
         sums.old_times_new +=
-          particles.mass[p] * (particles.velocity[p] * (particles.velocity[p] + du));
+          particles.mass[p] *
+          (particles.velocity[p] * (particles.velocity[p] + du));
         particles.velocity[p] += du;
         particles.position[p] += (0.5 * dt) * u_mean;
       }

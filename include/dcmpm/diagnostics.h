@@ -131,7 +131,7 @@ namespace dcmpm
           const double              time,
           const double              dt,
           const EnergyBalance<dim> &energies,
-          const StepRecord<dim> &   record);
+          const StepRecord<dim>    &record);
 
   private:
     std::ofstream out;

@@ -61,20 +61,20 @@ namespace dcmpm
      * consistent solves eliminate those unknowns, so that the projection
      * (12) and the update (19) hold on the remaining ones.
      */
-    MassSolver(const BackgroundGrid<dim> &        grid,
-               const MassMatrixType               type,
-               const ConsistentMassParameters &   parameters,
+    MassSolver(const BackgroundGrid<dim>        &grid,
+               const MassMatrixType              type,
+               const ConsistentMassParameters   &parameters,
                const std::vector<unsigned char> &constrained,
-               const MPI_Comm                     communicator);
+               const MPI_Comm                    communicator);
 
     ~MassSolver();
 
     /// Build the consistent matrix (nothing for lumped).
     void
-    assemble(const BackgroundGrid<dim> &     grid,
-             const ParticleStore<dim> &      particles,
-             const Transfer<dim> &           transfer,
-             const NodeFields<dim> &         nodes,
+    assemble(const BackgroundGrid<dim>      &grid,
+             const ParticleStore<dim>       &particles,
+             const Transfer<dim>            &transfer,
+             const NodeFields<dim>          &nodes,
              const DistributionCoefficients &coefficients);
 
     /// nodes.velocity from nodes.momentum.
@@ -91,12 +91,12 @@ namespace dcmpm
     /// sum_i du_i . (M du)_i, for the energy identities and D.
     double
     energy_norm(const std::vector<Tensor<1, dim>> &du,
-                const std::vector<double> &        lumped_mass) const;
+                const std::vector<double>         &lumped_mass) const;
 
     /// Entry m_ij of the matrix in use (lumped: m_i delta_ij); for tests.
     double
-    entry(const unsigned int i,
-          const unsigned int j,
+    entry(const unsigned int     i,
+          const unsigned int     j,
           const NodeFields<dim> &nodes) const;
 
     /// Whether the consistent matrix is used.
@@ -135,10 +135,10 @@ namespace dcmpm
 
     void
     solve(const std::vector<Tensor<1, dim>> &rhs,
-          const std::vector<double> &        lumped_mass,
-          std::vector<Tensor<1, dim>> &      solution,
-          std::vector<Tensor<1, dim>> &      previous,
-          const char *                       what);
+          const std::vector<double>         &lumped_mass,
+          std::vector<Tensor<1, dim>>       &solution,
+          std::vector<Tensor<1, dim>>       &previous,
+          const char                        *what);
   };
 } // namespace dcmpm
 

@@ -113,7 +113,7 @@ namespace dcmpm
     SmallMassAlgorithm small_mass_algorithm =
       SmallMassAlgorithm::distribution_coefficients;
     /// The paper's alpha: a node is small when m_l < alpha max_{N(l)} m_j.
-    double        small_mass_threshold = 0.04;
+    double         small_mass_threshold = 0.04;
     LeavingPolicy  leaving_policy       = LeavingPolicy::error;
     MassMatrixType mass_matrix          = MassMatrixType::lumped;
   };
@@ -239,7 +239,7 @@ namespace dcmpm
      * pattern.
      */
     static Parameters
-    read_file(const std::string &             filename,
+    read_file(const std::string              &filename,
               const std::vector<std::string> &overrides);
 
     /// Same as read_file() but from a string; for tests.

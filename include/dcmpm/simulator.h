@@ -171,10 +171,10 @@ namespace dcmpm
     MassSolver<dim>                 mass_solver;
     StepRecord<dim>                 record;
     /// Initial position of the probe particle.
-    Point<dim> probe_origin;
-    Transfer<dim>                   transfer;
-    EnergyBalance<dim>              energies;
-    StabilityMonitor<dim>           monitor;
+    Point<dim>            probe_origin;
+    Transfer<dim>         transfer;
+    EnergyBalance<dim>    energies;
+    StabilityMonitor<dim> monitor;
 
     std::unique_ptr<Function<dim, double>> body_force;
     /// Set when the body force does not depend on x or t: its value.

@@ -8,10 +8,10 @@
 
 #include <dcmpm/exceptions.h>
 
+#include <iostream>
+
 #include "../bar_wave.h"
 #include "../tests.h"
-
-#include <iostream>
 
 using namespace dcmpm;
 
@@ -23,8 +23,8 @@ main(int argc, char **argv)
 
   const std::string prm = SOURCE_DIR "/../../prm/vibrating_bar_1d.prm";
   {
-    Simulator<1> simulator(Parameters::read_file(
-      prm, {"Algorithm/Mass matrix=consistent"}));
+    Simulator<1> simulator(
+      Parameters::read_file(prm, {"Algorithm/Mass matrix=consistent"}));
     const bar::Record record    = bar::run_and_record(simulator, 80);
     const double      period    = record.measured_period();
     const double      amplitude = record.measured_amplitude();

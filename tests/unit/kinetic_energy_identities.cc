@@ -20,10 +20,10 @@
 
 #include <deal.II/fe/fe_q.h>
 
-#include "../tests.h"
-
 #include <iostream>
 #include <map>
+
+#include "../tests.h"
 
 using namespace dcmpm;
 
@@ -71,9 +71,9 @@ subsection Body 0
   set Initial velocity = 0.1 - 2 * (y - 0.494) + 0.3 * x * x; 0.05 + 2 * (x - 0.513)
 end
 )"));
-        const auto &particles = simulator.get_particles();
-        const auto &grid      = simulator.get_grid();
-        const auto &nodes     = simulator.get_nodes();
+        const auto  &particles      = simulator.get_particles();
+        const auto  &grid           = simulator.get_grid();
+        const auto  &nodes          = simulator.get_nodes();
         double       worst_identity = 0, worst_d = 0, smallest_d = 1e300;
         unsigned int small_nodes = 0;
         while (!simulator.finished())
@@ -86,15 +86,16 @@ end
             simulator.advance();
             const double dk = simulator.get_energies().kinetic - k0;
             small_nodes =
-              std::max(small_nodes, simulator.get_coefficients().n_small_nodes());
+              std::max(small_nodes,
+                       simulator.get_coefficients().n_small_nodes());
 
             // sum_i (u_i + du_i/2) . (M du)_i and D from the particles
             double u_m_du = 0, du_m_du = 0, d = 0;
             for (unsigned int p = 0; p < cells.size(); ++p)
               {
-                const auto    &n = grid.cell_nodes(cells[p]);
-                Tensor<1, 2>   u_p, du_p;
-                double         S[4];
+                const auto  &n = grid.cell_nodes(cells[p]);
+                Tensor<1, 2> u_p, du_p;
+                double       S[4];
                 for (unsigned int a = 0; a < 4; ++a)
                   {
                     S[a] = fe.shape_value(a, reference[p]);
@@ -108,8 +109,10 @@ end
                   for (unsigned int b = 0; b < 4; ++b)
                     {
                       const Tensor<1, 2> jump =
-                        (nodes.lagrangian_velocity[n[a]] - nodes.velocity[n[a]]) -
-                        (nodes.lagrangian_velocity[n[b]] - nodes.velocity[n[b]]);
+                        (nodes.lagrangian_velocity[n[a]] -
+                         nodes.velocity[n[a]]) -
+                        (nodes.lagrangian_velocity[n[b]] -
+                         nodes.velocity[n[b]]);
                       d += 0.25 * masses[p] * S[a] * S[b] * jump.norm_square();
                     }
               }
@@ -125,10 +128,11 @@ end
                       nodes.lagrangian_velocity[i] - nodes.velocity[i];
                     rhs += nodes.mass[i] * (nodes.velocity[i] + 0.5 * du) * du;
                   }
-                worst_d = std::max(worst_d,
-                                   std::abs(simulator.get_step_record().dissipation -
-                                            d) /
-                                     std::max(d, 1e-300));
+                worst_d =
+                  std::max(worst_d,
+                           std::abs(simulator.get_step_record().dissipation -
+                                    d) /
+                             std::max(d, 1e-300));
                 smallest_d = std::min(smallest_d, d);
               }
             worst_identity = std::max(worst_identity, std::abs(dk - rhs) / k0);
@@ -137,8 +141,9 @@ end
                   << " D " << worst_d << " smallest D " << smallest_d
                   << std::endl;
         deallog << mass << " mass, small mass algorithm " << dca << ": "
-                << simulator.get_step() << " steps, small nodes present: "
-                << yes_no(small_nodes > 0) << std::endl;
+                << simulator.get_step()
+                << " steps, small nodes present: " << yes_no(small_nodes > 0)
+                << std::endl;
         deallog << "  kinetic-energy identity (eq. "
                 << (mass == "consistent" ? "26" : "36")
                 << ") to 1e-10: " << yes_no(worst_identity < 1e-10)

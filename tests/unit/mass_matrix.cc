@@ -18,9 +18,9 @@
 
 #include <deal.II/fe/fe_q.h>
 
-#include "../tests.h"
-
 #include <fstream>
+
+#include "../tests.h"
 
 using namespace dcmpm;
 
@@ -63,7 +63,7 @@ main(int argc, char **argv)
         one_d + "subsection Consistent mass\n  set Small mass remedy = " +
         remedy + "\n  set Remedy threshold = 0.4\nend\n"));
       simulator.advance();
-      const auto        &grid = simulator.get_grid();
+      const auto               &grid = simulator.get_grid();
       std::vector<unsigned int> node(3);
       for (unsigned int i = 0; i < 3; ++i)
         node[static_cast<unsigned int>(grid.node_position(i)[0] + 0.5)] = i;
@@ -74,8 +74,10 @@ main(int argc, char **argv)
           deallog << "  row " << a << ":";
           for (unsigned int b = 0; b < 3; ++b)
             {
-              const double m = simulator.get_mass_solver().entry(
-                node[a], node[b], simulator.get_nodes());
+              const double m =
+                simulator.get_mass_solver().entry(node[a],
+                                                  node[b],
+                                                  simulator.get_nodes());
               sum += m;
               deallog << ' ' << m;
             }
@@ -109,8 +111,8 @@ subsection Body 0
   set Particles per cell per direction = 2
 end
 )"));
-      const auto &particles = simulator.get_particles();
-      const auto &grid      = simulator.get_grid();
+      const auto  &particles = simulator.get_particles();
+      const auto  &grid      = simulator.get_grid();
       // sum_p m_p S_i S_j with deal.II's element, at the positions of the
       // start of the step
       FullMatrix<double> expected(grid.n_nodes(), grid.n_nodes());
@@ -140,8 +142,7 @@ end
                 expected(i, i) += expected(i, j);
                 expected(i, j) = 0;
               }
-      double      difference = 0, asymmetry = 0, row_sum_error = 0,
-             largest = 0;
+      double difference = 0, asymmetry = 0, row_sum_error = 0, largest = 0;
       unsigned int small_couplings = 0;
       for (unsigned int i = 0; i < grid.n_nodes(); ++i)
         {
@@ -175,7 +176,8 @@ end
               << yes_no(asymmetry < 1e-14 * largest) << std::endl;
       deallog << "  row sums equal the lumped masses to 1e-14 relative: "
               << yes_no(row_sum_error < 1e-14 * largest) << std::endl;
-      deallog << "  off-diagonal entries of nodes below the remedy threshold left: "
-              << (small_couplings == 0 ? "none" : "some") << std::endl;
+      deallog
+        << "  off-diagonal entries of nodes below the remedy threshold left: "
+        << (small_couplings == 0 ? "none" : "some") << std::endl;
     }
 }
