@@ -242,11 +242,12 @@ namespace dcmpm
     // sum_i (u_i^n + du_i/2) . (M du)_i - D, D = (du . M du - sum_p m_p
     // |du_p|^2) / 2, which is zero for the particle-built consistent matrix
     // and the D of eq. (37) for the lumped one.
-    std::vector<Tensor<1, dim>> du(grid.n_nodes());
     for (unsigned int i = 0; i < grid.n_nodes(); ++i)
-      du[i] = nodes.lagrangian_velocity[i] - nodes.velocity[i];
+      nodes.velocity_change[i] =
+        nodes.lagrangian_velocity[i] - nodes.velocity[i];
     record.dissipation =
-      0.5 * (mass_solver.energy_norm(du, nodes.mass) - sums.change_squared);
+      0.5 * (mass_solver.energy_norm(nodes.velocity_change, nodes.mass) -
+             sums.change_squared);
     record.cumulative_dissipation += record.dissipation;
   }
 

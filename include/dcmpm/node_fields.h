@@ -32,6 +32,8 @@ namespace dcmpm
     std::vector<Tensor<1, dim>> lagrangian_velocity;
     /// DC-weighted Lagrangian velocity sum_i C_li u_i^L (eq. 29).
     std::vector<Tensor<1, dim>> weighted_velocity;
+    /// du = u^L - u^n, for the energy bookkeeping.
+    std::vector<Tensor<1, dim>> velocity_change;
 
     /// Size every field for @p n_nodes nodes and set it to zero.
     void
@@ -44,6 +46,7 @@ namespace dcmpm
       external_force.assign(n_nodes, Tensor<1, dim>());
       lagrangian_velocity.assign(n_nodes, Tensor<1, dim>());
       weighted_velocity.assign(n_nodes, Tensor<1, dim>());
+      velocity_change.assign(n_nodes, Tensor<1, dim>());
     }
   };
 } // namespace dcmpm
