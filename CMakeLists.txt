@@ -21,6 +21,11 @@ add_executable(dcmpm ${CMAKE_SOURCE_DIR}/source/main.cc)
 deal_ii_setup_target(dcmpm)
 target_link_libraries(dcmpm dcmpm_lib)
 
+option(DCMPM_BUILD_BENCH "Build the benchmark in bench/" ON)
+if(DCMPM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
 option(DCMPM_BUILD_TESTS "Set up the deal.II test harness in tests/" ON)
 if(DCMPM_BUILD_TESTS)
   enable_testing()

@@ -255,7 +255,8 @@ namespace dcmpm
         xi = Point<dim>();
         for (unsigned int d = 0; d < dim; ++d)
           xi[d] = 0.5;
-        bool converged = false;
+        bool   converged     = false;
+        double previous_size = std::numeric_limits<double>::max();
         for (unsigned int iteration = 0; iteration < 30; ++iteration)
           {
             double         values[nodes_per_cell];
@@ -273,11 +274,19 @@ namespace dcmpm
               return false;
             const Tensor<1, dim> step = invert(jacobian) * residual;
             xi -= step;
-            if (step.norm() < 1e-14)
+            // In reference coordinates, so 1e-12 is 1e-12 of the cell size.
+            // Round-off in x(xi) is about 1e-16 |x| / h in these units,
+            // which for small cells far from the origin is larger: there
+            // the iteration stalls at that level, which counts as
+            // converged too.
+            const double size = step.norm();
+            if (size < 1e-12 ||
+                (iteration > 3 && size > 0.5 * previous_size && size < 1e-8))
               {
                 converged = true;
                 break;
               }
+            previous_size = size;
             if (xi.norm() > 10)
               return false;
           }

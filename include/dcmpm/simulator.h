@@ -152,6 +152,13 @@ namespace dcmpm
       return energies;
     }
 
+    /// Wall time per phase of advance() (deal.II's TimerOutput).
+    const TimerOutput &
+    get_timer() const
+    {
+      return *timer;
+    }
+
     /// Number of particles removed because they left the mesh.
     unsigned int
     n_removed_particles() const

@@ -1,5 +1,6 @@
 // Relocation after a move: particles displaced by up to 1.5 cell sizes in a
-// Cartesian and a randomly distorted (non-Cartesian) mesh, in 2D and 3D,
+// Cartesian and a randomly distorted (non-Cartesian) mesh, in 2D and 3D, and
+// on a fine distorted mesh at and far from the origin,
 // must land in the cell that deal.II's GridTools::find_active_cell_around_point
 // finds, with reference coordinates in [0, 1]^dim that MappingQ1 maps back to
 // the particle's position; particles moved out of the domain are reported.
@@ -20,12 +21,14 @@ using namespace dcmpm;
 
 template <int dim>
 void
-check(const double distortion)
+check(const double       distortion,
+      const unsigned int n_cells = (dim == 2 ? 8 : 4),
+      const double       offset  = 0)
 {
   MeshParameters mesh;
-  mesh.lower_corner.assign(dim, 0.0);
-  mesh.upper_corner.assign(dim, 1.0);
-  mesh.subdivisions.assign(dim, dim == 2 ? 8 : 4);
+  mesh.lower_corner.assign(dim, offset);
+  mesh.upper_corner.assign(dim, offset + 1.0);
+  mesh.subdivisions.assign(dim, n_cells);
   mesh.random_distortion = distortion;
   const BackgroundGrid<dim> grid(mesh, ".", MPI_COMM_WORLD);
   const double              h = 1.0 / mesh.subdivisions[0];
@@ -50,10 +53,10 @@ check(const double distortion)
       {
         double &x = particles.position[p][d];
         x += 1.5 * h * (2 * unit(random) - 1);
-        x = std::min(0.999, std::max(0.001, x));
+        x = std::min(offset + 0.999, std::max(offset + 0.001, x));
       }
   for (unsigned int p = n - 5; p < n; ++p)
-    particles.position[p][0] = 1.2;
+    particles.position[p][0] = offset + 1.2;
 
   const std::vector<unsigned int> old_cells = particles.cell;
   std::vector<unsigned int>       outside;
@@ -92,8 +95,10 @@ check(const double distortion)
         ++changed;
     }
   deallog << dim << "D, " << (distortion > 0 ? "distorted" : "Cartesian")
-          << " mesh: all cells Cartesian: "
-          << yes_no(grid.all_cells_cartesian()) << std::endl;
+          << " mesh of " << n_cells << "^" << dim << " cells at offset "
+          << offset
+          << ": all cells Cartesian: " << yes_no(grid.all_cells_cartesian())
+          << std::endl;
   deallog << "  more than half of the particles changed cell: "
           << yes_no(changed > n / 2) << std::endl;
   deallog << "  particles in the wrong cell: " << wrong_cell << std::endl;
@@ -114,4 +119,9 @@ main(int argc, char **argv)
   check<2>(0.25);
   check<3>(0.0);
   check<3>(0.25);
+  // small cells far from the origin: round-off in the Q1 map is far above
+  // 1e-14 of the cell size there (a Newton tolerance that was too tight
+  // once lost particles inside such meshes)
+  check<2>(0.2, 256, 0);
+  check<2>(0.2, 256, 100);
 }

@@ -1,0 +1,574 @@
+// dcmpm_bench: the cost of a dcmpm time step, side by side with two
+// references run by the same executable on the same problems:
+//  1. a minimal hand-written loop of the same arithmetic (structure of
+//     arrays, linear hat functions on a uniform grid, no mesh library, no
+//     DCA): the "speed of light" for this step;
+//  2. the same step on deal.II's Particles::ParticleHandler with
+//     FEPointEvaluation, written the way deal.II's tutorials would.
+// Problems (doc/performance.md): elastic, E = 1e6, nu = 0.3, rho = 1000,
+// v_x = 0.1 sin(3.14 x), dt = 0.1 h / c, lumped mass, DCA on; the middle
+// half of the unit square (256^2 cells) or cube (48^3 cells) filled with
+// 2^dim particles per cell; and the 2D problem on a perturbed mesh.
+//
+//   dcmpm_bench [quick]     ("quick": a tenth of the steps, for a smoke test)
+
+#include <dcmpm/particle_store.h>
+#include <dcmpm/simulator.h>
+
+#include <deal.II/base/timer.h>
+
+#include <deal.II/dofs/dof_handler.h>
+
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/mapping_q1.h>
+
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/grid/tria.h>
+
+#include <deal.II/lac/vector.h>
+
+#include <deal.II/matrix_free/fe_point_evaluation.h>
+
+#include <deal.II/particles/particle_handler.h>
+
+#include <array>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <map>
+
+using namespace dealii;
+
+namespace
+{
+  constexpr double youngs_modulus = 1e6, poisson_ratio = 0.3, density = 1000;
+
+  double
+  lambda()
+  {
+    return youngs_modulus * poisson_ratio /
+           ((1 + poisson_ratio) * (1 - 2 * poisson_ratio));
+  }
+
+  double
+  mu()
+  {
+    return youngs_modulus / (2 * (1 + poisson_ratio));
+  }
+
+  double
+  time_step(const unsigned int cells)
+  {
+    return 0.1 * (1.0 / cells) / std::sqrt((lambda() + 2 * mu()) / density);
+  }
+
+  struct Result
+  {
+    double                        seconds        = 0;
+    double                        particle_steps = 0;
+    std::map<std::string, double> phases;
+    double
+    rate() const
+    {
+      return particle_steps / seconds;
+    }
+  };
+
+  // ------------------------------------------------------------------
+  // dcmpm
+  template <int dim>
+  Result
+  run_dcmpm(const unsigned int cells,
+            const unsigned int steps,
+            const double       distortion,
+            const bool         dca,
+            std::size_t &      bytes_per_particle)
+  {
+    std::ostringstream prm;
+    prm << "set Dimension = " << dim << "\n"
+        << "subsection Simulation\n  set End time = 1e9\n  set Time step = "
+        << time_step(cells) << "\n  set Maximum number of steps = " << steps
+        << "\nend\n"
+        << "subsection Mesh\n  set Subdivisions = " << cells
+        << "\n  set Random distortion = " << distortion << "\nend\n"
+        << "subsection Algorithm\n  set Small mass algorithm = "
+        << (dca ? "distribution coefficients" : "none") << "\nend\n"
+        << "subsection Body 0\n  set Region = box\n"
+        << "  set Box lower corner = 0.25, 0.25, 0.25\n"
+        << "  set Box upper corner = 0.75, 0.75, 0.75\n"
+        << "  set Particles per cell per direction = 2\n"
+        << "  set Density = " << density << "\n  set Young's modulus = "
+        << youngs_modulus << "\n  set Poisson's ratio = " << poisson_ratio
+        << "\n  set Initial velocity = 0.1 * sin(3.14 * x); 0; 0\nend\n"
+        << "subsection Output\n  set Progress = false\nend\n";
+    dcmpm::Simulator<dim> simulator(dcmpm::Parameters::read_string(prm.str()));
+    bytes_per_particle = dcmpm::ParticleStore<dim>::bytes_per_particle();
+    Result result;
+    Timer  timer;
+    while (!simulator.finished())
+      {
+        result.particle_steps += simulator.get_particles().size();
+        simulator.advance();
+      }
+    result.seconds = timer.wall_time();
+    result.phases =
+      simulator.get_timer().get_summary_data(TimerOutput::total_wall_time);
+    return result;
+  }
+
+  // ------------------------------------------------------------------
+  // The hand-written loop: uniform grid on [0,1]^dim, n cells per direction.
+  template <int dim>
+  class HandWritten
+  {
+  public:
+    HandWritten(const unsigned int n)
+      : n(n)
+      , h(1.0 / n)
+    {
+      unsigned int n_nodes = 1;
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          stride[d] = n_nodes;
+          n_nodes *= n + 1;
+        }
+      node_mass.resize(n_nodes);
+      node_momentum.resize(n_nodes);
+      node_force.resize(n_nodes);
+      node_velocity.resize(n_nodes);
+      node_lagrangian.resize(n_nodes);
+      // 2 particles per cell per direction in the middle half
+      const unsigned int per_direction = n; // 2 * (n / 2)
+      const unsigned int total = Utilities::fixed_power<dim>(per_direction);
+      for (unsigned int k = 0; k < total; ++k)
+        {
+          std::array<double, dim> p;
+          unsigned int            rest = k;
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              p[d] = 0.25 + (rest % per_direction + 0.5) * (0.5 / per_direction);
+              rest /= per_direction;
+            }
+          x.push_back(p);
+          std::array<double, dim> u{};
+          u[0] = 0.1 * std::sin(3.14 * p[0]);
+          v.push_back(u);
+          const double volume = Utilities::fixed_power<dim>(h / 2);
+          vol.push_back(volume);
+          mass.push_back(density * volume);
+          sigma.push_back({});
+        }
+    }
+
+    unsigned int
+    size() const
+    {
+      return x.size();
+    }
+
+    void
+    step(const double dt)
+    {
+      constexpr unsigned int nc = 1u << dim;
+      std::fill(node_mass.begin(), node_mass.end(), 0.0);
+      std::fill(node_momentum.begin(), node_momentum.end(), Vec{});
+      std::fill(node_force.begin(), node_force.end(), Vec{});
+      unsigned int nodes[nc];
+      double       N[nc];
+      Vec          G[nc];
+      for (unsigned int p = 0; p < x.size(); ++p)
+        {
+          shape(x[p], nodes, N, G);
+          for (unsigned int a = 0; a < nc; ++a)
+            {
+              const unsigned int i = nodes[a];
+              node_mass[i] += mass[p] * N[a];
+              for (unsigned int c = 0; c < dim; ++c)
+                {
+                  node_momentum[i][c] += mass[p] * v[p][c] * N[a];
+                  double f = 0;
+                  for (unsigned int d = 0; d < dim; ++d)
+                    f -= vol[p] * sigma[p][c * dim + d] * G[a][d];
+                  node_force[i][c] += f;
+                }
+            }
+        }
+      for (unsigned int i = 0; i < node_mass.size(); ++i)
+        if (node_mass[i] > 0)
+          for (unsigned int c = 0; c < dim; ++c)
+            {
+              node_velocity[i][c] = node_momentum[i][c] / node_mass[i];
+              node_lagrangian[i][c] =
+                node_velocity[i][c] + dt * node_force[i][c] / node_mass[i];
+            }
+      const double l = lambda(), m2 = 2 * mu();
+      for (unsigned int p = 0; p < x.size(); ++p)
+        {
+          shape(x[p], nodes, N, G);
+          Vec    du{}, mean{};
+          double L[dim][dim] = {};
+          for (unsigned int a = 0; a < nc; ++a)
+            {
+              const unsigned int i = nodes[a];
+              for (unsigned int c = 0; c < dim; ++c)
+                {
+                  du[c] += N[a] * (node_lagrangian[i][c] - node_velocity[i][c]);
+                  mean[c] += N[a] * (node_lagrangian[i][c] + node_velocity[i][c]);
+                  for (unsigned int d = 0; d < dim; ++d)
+                    L[c][d] += node_lagrangian[i][c] * G[a][d];
+                }
+            }
+          for (unsigned int c = 0; c < dim; ++c)
+            {
+              v[p][c] += du[c];
+              x[p][c] += 0.5 * dt * mean[c];
+            }
+          // Jaumann rate of linear elasticity, as in dcmpm
+          double trace = 0;
+          for (unsigned int c = 0; c < dim; ++c)
+            trace += L[c][c];
+          std::array<double, dim * dim> s = sigma[p];
+          for (unsigned int c = 0; c < dim; ++c)
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                const double D = 0.5 * (L[c][d] + L[d][c]);
+                double       rotation = 0;
+                for (unsigned int e = 0; e < dim; ++e)
+                  rotation += 0.5 * (L[c][e] - L[e][c]) * s[e * dim + d] -
+                              s[c * dim + e] * 0.5 * (L[e][d] - L[d][e]);
+                sigma[p][c * dim + d] +=
+                  dt * ((c == d ? l * trace : 0.0) + m2 * D + rotation);
+              }
+          Tensor<2, dim> F;
+          for (unsigned int c = 0; c < dim; ++c)
+            for (unsigned int d = 0; d < dim; ++d)
+              F[c][d] = (c == d ? 1.0 : 0.0) + dt * L[c][d];
+          vol[p] *= determinant(F);
+        }
+    }
+
+    static constexpr std::size_t
+    bytes_per_particle()
+    {
+      return (2 * dim + 2 + dim * dim) * sizeof(double);
+    }
+
+  private:
+    using Vec = std::array<double, dim>;
+    const unsigned int n;
+    const double       h;
+    unsigned int       stride[dim];
+    std::vector<Vec>   x, v;
+    std::vector<double> mass, vol;
+    std::vector<std::array<double, dim * dim>> sigma;
+    std::vector<double> node_mass;
+    std::vector<Vec>    node_momentum, node_force, node_velocity,
+      node_lagrangian;
+
+    void
+    shape(const Vec &p, unsigned int *nodes, double *N, Vec *G) const
+    {
+      unsigned int base = 0;
+      double       w[dim][2], dw[dim][2];
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          const double s = p[d] / h;
+          const unsigned int i =
+            std::min(n - 1, static_cast<unsigned int>(std::max(0.0, s)));
+          const double xi = s - i;
+          base += i * stride[d];
+          w[d][0]  = 1 - xi;
+          w[d][1]  = xi;
+          dw[d][0] = -1 / h;
+          dw[d][1] = 1 / h;
+        }
+      for (unsigned int a = 0; a < (1u << dim); ++a)
+        {
+          unsigned int node  = base;
+          double       value = 1;
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              const unsigned int b = (a >> d) & 1u;
+              node += b * stride[d];
+              value *= w[d][b];
+            }
+          nodes[a] = node;
+          N[a]     = value;
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              double g = dw[d][(a >> d) & 1u];
+              for (unsigned int e = 0; e < dim; ++e)
+                if (e != d)
+                  g *= w[e][(a >> e) & 1u];
+              G[a][d] = g;
+            }
+        }
+    }
+  };
+
+  template <int dim>
+  Result
+  run_hand_written(const unsigned int cells, const unsigned int steps)
+  {
+    HandWritten<dim> loop(cells);
+    Result           result;
+    Timer            timer;
+    for (unsigned int s = 0; s < steps; ++s)
+      {
+        loop.step(time_step(cells));
+        result.particle_steps += loop.size();
+      }
+    result.seconds = timer.wall_time();
+    return result;
+  }
+
+  // ------------------------------------------------------------------
+  // deal.II's ParticleHandler with FEPointEvaluation. Properties:
+  // velocity (dim), stress (dim * dim), mass, volume.
+  template <int dim>
+  Result
+  run_particle_handler(const unsigned int cells,
+                       const unsigned int steps,
+                       const double       distortion)
+  {
+    Triangulation<dim> tria;
+    GridGenerator::subdivided_hyper_cube(tria, cells);
+    if (distortion > 0)
+      GridTools::distort_random(distortion, tria, true);
+    const MappingQ1<dim> mapping;
+    const FESystem<dim>  fe(FE_Q<dim>(1), dim);
+    DoFHandler<dim>      dof_handler(tria);
+    dof_handler.distribute_dofs(fe);
+
+    constexpr unsigned int n_properties = dim + dim * dim + 2;
+    Particles::ParticleHandler<dim> particles(tria, mapping, n_properties);
+    {
+      const unsigned int      per_direction = cells;
+      const unsigned int      total = Utilities::fixed_power<dim>(per_direction);
+      std::vector<Point<dim>> points(total);
+      for (unsigned int k = 0; k < total; ++k)
+        {
+          unsigned int rest = k;
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              points[k][d] =
+                0.25 + (rest % per_direction + 0.5) * (0.5 / per_direction);
+              rest /= per_direction;
+            }
+        }
+      particles.insert_particles(points);
+      const double volume = Utilities::fixed_power<dim>(0.5 / cells);
+      for (auto &particle : particles)
+        {
+          const ArrayView<double> p = particle.get_properties();
+          for (unsigned int k = 0; k < n_properties; ++k)
+            p[k] = 0;
+          p[0]                      = 0.1 * std::sin(3.14 * particle.get_location()[0]);
+          p[dim + dim * dim]        = density * volume;
+          p[dim + dim * dim + 1]    = volume;
+        }
+    }
+
+    const unsigned int  n = dof_handler.n_dofs();
+    Vector<double>      mass(n), momentum(n), force(n), velocity(n),
+      lagrangian(n);
+    FEPointEvaluation<dim, dim> evaluator(mapping,
+                                          fe,
+                                          update_values | update_gradients);
+    std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+    std::vector<double> local(fe.n_dofs_per_cell()), local2(fe.n_dofs_per_cell());
+    std::vector<Point<dim>> unit_points;
+    const double            dt = time_step(cells);
+    const double            l = lambda(), m2 = 2 * mu();
+
+    Result result;
+    Timer  timer;
+    for (unsigned int s = 0; s < steps; ++s)
+      {
+        result.particle_steps += particles.n_global_particles();
+        mass = 0;
+        momentum = 0;
+        force = 0;
+        for (const auto &cell : dof_handler.active_cell_iterators())
+          {
+            const auto range = particles.particles_in_cell(cell);
+            if (range.begin() == range.end())
+              continue;
+            unit_points.clear();
+            for (const auto &particle : range)
+              unit_points.push_back(particle.get_reference_location());
+            evaluator.reinit(cell, unit_points);
+            cell->get_dof_indices(dofs);
+            // mass, in every component
+            unsigned int q = 0;
+            for (const auto &particle : range)
+              {
+                const auto     p = particle.get_properties();
+                Tensor<1, dim> m;
+                for (unsigned int d = 0; d < dim; ++d)
+                  m[d] = p[dim + dim * dim];
+                evaluator.submit_value(m, q++);
+              }
+            evaluator.integrate(local, EvaluationFlags::values);
+            for (unsigned int i = 0; i < dofs.size(); ++i)
+              mass[dofs[i]] += local[i];
+            // momentum
+            q = 0;
+            for (const auto &particle : range)
+              {
+                const auto     p = particle.get_properties();
+                Tensor<1, dim> mv;
+                for (unsigned int d = 0; d < dim; ++d)
+                  mv[d] = p[dim + dim * dim] * p[d];
+                evaluator.submit_value(mv, q++);
+              }
+            evaluator.integrate(local, EvaluationFlags::values);
+            for (unsigned int i = 0; i < dofs.size(); ++i)
+              momentum[dofs[i]] += local[i];
+            // internal force -V sigma : grad phi
+            q = 0;
+            for (const auto &particle : range)
+              {
+                const auto     p = particle.get_properties();
+                Tensor<2, dim> vs;
+                for (unsigned int c = 0; c < dim; ++c)
+                  for (unsigned int d = 0; d < dim; ++d)
+                    vs[c][d] = -p[dim + dim * dim + 1] * p[dim + c * dim + d];
+                evaluator.submit_gradient(vs, q++);
+              }
+            evaluator.integrate(local, EvaluationFlags::gradients);
+            for (unsigned int i = 0; i < dofs.size(); ++i)
+              force[dofs[i]] += local[i];
+          }
+        for (unsigned int i = 0; i < n; ++i)
+          if (mass[i] > 0)
+            {
+              velocity[i]   = momentum[i] / mass[i];
+              lagrangian[i] = velocity[i] + dt * force[i] / mass[i];
+            }
+        for (const auto &cell : dof_handler.active_cell_iterators())
+          {
+            const auto range = particles.particles_in_cell(cell);
+            if (range.begin() == range.end())
+              continue;
+            unit_points.clear();
+            for (const auto &particle : range)
+              unit_points.push_back(particle.get_reference_location());
+            evaluator.reinit(cell, unit_points);
+            cell->get_dof_indices(dofs);
+            // du and the mean velocity at the particles, and grad u^L
+            for (unsigned int i = 0; i < dofs.size(); ++i)
+              {
+                local[i]  = lagrangian[dofs[i]] - velocity[dofs[i]];
+                local2[i] = lagrangian[dofs[i]] + velocity[dofs[i]];
+              }
+            evaluator.evaluate(local, EvaluationFlags::values);
+            std::vector<Tensor<1, dim>> du(unit_points.size());
+            for (unsigned int k = 0; k < du.size(); ++k)
+              du[k] = evaluator.get_value(k);
+            evaluator.evaluate(local2, EvaluationFlags::values);
+            std::vector<Tensor<1, dim>> mean(unit_points.size());
+            for (unsigned int k = 0; k < mean.size(); ++k)
+              mean[k] = evaluator.get_value(k);
+            for (unsigned int i = 0; i < dofs.size(); ++i)
+              local[i] = lagrangian[dofs[i]];
+            evaluator.evaluate(local, EvaluationFlags::gradients);
+            unsigned int k = 0;
+            for (auto &particle : range)
+              {
+                const ArrayView<double> p = particle.get_properties();
+                const Tensor<2, dim>    L = evaluator.get_gradient(k);
+                Point<dim>              x = particle.get_location();
+                for (unsigned int d = 0; d < dim; ++d)
+                  {
+                    p[d] += du[k][d];
+                    x[d] += 0.5 * dt * mean[k][d];
+                  }
+                particle.set_location(x);
+                Tensor<2, dim> sigma;
+                for (unsigned int c = 0; c < dim; ++c)
+                  for (unsigned int d = 0; d < dim; ++d)
+                    sigma[c][d] = p[dim + c * dim + d];
+                const Tensor<2, dim> D = 0.5 * (L + transpose(L));
+                const Tensor<2, dim> W = 0.5 * (L - transpose(L));
+                const Tensor<2, dim> rate =
+                  l * trace(D) * unit_symmetric_tensor<dim>() + m2 * D +
+                  W * sigma - sigma * W;
+                for (unsigned int c = 0; c < dim; ++c)
+                  for (unsigned int d = 0; d < dim; ++d)
+                    p[dim + c * dim + d] += dt * rate[c][d];
+                p[dim + dim * dim + 1] *=
+                  determinant(Tensor<2, dim>(unit_symmetric_tensor<dim>()) +
+                              dt * L);
+                ++k;
+              }
+          }
+        particles.sort_particles_into_subdomains_and_cells();
+      }
+    result.seconds = timer.wall_time();
+    return result;
+  }
+
+  void
+  print_phases(const Result &r)
+  {
+    double total = 0;
+    for (const auto &[name, seconds] : r.phases)
+      total += seconds;
+    std::cout << "    phases:";
+    for (const auto &[name, seconds] : r.phases)
+      std::cout << "  " << name << " " << std::fixed << std::setprecision(1)
+                << 100 * seconds / total << "%";
+    std::cout << std::defaultfloat << '\n';
+  }
+
+  template <int dim>
+  void
+  run_problem(const std::string &name,
+              const unsigned int cells,
+              const unsigned int steps,
+              const double       distortion,
+              const bool         with_references)
+  {
+    std::size_t  bytes = 0;
+    const Result dca   = run_dcmpm<dim>(cells, steps, distortion, true, bytes);
+    const Result plain = run_dcmpm<dim>(cells, steps, distortion, false, bytes);
+    std::cout << name << ": " << cells << "^" << dim << " cells, "
+              << dca.particle_steps / steps << " particles, " << steps
+              << " steps\n"
+              << std::setprecision(3) << "  dcmpm (DCA on)        "
+              << dca.rate() << " particle-steps/s\n";
+    print_phases(dca);
+    std::cout << "  dcmpm (DCA off)       " << plain.rate()
+              << " particle-steps/s; DCA overhead "
+              << 100 * (plain.rate() / dca.rate() - 1) << " %\n";
+    std::cout << "  dcmpm particle storage " << bytes << " bytes/particle\n";
+    if (with_references)
+      {
+        const Result hand = run_hand_written<dim>(cells, steps);
+        std::cout << "  hand-written loop     " << hand.rate()
+                  << " particle-steps/s (" << HandWritten<dim>::bytes_per_particle()
+                  << " bytes/particle); dcmpm / hand-written = "
+                  << dca.rate() / hand.rate() << '\n';
+      }
+    const Result ph = run_particle_handler<dim>(cells, steps, distortion);
+    std::cout << "  ParticleHandler       " << ph.rate()
+              << " particle-steps/s; dcmpm / ParticleHandler = "
+              << dca.rate() / ph.rate() << "\n";
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  const bool   quick = (argc > 1 && std::string(argv[1]) == "quick");
+  const double scale = quick ? 0.1 : 1.0;
+  std::cout << "dcmpm_bench: one core, particle-steps per second (higher is "
+               "better)\n";
+  run_problem<2>("2D Cartesian", 256, std::max(1.0, 50 * scale), 0.0, true);
+  run_problem<3>("3D Cartesian", 48, std::max(1.0, 20 * scale), 0.0, true);
+  run_problem<2>("2D perturbed", 256, std::max(1.0, 50 * scale), 0.2, false);
+}
