@@ -18,19 +18,14 @@
 #include <deal.II/base/timer.h>
 
 #include <deal.II/dofs/dof_handler.h>
-
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_system.h>
 #include <deal.II/fe/mapping_q1.h>
-
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/grid/tria.h>
-
 #include <deal.II/lac/vector.h>
-
 #include <deal.II/matrix_free/fe_point_evaluation.h>
-
 #include <deal.II/particles/particle_handler.h>
 
 #include <array>
@@ -84,7 +79,7 @@ namespace
             const unsigned int steps,
             const double       distortion,
             const bool         dca,
-            std::size_t &      bytes_per_particle)
+            std::size_t       &bytes_per_particle)
   {
     std::ostringstream prm;
     prm << "set Dimension = " << dim << "\n"
@@ -99,8 +94,9 @@ namespace
         << "  set Box lower corner = 0.25, 0.25, 0.25\n"
         << "  set Box upper corner = 0.75, 0.75, 0.75\n"
         << "  set Particles per cell per direction = 2\n"
-        << "  set Density = " << density << "\n  set Young's modulus = "
-        << youngs_modulus << "\n  set Poisson's ratio = " << poisson_ratio
+        << "  set Density = " << density
+        << "\n  set Young's modulus = " << youngs_modulus
+        << "\n  set Poisson's ratio = " << poisson_ratio
         << "\n  set Initial velocity = 0.1 * sin(3.14 * x); 0; 0\nend\n"
         << "subsection Output\n  set Progress = false\nend\n";
     dcmpm::Simulator<dim> simulator(dcmpm::Parameters::read_string(prm.str()));
@@ -148,7 +144,8 @@ namespace
           unsigned int            rest = k;
           for (unsigned int d = 0; d < dim; ++d)
             {
-              p[d] = 0.25 + (rest % per_direction + 0.5) * (0.5 / per_direction);
+              p[d] =
+                0.25 + (rest % per_direction + 0.5) * (0.5 / per_direction);
               rest /= per_direction;
             }
           x.push_back(p);
@@ -215,7 +212,8 @@ namespace
               for (unsigned int c = 0; c < dim; ++c)
                 {
                   du[c] += N[a] * (node_lagrangian[i][c] - node_velocity[i][c]);
-                  mean[c] += N[a] * (node_lagrangian[i][c] + node_velocity[i][c]);
+                  mean[c] +=
+                    N[a] * (node_lagrangian[i][c] + node_velocity[i][c]);
                   for (unsigned int d = 0; d < dim; ++d)
                     L[c][d] += node_lagrangian[i][c] * G[a][d];
                 }
@@ -229,11 +227,11 @@ namespace
           double trace = 0;
           for (unsigned int c = 0; c < dim; ++c)
             trace += L[c][c];
-          std::array<double, dim * dim> s = sigma[p];
+          std::array<double, dim *dim> s = sigma[p];
           for (unsigned int c = 0; c < dim; ++c)
             for (unsigned int d = 0; d < dim; ++d)
               {
-                const double D = 0.5 * (L[c][d] + L[d][c]);
+                const double D        = 0.5 * (L[c][d] + L[d][c]);
                 double       rotation = 0;
                 for (unsigned int e = 0; e < dim; ++e)
                   rotation += 0.5 * (L[c][e] - L[e][c]) * s[e * dim + d] -
@@ -257,15 +255,14 @@ namespace
 
   private:
     using Vec = std::array<double, dim>;
-    const unsigned int n;
-    const double       h;
-    unsigned int       stride[dim];
-    std::vector<Vec>   x, v;
-    std::vector<double> mass, vol;
+    const unsigned int                         n;
+    const double                               h;
+    unsigned int                               stride[dim];
+    std::vector<Vec>                           x, v;
+    std::vector<double>                        mass, vol;
     std::vector<std::array<double, dim * dim>> sigma;
-    std::vector<double> node_mass;
-    std::vector<Vec>    node_momentum, node_force, node_velocity,
-      node_lagrangian;
+    std::vector<double>                        node_mass;
+    std::vector<Vec> node_momentum, node_force, node_velocity, node_lagrangian;
 
     void
     shape(const Vec &p, unsigned int *nodes, double *N, Vec *G) const
@@ -274,7 +271,7 @@ namespace
       double       w[dim][2], dw[dim][2];
       for (unsigned int d = 0; d < dim; ++d)
         {
-          const double s = p[d] / h;
+          const double       s = p[d] / h;
           const unsigned int i =
             std::min(n - 1, static_cast<unsigned int>(std::max(0.0, s)));
           const double xi = s - i;
@@ -342,11 +339,11 @@ namespace
     DoFHandler<dim>      dof_handler(tria);
     dof_handler.distribute_dofs(fe);
 
-    constexpr unsigned int n_properties = dim + dim * dim + 2;
+    constexpr unsigned int          n_properties = dim + dim * dim + 2;
     Particles::ParticleHandler<dim> particles(tria, mapping, n_properties);
     {
-      const unsigned int      per_direction = cells;
-      const unsigned int      total = Utilities::fixed_power<dim>(per_direction);
+      const unsigned int per_direction = cells;
+      const unsigned int total = Utilities::fixed_power<dim>(per_direction);
       std::vector<Point<dim>> points(total);
       for (unsigned int k = 0; k < total; ++k)
         {
@@ -365,20 +362,20 @@ namespace
           const ArrayView<double> p = particle.get_properties();
           for (unsigned int k = 0; k < n_properties; ++k)
             p[k] = 0;
-          p[0]                      = 0.1 * std::sin(3.14 * particle.get_location()[0]);
-          p[dim + dim * dim]        = density * volume;
-          p[dim + dim * dim + 1]    = volume;
+          p[0] = 0.1 * std::sin(3.14 * particle.get_location()[0]);
+          p[dim + dim * dim]     = density * volume;
+          p[dim + dim * dim + 1] = volume;
         }
     }
 
-    const unsigned int  n = dof_handler.n_dofs();
-    Vector<double>      mass(n), momentum(n), force(n), velocity(n),
-      lagrangian(n);
-    FEPointEvaluation<dim, dim> evaluator(mapping,
+    const unsigned int n = dof_handler.n_dofs();
+    Vector<double> mass(n), momentum(n), force(n), velocity(n), lagrangian(n);
+    FEPointEvaluation<dim, dim>          evaluator(mapping,
                                           fe,
                                           update_values | update_gradients);
     std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
-    std::vector<double> local(fe.n_dofs_per_cell()), local2(fe.n_dofs_per_cell());
+    std::vector<double>                  local(fe.n_dofs_per_cell()),
+      local2(fe.n_dofs_per_cell());
     std::vector<Point<dim>> unit_points;
     const double            dt = time_step(cells);
     const double            l = lambda(), m2 = 2 * mu();
@@ -388,9 +385,9 @@ namespace
     for (unsigned int s = 0; s < steps; ++s)
       {
         result.particle_steps += particles.n_global_particles();
-        mass = 0;
+        mass     = 0;
         momentum = 0;
-        force = 0;
+        force    = 0;
         for (const auto &cell : dof_handler.active_cell_iterators())
           {
             const auto range = particles.particles_in_cell(cell);
@@ -499,9 +496,8 @@ namespace
                 for (unsigned int c = 0; c < dim; ++c)
                   for (unsigned int d = 0; d < dim; ++d)
                     p[dim + c * dim + d] += dt * rate[c][d];
-                p[dim + dim * dim + 1] *=
-                  determinant(Tensor<2, dim>(unit_symmetric_tensor<dim>()) +
-                              dt * L);
+                p[dim + dim * dim + 1] *= determinant(
+                  Tensor<2, dim>(unit_symmetric_tensor<dim>()) + dt * L);
                 ++k;
               }
           }
@@ -536,27 +532,32 @@ namespace
     const Result dca   = run_dcmpm<dim>(cells, steps, distortion, true, bytes);
     const Result plain = run_dcmpm<dim>(cells, steps, distortion, false, bytes);
     std::cout << name << ": " << cells << "^" << dim << " cells, "
-              << dca.particle_steps / steps << " particles, " << steps
-              << " steps\n"
+              << static_cast<unsigned long>(dca.particle_steps / steps)
+              << " particles, " << steps << " steps\n"
               << std::setprecision(3) << "  dcmpm (DCA on)        "
               << dca.rate() << " particle-steps/s\n";
     print_phases(dca);
     std::cout << "  dcmpm (DCA off)       " << plain.rate()
-              << " particle-steps/s; DCA overhead "
-              << 100 * (plain.rate() / dca.rate() - 1) << " %\n";
+              << " particle-steps/s; DCA overhead " << std::fixed
+              << std::setprecision(1) << 100 * (plain.rate() / dca.rate() - 1)
+              << " %\n"
+              << std::defaultfloat << std::setprecision(3);
     std::cout << "  dcmpm particle storage " << bytes << " bytes/particle\n";
     if (with_references)
       {
         const Result hand = run_hand_written<dim>(cells, steps);
         std::cout << "  hand-written loop     " << hand.rate()
-                  << " particle-steps/s (" << HandWritten<dim>::bytes_per_particle()
-                  << " bytes/particle); dcmpm / hand-written = "
-                  << dca.rate() / hand.rate() << '\n';
+                  << " particle-steps/s ("
+                  << HandWritten<dim>::bytes_per_particle()
+                  << " bytes/particle); dcmpm / hand-written = " << std::fixed
+                  << std::setprecision(2) << dca.rate() / hand.rate() << '\n'
+                  << std::defaultfloat << std::setprecision(3);
       }
     const Result ph = run_particle_handler<dim>(cells, steps, distortion);
     std::cout << "  ParticleHandler       " << ph.rate()
-              << " particle-steps/s; dcmpm / ParticleHandler = "
-              << dca.rate() / ph.rate() << "\n";
+              << " particle-steps/s; dcmpm / ParticleHandler = " << std::fixed
+              << std::setprecision(2) << dca.rate() / ph.rate() << "\n"
+              << std::defaultfloat << std::setprecision(3);
   }
 } // namespace
 

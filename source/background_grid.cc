@@ -250,11 +250,17 @@ namespace dcmpm
     else
       {
         // Newton's method on the Q1 map x(xi) = sum_v N_v(xi) X_v, from the
-        // cell centre. It converges in a few steps on any reasonably shaped
+        // given xi when it is near the cell (the particle's previous
+        // reference point: one or two steps suffice), else from the cell
+        // centre. It converges in a few steps on any reasonably shaped
         // cell; a point far outside may not converge, which is "outside".
-        xi = Point<dim>();
         for (unsigned int d = 0; d < dim; ++d)
-          xi[d] = 0.5;
+          if (!(xi[d] > -0.5 && xi[d] < 1.5))
+            {
+              for (unsigned int e = 0; e < dim; ++e)
+                xi[e] = 0.5;
+              break;
+            }
         bool   converged     = false;
         double previous_size = std::numeric_limits<double>::max();
         for (unsigned int iteration = 0; iteration < 30; ++iteration)
@@ -281,7 +287,7 @@ namespace dcmpm
             // converged too.
             const double size = step.norm();
             if (size < 1e-12 ||
-                (iteration > 3 && size > 0.5 * previous_size && size < 1e-8))
+                (iteration > 1 && size > 0.5 * previous_size && size < 1e-8))
               {
                 converged = true;
                 break;

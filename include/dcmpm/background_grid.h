@@ -130,7 +130,10 @@ namespace dcmpm
     /**
      * Compute the reference coordinates @p xi of @p x in cell @p c. Returns
      * whether @p x lies in the cell (within a relative tolerance of
-     * 1e-10); when it does, @p xi is clamped to [0,1]^dim.
+     * 1e-10); when it does, @p xi is clamped to [0,1]^dim. On entry @p xi
+     * is the starting guess of the Newton iteration on non-Cartesian cells
+     * (the particle's previous reference point, say); values far outside
+     * the cell mean "start from the centre".
      */
     bool
     reference_point(const unsigned int c,
