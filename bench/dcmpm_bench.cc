@@ -28,6 +28,7 @@
 #include <deal.II/matrix_free/fe_point_evaluation.h>
 #include <deal.II/particles/particle_handler.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <iomanip>
@@ -59,15 +60,28 @@ namespace
     return 0.1 * (1.0 / cells) / std::sqrt((lambda() + 2 * mu()) / density);
   }
 
+  // Timings: this machine is shared, so every step is timed on its own and
+  // the rate is taken from the median step, which ignores the steps that
+  // another process interrupted.
   struct Result
   {
-    double                        seconds        = 0;
-    double                        particle_steps = 0;
+    std::vector<double>           step_seconds;
+    double                        particles = 0;
     std::map<std::string, double> phases;
+
+    void
+    add_step(const double seconds, const double n_particles)
+    {
+      step_seconds.push_back(seconds);
+      particles = n_particles;
+    }
+
     double
     rate() const
     {
-      return particle_steps / seconds;
+      std::vector<double> sorted = step_seconds;
+      std::sort(sorted.begin(), sorted.end());
+      return particles / sorted[sorted.size() / 2];
     }
   };
 
@@ -84,7 +98,7 @@ namespace
     std::ostringstream prm;
     prm << "set Dimension = " << dim << "\n"
         << "subsection Simulation\n  set End time = 1e9\n  set Time step = "
-        << time_step(cells) << "\n  set Maximum number of steps = " << steps
+        << time_step(cells) << "\n  set Maximum number of steps = " << steps + 1
         << "\nend\n"
         << "subsection Mesh\n  set Subdivisions = " << cells
         << "\n  set Random distortion = " << distortion << "\nend\n"
@@ -101,14 +115,16 @@ namespace
         << "subsection Output\n  set Progress = false\nend\n";
     dcmpm::Simulator<dim> simulator(dcmpm::Parameters::read_string(prm.str()));
     bytes_per_particle = dcmpm::ParticleStore<dim>::bytes_per_particle();
+    // One untimed step first: it touches every array for the first time.
+    simulator.advance();
     Result result;
-    Timer  timer;
     while (!simulator.finished())
       {
-        result.particle_steps += simulator.get_particles().size();
+        const double n = simulator.get_particles().size();
+        Timer        timer;
         simulator.advance();
+        result.add_step(timer.wall_time(), n);
       }
-    result.seconds = timer.wall_time();
     result.phases =
       simulator.get_timer().get_summary_data(TimerOutput::total_wall_time);
     return result;
@@ -310,14 +326,14 @@ namespace
   run_hand_written(const unsigned int cells, const unsigned int steps)
   {
     HandWritten<dim> loop(cells);
-    Result           result;
-    Timer            timer;
+    loop.step(time_step(cells));
+    Result result;
     for (unsigned int s = 0; s < steps; ++s)
       {
+        Timer timer;
         loop.step(time_step(cells));
-        result.particle_steps += loop.size();
+        result.add_step(timer.wall_time(), loop.size());
       }
-    result.seconds = timer.wall_time();
     return result;
   }
 
@@ -380,11 +396,11 @@ namespace
     const double            dt = time_step(cells);
     const double            l = lambda(), m2 = 2 * mu();
 
+    // steps + 1 steps, the first untimed (as for dcmpm and the loop)
     Result result;
-    Timer  timer;
-    for (unsigned int s = 0; s < steps; ++s)
+    for (unsigned int s = 0; s <= steps; ++s)
       {
-        result.particle_steps += particles.n_global_particles();
+        Timer timer;
         mass     = 0;
         momentum = 0;
         force    = 0;
@@ -502,8 +518,9 @@ namespace
               }
           }
         particles.sort_particles_into_subdomains_and_cells();
+        if (s > 0)
+          result.add_step(timer.wall_time(), particles.n_global_particles());
       }
-    result.seconds = timer.wall_time();
     return result;
   }
 
@@ -517,7 +534,7 @@ namespace
     for (const auto &[name, seconds] : r.phases)
       std::cout << "  " << name << " " << std::fixed << std::setprecision(1)
                 << 100 * seconds / total << "%";
-    std::cout << std::defaultfloat << '\n';
+    std::cout << std::defaultfloat << std::setprecision(3) << '\n';
   }
 
   template <int dim>
@@ -532,8 +549,8 @@ namespace
     const Result dca   = run_dcmpm<dim>(cells, steps, distortion, true, bytes);
     const Result plain = run_dcmpm<dim>(cells, steps, distortion, false, bytes);
     std::cout << name << ": " << cells << "^" << dim << " cells, "
-              << static_cast<unsigned long>(dca.particle_steps / steps)
-              << " particles, " << steps << " steps\n"
+              << static_cast<unsigned long>(dca.particles) << " particles, "
+              << steps << " steps\n"
               << std::setprecision(3) << "  dcmpm (DCA on)        "
               << dca.rate() << " particle-steps/s\n";
     print_phases(dca);

@@ -7,6 +7,7 @@ namespace dcmpm
 {
   void
   DistributionCoefficients::compute(const std::vector<double>       &node_mass,
+                                    const std::vector<char>         &touched,
                                     const std::vector<unsigned int> &offsets,
                                     const std::vector<unsigned int> &indices,
                                     const double                     threshold,
@@ -24,6 +25,8 @@ namespace dcmpm
 
     for (unsigned int l = 0; l < n_nodes; ++l)
       {
+        if (!touched[l])
+          continue;
         double largest = node_mass[l];
         for (unsigned int k = offsets[l]; k < offsets[l + 1]; ++k)
           largest = std::max(largest, node_mass[indices[k]]);

@@ -196,6 +196,7 @@ namespace dcmpm
   {
     TimerOutput::Scope t(*timer, "2 distribution coefficients");
     coefficients.compute(nodes.mass,
+                         nodes.touched,
                          grid.adjacency_offsets,
                          grid.adjacency_indices,
                          parameters.algorithm.small_mass_threshold,

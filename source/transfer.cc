@@ -41,6 +41,7 @@ namespace dcmpm
           {
             const unsigned int i = cell_nodes[v];
             nodes.mass[i] += m * N[v];
+            nodes.touched[i] = 1;
             nodes.momentum[i] += N[v] * mu;
             nodes.internal_force[i] += vs * dN[v];
           }

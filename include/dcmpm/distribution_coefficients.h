@@ -28,6 +28,9 @@ namespace dcmpm
   public:
     /**
      * Classify nodes by @p node_mass and build the rows of the small ones.
+     * Only nodes with @p touched set (the nodes of cells holding particles)
+     * are looked at: the others have no mass, no force and no particle
+     * whose shape functions involve them.
      * @p offsets and @p indices are the node adjacency in compressed rows
      * (each row including the node itself). When @p enabled is false, no
      * row is built (C = I) but the small nodes are still counted, so runs
@@ -35,6 +38,7 @@ namespace dcmpm
      */
     void
     compute(const std::vector<double>       &node_mass,
+            const std::vector<char>         &touched,
             const std::vector<unsigned int> &offsets,
             const std::vector<unsigned int> &indices,
             const double                     threshold,

@@ -34,6 +34,9 @@ namespace dcmpm
     std::vector<Tensor<1, dim>> weighted_velocity;
     /// du = u^L - u^n, for the energy bookkeeping.
     std::vector<Tensor<1, dim>> velocity_change;
+    /// 1 for the nodes of cells that hold particles (the only nodes a step
+    /// has to look at), 0 elsewhere.
+    std::vector<char> touched;
 
     /// Size every field for @p n_nodes nodes and set it to zero.
     void
@@ -47,6 +50,7 @@ namespace dcmpm
       lagrangian_velocity.assign(n_nodes, Tensor<1, dim>());
       weighted_velocity.assign(n_nodes, Tensor<1, dim>());
       velocity_change.assign(n_nodes, Tensor<1, dim>());
+      touched.assign(n_nodes, 0);
     }
   };
 } // namespace dcmpm

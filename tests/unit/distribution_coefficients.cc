@@ -44,7 +44,12 @@ main(int argc, char **argv)
       mass[node[k]] = by_x[k];
 
     DistributionCoefficients c;
-    c.compute(mass, grid.adjacency_offsets, grid.adjacency_indices, 0.04, true);
+    c.compute(mass,
+              std::vector<char>(mass.size(), 1),
+              grid.adjacency_offsets,
+              grid.adjacency_indices,
+              0.04,
+              true);
     deallog << "1D: number of small nodes " << c.n_small_nodes() << std::endl;
     for (unsigned int l = 0; l < 5; ++l)
       {
@@ -85,6 +90,7 @@ main(int argc, char **argv)
 
     DistributionCoefficients off;
     off.compute(mass,
+                std::vector<char>(mass.size(), 1),
                 grid.adjacency_offsets,
                 grid.adjacency_indices,
                 0.04,
@@ -108,7 +114,12 @@ main(int argc, char **argv)
         m              = (r < 0.3 ? 1e-4 * r : r);
       }
     DistributionCoefficients c;
-    c.compute(mass, grid.adjacency_offsets, grid.adjacency_indices, 0.04, true);
+    c.compute(mass,
+              std::vector<char>(mass.size(), 1),
+              grid.adjacency_offsets,
+              grid.adjacency_indices,
+              0.04,
+              true);
     unsigned int bad_sums = 0, bad_delta = 0, outside_support = 0;
     for (unsigned int l = 0; l < grid.n_nodes(); ++l)
       {
