@@ -396,6 +396,16 @@ namespace
     const double            dt = time_step(cells);
     const double            l = lambda(), m2 = 2 * mu();
 
+    std::vector<Tensor<1, dim>> du, mean;
+    // P2G of what was submitted at the particles of the current cell
+    const auto integrate_into =
+      [&](Vector<double>                        &target,
+          const EvaluationFlags::EvaluationFlags flags) {
+        evaluator.integrate(local, flags);
+        for (unsigned int i = 0; i < dofs.size(); ++i)
+          target[dofs[i]] += local[i];
+      };
+
     // steps + 1 steps, the first untimed (as for dcmpm and the loop)
     Result result;
     for (unsigned int s = 0; s <= steps; ++s)
@@ -424,9 +434,7 @@ namespace
                   m[d] = p[dim + dim * dim];
                 evaluator.submit_value(m, q++);
               }
-            evaluator.integrate(local, EvaluationFlags::values);
-            for (unsigned int i = 0; i < dofs.size(); ++i)
-              mass[dofs[i]] += local[i];
+            integrate_into(mass, EvaluationFlags::values);
             // momentum
             q = 0;
             for (const auto &particle : range)
@@ -437,9 +445,7 @@ namespace
                   mv[d] = p[dim + dim * dim] * p[d];
                 evaluator.submit_value(mv, q++);
               }
-            evaluator.integrate(local, EvaluationFlags::values);
-            for (unsigned int i = 0; i < dofs.size(); ++i)
-              momentum[dofs[i]] += local[i];
+            integrate_into(momentum, EvaluationFlags::values);
             // internal force -V sigma : grad phi
             q = 0;
             for (const auto &particle : range)
@@ -451,9 +457,7 @@ namespace
                     vs[c][d] = -p[dim + dim * dim + 1] * p[dim + c * dim + d];
                 evaluator.submit_gradient(vs, q++);
               }
-            evaluator.integrate(local, EvaluationFlags::gradients);
-            for (unsigned int i = 0; i < dofs.size(); ++i)
-              force[dofs[i]] += local[i];
+            integrate_into(force, EvaluationFlags::gradients);
           }
         for (unsigned int i = 0; i < n; ++i)
           if (mass[i] > 0)
@@ -478,11 +482,11 @@ namespace
                 local2[i] = lagrangian[dofs[i]] + velocity[dofs[i]];
               }
             evaluator.evaluate(local, EvaluationFlags::values);
-            std::vector<Tensor<1, dim>> du(unit_points.size());
+            du.resize(unit_points.size());
             for (unsigned int k = 0; k < du.size(); ++k)
               du[k] = evaluator.get_value(k);
             evaluator.evaluate(local2, EvaluationFlags::values);
-            std::vector<Tensor<1, dim>> mean(unit_points.size());
+            mean.resize(unit_points.size());
             for (unsigned int k = 0; k < mean.size(); ++k)
               mean[k] = evaluator.get_value(k);
             for (unsigned int i = 0; i < dofs.size(); ++i)
