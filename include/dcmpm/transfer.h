@@ -41,12 +41,7 @@ namespace dcmpm
                       const ParticleStore<dim>  &particles,
                       NodeFields<dim>           &nodes) const;
 
-    /**
-     * G2P: u_p += sum_i (u_i^L - u_i^n) S_i(x_p^n) (eq. 10) and
-     * x_p += dt/2 sum_i (u_i^L + u_i^n) S_i(x_p^n) (eq. 11): positions move
-     * with the unweighted velocities. Returns the sums the energy
-     * bookkeeping needs.
-     */
+    /// The particle sums of G2P that the energy bookkeeping needs.
     struct KineticSums
     {
       /// sum_p m_p |u_p^{n+1} - u_p^n|^2: the particle side of eq. (25).
@@ -55,6 +50,12 @@ namespace dcmpm
       double old_times_new = 0;
     };
 
+    /**
+     * G2P: u_p += sum_i (u_i^L - u_i^n) S_i(x_p^n) (eq. 10) and
+     * x_p += dt/2 sum_i (u_i^L + u_i^n) S_i(x_p^n) (eq. 11): positions move
+     * with the unweighted velocities. Returns the sums the energy
+     * bookkeeping needs.
+     */
     KineticSums
     grid_to_particles(const BackgroundGrid<dim> &grid,
                       const NodeFields<dim>     &nodes,
