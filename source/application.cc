@@ -3,6 +3,7 @@
 #include <dcmpm/mass_solver.h>
 #include <dcmpm/parameters.h>
 #include <dcmpm/simulator.h>
+#include <dcmpm/stable_step.h>
 
 #include <deal.II/base/exceptions.h>
 
@@ -13,7 +14,8 @@ namespace dcmpm
   namespace
   {
     const char *usage =
-      "Usage: dcmpm [--help | --print-parameters | FILE.prm [--set S/E=V]...]\n"
+      "Usage: dcmpm [--help | --print-parameters |\n"
+      "              [--find-stable-step] FILE.prm [--set S/E=V]...]\n"
       "\n"
       "dcmpm runs the explicit material point method with the distribution\n"
       "coefficient algorithm for small-mass nodes on a deal.II mesh.\n"
@@ -21,6 +23,10 @@ namespace dcmpm
       "  FILE.prm            run the case described by the parameter file\n"
       "  --set S/E=V         then set entry E of subsection S to V, e.g.\n"
       "                      --set 'Simulation/Time step=1e-8' (repeatable)\n"
+      "  --find-stable-step  instead of one run, bisect the largest stable\n"
+      "                      fixed step up to the end time, with and without\n"
+      "                      distribution coefficients (subsection 'Stable\n"
+      "                      step finder'), and print both and their ratio\n"
       "  --print-parameters  print every parameter with its default and\n"
       "                      documentation (a template for FILE.prm)\n"
       "  --help              this text\n"
@@ -49,7 +55,9 @@ namespace dcmpm
         std::cerr << "dcmpm: error: expected a parameter file.\n" << usage;
         return ExitCode::input_error;
       }
-    const std::string &argument = arguments[0];
+    const bool find_stable_step =
+      (arguments[0] == "--find-stable-step" && arguments.size() > 1);
+    const std::string &argument = arguments[find_stable_step ? 1 : 0];
     if (argument == "--help" || argument == "-h")
       {
         std::cout << usage;
@@ -67,7 +75,7 @@ namespace dcmpm
         return ExitCode::input_error;
       }
     std::vector<std::string> overrides;
-    for (unsigned int k = 1; k < arguments.size(); ++k)
+    for (unsigned int k = (find_stable_step ? 2 : 1); k < arguments.size(); ++k)
       {
         if (arguments[k] != "--set" || k + 1 == arguments.size())
           {
@@ -83,6 +91,11 @@ namespace dcmpm
       {
         const Parameters parameters =
           Parameters::read_file(argument, overrides);
+        if (find_stable_step)
+          {
+            report_stable_steps(parameters, std::cout);
+            return ExitCode::success;
+          }
         switch (parameters.simulation.dimension)
           {
             case 1:

@@ -1,5 +1,6 @@
 #include <dcmpm/background_grid.h>
 #include <dcmpm/exceptions.h>
+#include <dcmpm/expressions.h>
 
 #include <deal.II/base/geometry_info.h>
 
@@ -14,6 +15,7 @@
 #include <deal.II/grid/grid_tools_cache.h>
 #include <deal.II/grid/tria.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/vector.h>
 
 #include <fstream>
 
@@ -93,6 +95,33 @@ namespace dcmpm
           }
       }
     tria.refine_global(parameters.global_refinements);
+    if (!parameters.transformation.empty())
+      {
+        const std::unique_ptr<Function<dim>> map =
+          parse_expression<dim>(parameters.transformation,
+                                parameters.transformation_constants,
+                                dim,
+                                false,
+                                "Mesh/Transformation");
+        Vector<double> values(dim);
+        GridTools::transform(
+          [&](const Point<dim> &x) {
+            map->vector_value(x, values);
+            Point<dim> y;
+            for (unsigned int d = 0; d < dim; ++d)
+              y[d] = values[d];
+            return y;
+          },
+          tria);
+        for (const auto &cell : tria.active_cell_iterators())
+          DCMPM_CHECK_INPUT(cell->measure() > 0,
+                            "Mesh/Transformation = '"
+                              << parameters.transformation
+                              << "' turns the cell at (" << cell->center()
+                              << ") inside out or flat; if the map reverses "
+                                 "the orientation, change the sign of one "
+                                 "component.");
+      }
     if (parameters.random_distortion > 0)
       GridTools::distort_random(parameters.random_distortion,
                                 tria,

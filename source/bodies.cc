@@ -145,7 +145,13 @@ namespace dcmpm
           Tensor<1, dim> u;
           for (unsigned int d = 0; d < dim; ++d)
             u[d] = u_values[d];
-          const double v = body.volume_fraction * region_volume;
+          // An axisymmetric particle is a ring: its volume is its area in
+          // the r-z plane times 2 pi r.
+          const double ring =
+            (parameters.simulation.geometry == Geometry::axisymmetric ?
+                   2 * numbers::PI * x[0] :
+                   1.0);
+          const double v = body.volume_fraction * region_volume * ring;
           particles.add(x, xi, c, u, body.density * v, v, b);
         };
 

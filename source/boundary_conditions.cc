@@ -1,5 +1,6 @@
 #include <dcmpm/background_grid.h>
 #include <dcmpm/boundary_conditions.h>
+#include <dcmpm/exceptions.h>
 
 #include <deal.II/base/quadrature_lib.h>
 
@@ -47,7 +48,20 @@ namespace dcmpm
                 condition->second == BoundaryType::free)
               continue;
             face_values.reinit(cell, f);
-            const Tensor<1, dim> normal = face_values.normal_vector(0);
+            Tensor<1, dim> normal = face_values.normal_vector(0);
+            if (condition->second == BoundaryType::axis)
+              {
+                DCMPM_CHECK_INPUT(std::abs(cell->face(f)->center()[0]) <=
+                                    1e-8 * cell->diameter(),
+                                  "Boundary id "
+                                    << condition->first
+                                    << " is 'axis' but has a face at x = "
+                                    << cell->face(f)->center()[0]
+                                    << ", not on the axis r = x = 0.");
+                // Exactly radial, whatever the face's round-off.
+                normal    = Tensor<1, dim>();
+                normal[0] = 1;
+              }
             for (const unsigned int v : cell->face(f)->vertex_indices())
               {
                 const unsigned int node =

@@ -194,6 +194,15 @@ namespace dcmpm
                         Patterns::Integer(0),
                         "Stop after this many steps even if the end time is "
                         "not reached; 0 means no limit.");
+      prm.declare_entry(
+        "Geometry",
+        "planar",
+        Patterns::Selection("planar|axisymmetric"),
+        "'planar': Cartesian coordinates (plane strain in 2D). "
+        "'axisymmetric' (Dimension = 2 only): the mesh lies in the r-z half "
+        "plane, x = r >= 0 and y = z; particle volumes and masses carry 2 pi "
+        "r, the hoop strain rate is u_r / r and the radial node force gains "
+        "the hoop-stress term. Use the boundary condition 'axis' on r = 0.");
     }
     prm.leave_subsection();
 
@@ -237,6 +246,19 @@ namespace dcmpm
                         "GridTools::distort_random, fixed seed): makes a "
                         "non-Cartesian mesh for testing the general "
                         "mapping path.");
+      prm.declare_entry(
+        "Transformation",
+        "",
+        Patterns::Anything(),
+        "Optional map applied to every vertex after refinement: dim "
+        "components separated by ';' in x, y, z, e.g. 'x*sin(y); -x*cos(y)' "
+        "turns the box [a, b] x [0, pi] into a half annulus in the r-z "
+        "plane. The map must keep the orientation. Cells stay bilinear (straight edges). Empty: no map.");
+      prm.declare_entry("Transformation constants",
+                        "",
+                        Patterns::Anything(),
+                        "Constants for 'Transformation', 'name=value, ...' "
+                        "(pi is predefined).");
     }
     prm.leave_subsection();
 
@@ -313,10 +335,12 @@ namespace dcmpm
         "Velocity conditions",
         "",
         Patterns::Map(Patterns::Integer(0, 255),
-                      Patterns::Selection("fixed|slip|free")),
+                      Patterns::Selection("fixed|slip|axis|free")),
         "Velocity condition per boundary id, e.g. '0: fixed, 2: slip'. "
         "'fixed' sets the node velocity to zero, 'slip' its component "
-        "normal to the boundary, 'free' nothing. Ids not listed are free.");
+        "normal to the boundary, 'axis' its radial (x) component on the "
+        "symmetry axis r = 0 of an axisymmetric run, 'free' nothing. Ids not "
+        "listed are free.");
     }
     prm.leave_subsection();
 
@@ -391,6 +415,12 @@ namespace dcmpm
                         "its order of creation) whose displacement from its "
                         "initial position is written to history.csv as "
                         "probe_displacement_x, ...; -1 for none.");
+      prm.declare_entry("Probe point",
+                        "",
+                        Patterns::List(Patterns::Double(), 0, 3),
+                        "Instead of 'Probe particle': the particle nearest "
+                        "to this point at the start is the probe. Empty: "
+                        "not used.");
     }
     prm.leave_subsection();
 
@@ -406,6 +436,35 @@ namespace dcmpm
         "explicit scheme's energy oscillates by O(omega dt) without growing "
         "(a few per cent at CFL 0.3 after a sudden start); a blow-up grows "
         "exponentially, so the default 0.2 separates the two.");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Stable step finder");
+    {
+      prm.declare_entry("Lower bound",
+                        "0",
+                        Patterns::Double(0),
+                        "`dcmpm --find-stable-step` bisects the largest "
+                        "fixed time step for which the run stays stable up "
+                        "to 'Simulation/End time'. This is the smallest step "
+                        "tried; 0 means 1e-3 times the CFL-1 step h_min / "
+                        "max_p (c_p + |u_p|).");
+      prm.declare_entry("Upper bound",
+                        "0",
+                        Patterns::Double(0),
+                        "The first unstable candidate; doubled while it is "
+                        "still stable. 0 means twice the CFL-1 step.");
+      prm.declare_entry("Relative tolerance",
+                        "0.01",
+                        Patterns::Double(1e-6, 1),
+                        "Bisection stops when the unstable and the stable "
+                        "step differ by less than this fraction.");
+      prm.declare_entry("Compare small mass algorithms",
+                        "true",
+                        Patterns::Bool(),
+                        "Search with 'distribution coefficients' and with "
+                        "'none' and print both steps and their ratio; false "
+                        "searches with the file's algorithm only.");
     }
     prm.leave_subsection();
   }
@@ -427,6 +486,9 @@ namespace dcmpm
       simulation.time_step  = prm.get_double("Time step");
       simulation.cfl_number = prm.get_double("CFL number");
       simulation.max_steps  = prm.get_integer("Maximum number of steps");
+      simulation.geometry =
+        (prm.get("Geometry") == "axisymmetric" ? Geometry::axisymmetric :
+                                                 Geometry::planar);
     }
     prm.leave_subsection();
 
@@ -440,9 +502,11 @@ namespace dcmpm
         mesh.subdivisions.push_back(static_cast<unsigned int>(n));
       if (mesh.subdivisions.size() == 1)
         mesh.subdivisions.resize(dim, mesh.subdivisions[0]);
-      mesh.gmsh_file          = prm.get("Gmsh file");
-      mesh.global_refinements = prm.get_integer("Global refinements");
-      mesh.random_distortion  = prm.get_double("Random distortion");
+      mesh.gmsh_file                = prm.get("Gmsh file");
+      mesh.global_refinements       = prm.get_integer("Global refinements");
+      mesh.random_distortion        = prm.get_double("Random distortion");
+      mesh.transformation           = prm.get("Transformation");
+      mesh.transformation_constants = prm.get("Transformation constants");
     }
     prm.leave_subsection();
 
@@ -483,10 +547,10 @@ namespace dcmpm
             Utilities::split_string_list(pair, ':');
           const unsigned int id   = Utilities::string_to_int(key_value[0]);
           const std::string &type = key_value[1];
-          boundary.conditions[id] =
-            (type == "fixed" ?
-               BoundaryType::fixed :
-               (type == "slip" ? BoundaryType::slip : BoundaryType::free));
+          boundary.conditions[id] = (type == "fixed" ? BoundaryType::fixed :
+                                     type == "slip"  ? BoundaryType::slip :
+                                     type == "axis"  ? BoundaryType::axis :
+                                                       BoundaryType::free);
         }
     }
     prm.leave_subsection();
@@ -541,12 +605,21 @@ namespace dcmpm
       output.history_interval = prm.get_integer("History interval");
       output.progress         = prm.get_bool("Progress");
       output.probe_particle   = prm.get_integer("Probe particle");
+      output.probe_point      = get_doubles(prm, "Probe point");
     }
     prm.leave_subsection();
 
     prm.enter_subsection("Stability monitor");
     stability.energy_growth_tolerance =
       prm.get_double("Energy growth tolerance");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Stable step finder");
+    stable_step.lower_bound        = prm.get_double("Lower bound");
+    stable_step.upper_bound        = prm.get_double("Upper bound");
+    stable_step.relative_tolerance = prm.get_double("Relative tolerance");
+    stable_step.compare_small_mass_algorithms =
+      prm.get_bool("Compare small mass algorithms");
     prm.leave_subsection();
   }
 
@@ -565,6 +638,18 @@ namespace dcmpm
       DCMPM_CHECK_INPUT(simulation.cfl_number > 0 && simulation.cfl_number <= 1,
                         "Simulation/CFL number must lie in (0, 1], not "
                           << simulation.cfl_number << ".");
+
+    DCMPM_CHECK_INPUT(simulation.geometry == Geometry::planar || dim == 2,
+                      "Simulation/Geometry = axisymmetric needs Dimension = "
+                      "2 (the r-z half plane), not "
+                        << dim << ".");
+    for (const auto &[id, type] : boundary.conditions)
+      DCMPM_CHECK_INPUT(type != BoundaryType::axis ||
+                          simulation.geometry == Geometry::axisymmetric,
+                        "Boundary conditions: boundary id "
+                          << id
+                          << " is 'axis' but Simulation/Geometry is not "
+                             "axisymmetric.");
 
     if (mesh.type == "box")
       {

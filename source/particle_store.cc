@@ -23,6 +23,7 @@ namespace dcmpm
     mass.push_back(m);
     volume.push_back(v);
     stress.emplace_back();
+    hoop_stress.push_back(0.0);
     deformation_gradient.push_back(unit_symmetric_tensor<dim>());
     strain_energy.push_back(0.0);
     cell.push_back(cell_index);
@@ -56,6 +57,7 @@ namespace dcmpm
     permute(mass, new_to_old);
     permute(volume, new_to_old);
     permute(stress, new_to_old);
+    permute(hoop_stress, new_to_old);
     permute(deformation_gradient, new_to_old);
     permute(strain_energy, new_to_old);
     permute(cell, new_to_old);

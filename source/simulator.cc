@@ -8,11 +8,13 @@
 #include <deal.II/base/function.h>
 #include <deal.II/base/timer.h>
 
+#include <deal.II/grid/tria.h>
 #include <deal.II/lac/vector.h>
 
 #include <cctype>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -40,6 +42,26 @@ namespace dcmpm
         }
       return false;
     }
+
+
+    // An axisymmetric mesh must lie in the half plane r = x >= 0.
+    template <int dim>
+    void
+    check_half_plane(const BackgroundGrid<dim> &grid)
+    {
+      const Triangulation<dim> &tria = grid.get_triangulation();
+      double                    size = 0, min_radius = 0;
+      for (const auto &cell : tria.active_cell_iterators())
+        {
+          size = std::max(size, cell->diameter());
+          for (const unsigned int v : cell->vertex_indices())
+            min_radius = std::min(min_radius, cell->vertex(v)[0]);
+        }
+      DCMPM_CHECK_INPUT(min_radius >= -1e-10 * size,
+                        "Simulation/Geometry = axisymmetric needs a mesh in "
+                        "the half plane r = x >= 0, but a vertex has x = "
+                          << min_radius << ".");
+    }
   } // namespace
 
 
@@ -57,11 +79,14 @@ namespace dcmpm
                   parameters.consistent_mass,
                   boundary_conditions.constrained_components(grid.n_nodes()),
                   communicator)
+    , transfer(parameters.simulation.geometry == Geometry::axisymmetric)
     , monitor(parameters.stability)
   {
     DCMPM_CHECK_INPUT(parameters.simulation.dimension == dim,
                       "Internal: a " << dim << "D simulator got Dimension = "
                                      << parameters.simulation.dimension);
+    if (parameters.simulation.geometry == Geometry::axisymmetric)
+      check_half_plane(grid);
     create_particles(parameters, grid, particles);
 
     body_force = parse_expression<dim>(parameters.body_force.expression,
@@ -79,12 +104,28 @@ namespace dcmpm
                                           TimerOutput::never,
                                           TimerOutput::wall_times);
 
-    if (parameters.output.probe_particle >= 0)
+    probe_id = parameters.output.probe_particle;
+    if (!parameters.output.probe_point.empty())
+      {
+        DCMPM_CHECK_INPUT(parameters.output.probe_point.size() >= dim,
+                          "Output/Probe point needs " << dim
+                                                      << " coordinates.");
+        Point<dim> target;
+        for (unsigned int d = 0; d < dim; ++d)
+          target[d] = parameters.output.probe_point[d];
+        double nearest = std::numeric_limits<double>::max();
+        for (unsigned int p = 0; p < particles.size(); ++p)
+          if (particles.position[p].distance(target) < nearest)
+            {
+              nearest  = particles.position[p].distance(target);
+              probe_id = particles.id[p];
+            }
+      }
+    if (probe_id >= 0)
       {
         bool found = false;
         for (unsigned int p = 0; p < particles.size(); ++p)
-          if (particles.id[p] ==
-              static_cast<unsigned int>(parameters.output.probe_particle))
+          if (particles.id[p] == static_cast<unsigned int>(probe_id))
             {
               probe_origin = particles.position[p];
               found        = true;
@@ -130,18 +171,26 @@ namespace dcmpm
 
   template <int dim>
   double
-  Simulator<dim>::compute_time_step() const
+  Simulator<dim>::cfl_limit() const
   {
-    const SimulationParameters &s = parameters.simulation;
-    if (s.time_step_mode == TimeStepMode::fixed)
-      return s.time_step;
     double fastest = 0;
     for (unsigned int p = 0; p < particles.size(); ++p)
       fastest = std::max(fastest,
                          materials[particles.body[p]].wave_speed() +
                            particles.velocity[p].norm());
-    const double dt = s.cfl_number * grid.minimum_cell_size() / fastest;
-    return std::min(dt, s.end_time - time);
+    return grid.minimum_cell_size() / fastest;
+  }
+
+
+
+  template <int dim>
+  double
+  Simulator<dim>::compute_time_step() const
+  {
+    const SimulationParameters &s = parameters.simulation;
+    if (s.time_step_mode == TimeStepMode::fixed)
+      return s.time_step;
+    return std::min(s.cfl_number * cfl_limit(), s.end_time - time);
   }
 
 
@@ -349,10 +398,9 @@ namespace dcmpm
     record.n_particles         = particles.size();
     record.cg_iterations       = mass_solver.last_iterations();
     record.cg_residual         = mass_solver.last_residual();
-    if (parameters.output.probe_particle >= 0)
+    if (probe_id >= 0)
       for (unsigned int p = 0; p < particles.size(); ++p)
-        if (particles.id[p] ==
-            static_cast<unsigned int>(parameters.output.probe_particle))
+        if (particles.id[p] == static_cast<unsigned int>(probe_id))
           record.probe_displacement = particles.position[p] - probe_origin;
   }
 
@@ -366,7 +414,7 @@ namespace dcmpm
     ConditionalOStream pcout(std::cout, root && parameters.output.progress);
     OutputWriter<dim>  writer(parameters.output);
     History<dim>       history(parameters.output.directory + "/history.csv",
-                         parameters.output.probe_particle >= 0);
+                         probe_id >= 0);
     Timer              wall_timer;
     if (parameters.output.progress)
       timer->enable_output();

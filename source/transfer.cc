@@ -5,6 +5,15 @@
 namespace dcmpm
 {
   template <int dim>
+  Transfer<dim>::Transfer(const bool axisymmetric)
+    : axisymmetric(axisymmetric)
+  {
+    Assert(!axisymmetric || dim == 2, ExcNotImplemented());
+  }
+
+
+
+  template <int dim>
   void
   Transfer<dim>::evaluate_shape_functions(const BackgroundGrid<dim> &grid,
                                           const ParticleStore<dim>  &particles)
@@ -17,6 +26,12 @@ namespace dcmpm
                                       particles.reference_position[p],
                                       &values[p * nodes_per_cell],
                                       &gradients[p * nodes_per_cell]);
+    if (axisymmetric)
+      {
+        radius.resize(n);
+        for (unsigned int p = 0; p < n; ++p)
+          radius[p] = particles.position[p][0];
+      }
   }
 
 
@@ -46,6 +61,18 @@ namespace dcmpm
             nodes.internal_force[i] += vs * dN[v];
           }
       }
+    if (axisymmetric)
+      for (unsigned int p = 0; p < particles.size(); ++p)
+        {
+          // The hoop stress pulls the material towards the axis:
+          // f_i,r -= v_p sigma_thetatheta S_i(x_p) / r_p.
+          const auto   &cell_nodes = grid.cell_nodes(particles.cell[p]);
+          const double *N          = &values[p * nodes_per_cell];
+          const double  hoop_force =
+            -particles.volume[p] * particles.hoop_stress[p] / radius[p];
+          for (unsigned int v = 0; v < nodes_per_cell; ++v)
+            nodes.internal_force[cell_nodes[v]][0] += hoop_force * N[v];
+        }
   }
 
 
@@ -101,16 +128,33 @@ namespace dcmpm
         for (unsigned int v = 0; v < nodes_per_cell; ++v)
           L += outer_product(nodes.weighted_velocity[cell_nodes[v]], dN[v]);
 
-        const double energy_density =
-          materials[particles.body[p]].update_stress(particles.stress[p],
-                                                     L,
-                                                     dt);
+        // The hoop strain rate u_r / r_p of an axisymmetric run, from the
+        // same weighted velocities as L.
+        double hoop_rate = 0;
+        if (axisymmetric)
+          {
+            const double *N        = &values[p * nodes_per_cell];
+            double        u_radial = 0;
+            for (unsigned int v = 0; v < nodes_per_cell; ++v)
+              u_radial += N[v] * nodes.weighted_velocity[cell_nodes[v]][0];
+            hoop_rate = u_radial / radius[p];
+          }
+        const LinearElastic<dim> &material = materials[particles.body[p]];
+        const double              energy_density =
+          (axisymmetric ? material.update_stress(particles.stress[p],
+                                                 particles.hoop_stress[p],
+                                                 L,
+                                                 hoop_rate,
+                                                 dt) :
+                          material.update_stress(particles.stress[p], L, dt));
         const double energy = particles.volume[p] * energy_density;
         particles.strain_energy[p] += energy;
         added_energy += energy;
 
         const Tensor<2, dim> increment = unit_symmetric_tensor<dim>() + dt * L;
-        particles.volume[p] *= determinant(increment);
+        const double         volume_ratio =
+          determinant(increment) * (1 + dt * hoop_rate);
+        particles.volume[p] *= volume_ratio;
         particles.deformation_gradient[p] =
           increment * particles.deformation_gradient[p];
       }

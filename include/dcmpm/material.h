@@ -1,6 +1,7 @@
 #ifndef dcmpm_material_h
 #define dcmpm_material_h
 
+#include <deal.II/base/exceptions.h>
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
 
@@ -84,6 +85,36 @@ namespace dcmpm
                           2 * mu() * D + rotation);
         }
       return 0.5 * ((old_stress + stress) * D) * dt;
+    }
+
+    /**
+     * The axisymmetric (r, z) version of update_stress(): @p hoop_stress is
+     * sigma_thetatheta and @p hoop_rate the hoop strain rate u_r / r. The
+     * hoop rate enters the volumetric rate of the in-plane stress; the spin
+     * lies in the r-z plane, so it does not rotate the hoop stress.
+     */
+    double
+    update_stress(SymmetricTensor<2, dim> &stress,
+                  double                  &hoop_stress,
+                  const Tensor<2, dim>    &L,
+                  const double             hoop_rate,
+                  const double             dt) const
+    {
+      Assert(dim == 2, ExcMessage("Axisymmetric runs are 2D."));
+      const SymmetricTensor<2, dim> D          = symmetrize(L);
+      const SymmetricTensor<2, dim> old_stress = stress;
+      const double                  old_hoop   = hoop_stress;
+      const Tensor<2, dim>          W          = 0.5 * (L - transpose(L));
+      const Tensor<2, dim>          sigma(old_stress);
+      const SymmetricTensor<2, dim> rotation =
+        symmetrize(Tensor<2, dim>(W * sigma - sigma * W));
+      const double volumetric_rate = trace(D) + hoop_rate;
+      stress +=
+        dt * (lambda() * volumetric_rate * unit_symmetric_tensor<dim>() +
+              2 * mu() * D + rotation);
+      hoop_stress += dt * (lambda() * volumetric_rate + 2 * mu() * hoop_rate);
+      return 0.5 * ((old_stress + stress) * D) * dt +
+             0.5 * (old_hoop + hoop_stress) * hoop_rate * dt;
     }
   };
 } // namespace dcmpm

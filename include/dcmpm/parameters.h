@@ -41,6 +41,17 @@ namespace dcmpm
     consistent
   };
 
+  /// The geometry the 2D (or 1D/3D) equations describe.
+  enum class Geometry
+  {
+    /// Cartesian: plane strain in 2D.
+    planar,
+    /// Axisymmetric (r, z) in 2D: x is the radius r >= 0, y the axis z.
+    /// Volumes carry 2 pi r, the hoop strain rate is u_r / r and the radial
+    /// force gains -v_p sigma_thetatheta S_i / r_p.
+    axisymmetric
+  };
+
   /// What happens to a particle whose new position lies outside the mesh.
   enum class LeavingPolicy
   {
@@ -58,7 +69,10 @@ namespace dcmpm
     /// All velocity components are zero.
     fixed,
     /// The velocity component normal to the boundary is zero.
-    slip
+    slip,
+    /// The symmetry axis r = 0 of an axisymmetric run: the radial velocity
+    /// is zero. The faces must lie on r = 0.
+    axis
   };
 
   /// The shape of the region a body fills with particles.
@@ -86,6 +100,8 @@ namespace dcmpm
     double cfl_number = 0.5;
     /// Stop after this many steps even before the end time (0: no limit).
     unsigned int max_steps = 0;
+    /// Planar or axisymmetric (dimension 2 only).
+    Geometry geometry = Geometry::planar;
   };
 
   /// Subsection "Mesh".
@@ -105,6 +121,11 @@ namespace dcmpm
     unsigned int global_refinements = 0;
     /// Random vertex displacement as a fraction of the local cell size.
     double random_distortion = 0.0;
+    /// dim components separated by ';' mapping each vertex (x, y, z) of the
+    /// box or Gmsh mesh to its final position; empty: the identity.
+    std::string transformation;
+    /// Constants for the transformation, "name=value, ...".
+    std::string transformation_constants;
   };
 
   /// Subsection "Algorithm".
@@ -186,6 +207,8 @@ namespace dcmpm
     bool progress = true;
     /// Id of a particle whose displacement goes into the history; -1: none.
     int probe_particle = -1;
+    /// If not empty: the particle nearest to this point is the probe.
+    std::vector<double> probe_point;
   };
 
   /// Subsection "Stability monitor".
@@ -193,6 +216,20 @@ namespace dcmpm
   {
     /// Relative growth of the total energy that counts as a blow-up.
     double energy_growth_tolerance = 0.2;
+  };
+
+  /// Subsection "Stable step finder" (used by `dcmpm --find-stable-step`).
+  struct StableStepParameters
+  {
+    /// Smallest step tried; 0: 1e-3 times the CFL-1 step h_min / c.
+    double lower_bound = 0;
+    /// Largest step tried first; 0: twice the CFL-1 step.
+    double upper_bound = 0;
+    /// Bisection stops when upper / lower - 1 is below this.
+    double relative_tolerance = 0.01;
+    /// Search with the distribution coefficients and without, and print
+    /// the ratio; false: only with the file's small mass algorithm.
+    bool compare_small_mass_algorithms = true;
   };
 
   /**
@@ -210,6 +247,7 @@ namespace dcmpm
     std::vector<BodyParameters> bodies;
     OutputParameters            output;
     StabilityParameters         stability;
+    StableStepParameters        stable_step;
 
     /// Directory of the parameter file; relative file names start here.
     std::string input_directory = ".";

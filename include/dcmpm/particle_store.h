@@ -41,6 +41,8 @@ namespace dcmpm
     std::vector<double> volume;
     /// Cauchy stress sigma_p.
     std::vector<SymmetricTensor<2, dim>> stress;
+    /// Hoop stress sigma_thetatheta of an axisymmetric run (zero otherwise).
+    std::vector<double> hoop_stress;
     /// Deformation gradient F_p, accumulated as (I + dt L_p) F_p.
     std::vector<Tensor<2, dim>> deformation_gradient;
     /// Strain energy of the particle: the accumulated stress power

@@ -78,6 +78,13 @@ namespace dcmpm
     void
     advance();
 
+    /**
+     * The CFL-1 step h_min / max_p (c_p + |u_p|) for the current particle
+     * state: the step 'Time step mode = cfl' would take at CFL number 1.
+     */
+    double
+    cfl_limit() const;
+
     /// Whether the end time or the step limit is reached.
     bool
     finished() const;
@@ -178,7 +185,9 @@ namespace dcmpm
     MassSolver<dim>                 mass_solver;
     StepRecord<dim>                 record;
     /// Initial position of the probe particle.
-    Point<dim>            probe_origin;
+    Point<dim> probe_origin;
+    /// Id of the probe particle; -1: none.
+    int                   probe_id = -1;
     Transfer<dim>         transfer;
     EnergyBalance<dim>    energies;
     StabilityMonitor<dim> monitor;

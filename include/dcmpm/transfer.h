@@ -26,6 +26,13 @@ namespace dcmpm
   public:
     static constexpr unsigned int nodes_per_cell = Q1<dim>::n_nodes;
 
+    /**
+     * @p axisymmetric selects the (r, z) equations (dim = 2 only): the
+     * radial force gains -v_p sigma_thetatheta S_i / r_p and the stress
+     * update the hoop strain rate u_r / r_p.
+     */
+    explicit Transfer(const bool axisymmetric = false);
+
     /// Cache S_i(x_p) and grad S_i(x_p) for every particle.
     void
     evaluate_shape_functions(const BackgroundGrid<dim> &grid,
@@ -85,8 +92,13 @@ namespace dcmpm
     }
 
   private:
+    const bool                  axisymmetric;
     std::vector<double>         values;
     std::vector<Tensor<1, dim>> gradients;
+    /// r_p^n = x_p[0] at the start of the step (axisymmetric runs only):
+    /// the hoop terms of P2G and of the stress update must use the same
+    /// radius for the stress power to balance the work of the hoop force.
+    std::vector<double> radius;
   };
 } // namespace dcmpm
 
