@@ -2,6 +2,7 @@
 #include <dcmpm/expressions.h>
 
 #include <deal.II/base/function_parser.h>
+#include <deal.II/base/numbers.h>
 #include <deal.II/base/utilities.h>
 
 #include <deal.II/lac/vector.h>
@@ -46,6 +47,9 @@ namespace dcmpm
                              "' has no numeric value.");
           }
       }
+
+    // pi is predefined (a user constant of that name wins).
+    constant_map.emplace("pi", numbers::PI);
 
     auto function = std::make_unique<FunctionParser<dim>>(n_components);
     // deal.II's FunctionParser prints muparser's report to std::cerr before

@@ -21,10 +21,13 @@ namespace dcmpm
   namespace
   {
     std::string
-    numbered(const std::string &base, const unsigned int n)
+    numbered(const std::string &base,
+             const unsigned int n,
+             const char        *extension = ".vtu")
     {
       std::ostringstream name;
-      name << base << '-' << std::setw(5) << std::setfill('0') << n << ".vtu";
+      name << base << '-' << std::setw(5) << std::setfill('0') << n
+           << extension;
       return name.str();
     }
 
@@ -42,8 +45,10 @@ namespace dcmpm
 
 
   template <int dim>
-  OutputWriter<dim>::OutputWriter(const OutputParameters &parameters)
+  OutputWriter<dim>::OutputWriter(const OutputParameters &parameters,
+                                  const bool              axisymmetric)
     : parameters(parameters)
+    , axisymmetric(axisymmetric)
   {
     std::error_code error;
     std::filesystem::create_directories(parameters.directory, error);
@@ -72,6 +77,10 @@ namespace dcmpm
         particle_records.emplace_back(time, name);
         write_pvd(parameters.directory + "/particles.pvd", particle_records);
       }
+    if (parameters.write_particle_table)
+      write_particle_table(parameters.directory + "/" +
+                             numbered("particles", n_written, ".csv"),
+                           particles);
     if (parameters.write_grid)
       {
         const std::string name = numbered("grid", n_written);
@@ -100,6 +109,8 @@ namespace dcmpm
     for (unsigned int a = 0; a < dim; ++a)
       for (unsigned int b = 0; b < dim; ++b)
         names.push_back("stress");
+    if (axisymmetric)
+      names.emplace_back("hoop_stress");
     for (const char *name : {"mass", "volume", "body", "id"})
       names.emplace_back(name);
     std::vector<
@@ -132,6 +143,8 @@ namespace dcmpm
         for (unsigned int a = 0; a < dim; ++a)
           for (unsigned int b = 0; b < dim; ++b)
             patch.data(k++, 0) = particles.stress[p][a][b];
+        if (axisymmetric)
+          patch.data(k++, 0) = particles.hoop_stress[p];
         patch.data(k++, 0) = particles.mass[p];
         patch.data(k++, 0) = particles.volume[p];
         patch.data(k++, 0) = particles.body[p];
@@ -144,6 +157,46 @@ namespace dcmpm
                            vector_ranges,
                            DataOutBase::VtkFlags(),
                            out);
+  }
+
+
+
+  template <int dim>
+  void
+  OutputWriter<dim>::write_particle_table(
+    const std::string        &filename,
+    const ParticleStore<dim> &particles) const
+  {
+    std::ofstream out(filename);
+    DCMPM_CHECK_INPUT(out.good(), "Cannot write <" << filename << ">.");
+    const char *axes = "xyz";
+    out << "id,body";
+    for (unsigned int d = 0; d < dim; ++d)
+      out << ',' << axes[d];
+    for (unsigned int d = 0; d < dim; ++d)
+      out << ",velocity_" << axes[d];
+    out << ",mass,volume";
+    for (unsigned int a = 0; a < dim; ++a)
+      for (unsigned int b = a; b < dim; ++b)
+        out << ",stress_" << axes[a] << axes[b];
+    if (axisymmetric)
+      out << ",hoop_stress";
+    out << ",strain_energy\n" << std::setprecision(12);
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      {
+        out << particles.id[p] << ',' << particles.body[p];
+        for (unsigned int d = 0; d < dim; ++d)
+          out << ',' << particles.position[p][d];
+        for (unsigned int d = 0; d < dim; ++d)
+          out << ',' << particles.velocity[p][d];
+        out << ',' << particles.mass[p] << ',' << particles.volume[p];
+        for (unsigned int a = 0; a < dim; ++a)
+          for (unsigned int b = a; b < dim; ++b)
+            out << ',' << particles.stress[p][a][b];
+        if (axisymmetric)
+          out << ',' << particles.hoop_stress[p];
+        out << ',' << particles.strain_energy[p] << '\n';
+      }
   }
 
 

@@ -394,6 +394,13 @@ namespace dcmpm
                         "true",
                         Patterns::Bool(),
                         "Write particles.pvd and particles-NNNNN.vtu.");
+      prm.declare_entry("Write particle table",
+                        "false",
+                        Patterns::Bool(),
+                        "Also write particles-NNNNN.csv at every snapshot: "
+                        "id, body, position, velocity, mass, volume, stress "
+                        "(and hoop stress in axisymmetric runs), strain "
+                        "energy; for scripts.");
       prm.declare_entry("Write grid",
                         "true",
                         Patterns::Bool(),
@@ -602,6 +609,7 @@ namespace dcmpm
       output.output_interval  = prm.get_double("Output interval");
       output.write_particles  = prm.get_bool("Write particles");
       output.write_grid       = prm.get_bool("Write grid");
+      output.write_particle_table = prm.get_bool("Write particle table");
       output.history_interval = prm.get_integer("History interval");
       output.progress         = prm.get_bool("Progress");
       output.probe_particle   = prm.get_integer("Probe particle");

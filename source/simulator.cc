@@ -412,7 +412,9 @@ namespace dcmpm
   {
     const bool root = (Utilities::MPI::this_mpi_process(communicator) == 0);
     ConditionalOStream pcout(std::cout, root && parameters.output.progress);
-    OutputWriter<dim>  writer(parameters.output);
+    OutputWriter<dim>  writer(parameters.output,
+                             parameters.simulation.geometry ==
+                               Geometry::axisymmetric);
     History<dim>       history(parameters.output.directory + "/history.csv",
                          probe_id >= 0);
     Timer              wall_timer;

@@ -21,14 +21,17 @@ namespace dcmpm
    * VTU snapshots that ParaView opens: particles-NNNNN.vtu (points with
    * velocity, stress, mass, volume, body and id) and grid-NNNNN.vtu (the
    * mesh with node mass, velocity and the small-node flag), each series
-   * listed with its times in particles.pvd and grid.pvd. The .pvd files are
+   * listed with its times in particles.pvd and grid.pvd; optionally
+   * particles-NNNNN.csv tables for scripts. The .pvd files are
    * rewritten after every snapshot, so they stay valid if a run stops.
    */
   template <int dim>
   class OutputWriter
   {
   public:
-    explicit OutputWriter(const OutputParameters &parameters);
+    /// With @p axisymmetric the particle files carry the hoop stress too.
+    explicit OutputWriter(const OutputParameters &parameters,
+                          const bool              axisymmetric = false);
 
     /// Write one snapshot (as the parameters ask) and update the .pvd files.
     void
@@ -48,6 +51,7 @@ namespace dcmpm
 
   private:
     OutputParameters                            parameters;
+    bool                                        axisymmetric;
     unsigned int                                n_written = 0;
     std::vector<std::pair<double, std::string>> particle_records;
     std::vector<std::pair<double, std::string>> grid_records;
@@ -55,6 +59,10 @@ namespace dcmpm
     void
     write_particles(const std::string        &filename,
                     const ParticleStore<dim> &particles) const;
+
+    void
+    write_particle_table(const std::string        &filename,
+                         const ParticleStore<dim> &particles) const;
 
     void
     write_grid(const std::string              &filename,

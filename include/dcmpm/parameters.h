@@ -201,6 +201,8 @@ namespace dcmpm
     double output_interval = 0.0;
     bool   write_particles = true;
     bool   write_grid      = true;
+    /// particles-NNNNN.csv at every snapshot.
+    bool write_particle_table = false;
     /// Steps between CSV history rows; the last step is always written.
     unsigned int history_interval = 1;
     /// Progress lines on screen during the run (about ten).
