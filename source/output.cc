@@ -80,6 +80,7 @@ namespace dcmpm
     if (parameters.write_particle_table)
       write_particle_table(parameters.directory + "/" +
                              numbered("particles", n_written, ".csv"),
+                           time,
                            particles);
     if (parameters.write_grid)
       {
@@ -165,12 +166,13 @@ namespace dcmpm
   void
   OutputWriter<dim>::write_particle_table(
     const std::string        &filename,
+    const double              time,
     const ParticleStore<dim> &particles) const
   {
     std::ofstream out(filename);
     DCMPM_CHECK_INPUT(out.good(), "Cannot write <" << filename << ">.");
     const char *axes = "xyz";
-    out << "id,body";
+    out << "time,id,body";
     for (unsigned int d = 0; d < dim; ++d)
       out << ',' << axes[d];
     for (unsigned int d = 0; d < dim; ++d)
@@ -184,7 +186,7 @@ namespace dcmpm
     out << ",strain_energy\n" << std::setprecision(12);
     for (unsigned int p = 0; p < particles.size(); ++p)
       {
-        out << particles.id[p] << ',' << particles.body[p];
+        out << time << ',' << particles.id[p] << ',' << particles.body[p];
         for (unsigned int d = 0; d < dim; ++d)
           out << ',' << particles.position[p][d];
         for (unsigned int d = 0; d < dim; ++d)

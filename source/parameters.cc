@@ -394,13 +394,14 @@ namespace dcmpm
                         "true",
                         Patterns::Bool(),
                         "Write particles.pvd and particles-NNNNN.vtu.");
-      prm.declare_entry("Write particle table",
-                        "false",
-                        Patterns::Bool(),
-                        "Also write particles-NNNNN.csv at every snapshot: "
-                        "id, body, position, velocity, mass, volume, stress "
-                        "(and hoop stress in axisymmetric runs), strain "
-                        "energy; for scripts.");
+      prm.declare_entry(
+        "Write particle table",
+        "false",
+        Patterns::Bool(),
+        "Also write particles-NNNNN.csv at every snapshot: "
+        "time, id, body, position, velocity, mass, volume, stress "
+        "(and hoop stress in axisymmetric runs), strain "
+        "energy; for scripts.");
       prm.declare_entry("Write grid",
                         "true",
                         Patterns::Bool(),
@@ -605,15 +606,15 @@ namespace dcmpm
 
     prm.enter_subsection("Output");
     {
-      output.directory        = prm.get("Directory");
-      output.output_interval  = prm.get_double("Output interval");
-      output.write_particles  = prm.get_bool("Write particles");
-      output.write_grid       = prm.get_bool("Write grid");
+      output.directory            = prm.get("Directory");
+      output.output_interval      = prm.get_double("Output interval");
+      output.write_particles      = prm.get_bool("Write particles");
+      output.write_grid           = prm.get_bool("Write grid");
       output.write_particle_table = prm.get_bool("Write particle table");
-      output.history_interval = prm.get_integer("History interval");
-      output.progress         = prm.get_bool("Progress");
-      output.probe_particle   = prm.get_integer("Probe particle");
-      output.probe_point      = get_doubles(prm, "Probe point");
+      output.history_interval     = prm.get_integer("History interval");
+      output.progress             = prm.get_bool("Progress");
+      output.probe_particle       = prm.get_integer("Probe particle");
+      output.probe_point          = get_doubles(prm, "Probe point");
     }
     prm.leave_subsection();
 

@@ -15,7 +15,8 @@ namespace dcmpm
    * components separated by ';', in the variables x (, y (, z)) and, when
    * @p time_dependent, t. Extra trailing components are dropped, so that
    * "0; 0; -9.81" serves as a default in every dimension. @p constants is
-   * "name=value, ..."; pi is predefined. A malformed expression throws an InputError naming
+   * "name=value, ..."; pi is predefined. A malformed expression throws an
+   * InputError naming
    * @p what, the expression and muparser's reason.
    */
   template <int dim>

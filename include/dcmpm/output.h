@@ -62,6 +62,7 @@ namespace dcmpm
 
     void
     write_particle_table(const std::string        &filename,
+                         const double              time,
                          const ParticleStore<dim> &particles) const;
 
     void

@@ -1,0 +1,584 @@
+#!/usr/bin/env python3
+"""Tables, figures and doc/verification.md from the runs of run_all.sh.
+
+Usage: report.py RESULTS_DIR FIGURES_DIR MARKDOWN_FILE
+
+Every number on the page is computed here from the runs' history.csv,
+particle tables, logs and stable-step reports; the reference values are
+the paper's or closed-form solutions computed below. Needs matplotlib
+(Debian: python3-matplotlib).
+"""
+import csv
+import glob
+import math
+import os
+import re
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+# --------------------------------------------------------------------------
+# Reading the runs
+
+
+def history(results, name):
+    """The columns of results/NAME/history.csv as lists of floats."""
+    columns = {}
+    with open(os.path.join(results, name, "history.csv")) as f:
+        for row in csv.DictReader(f):
+            for key, value in row.items():
+                columns.setdefault(key, []).append(float(value))
+    return columns
+
+
+def status(results, name):
+    with open(os.path.join(results, name + ".status")) as f:
+        return int(f.read())
+
+
+def log(results, name):
+    with open(os.path.join(results, name + ".log")) as f:
+        return f.read()
+
+
+def last_particle_table(results, name):
+    files = sorted(glob.glob(os.path.join(results, name, "particles-*.csv")))
+    return particle_table(files[-1])
+
+
+def particle_table(filename):
+    with open(filename) as f:
+        return [{k: float(v) for k, v in row.items()}
+                for row in csv.DictReader(f)]
+
+
+def stable_steps(results, name):
+    """(dt with DCA, dt without, ratio) from a --find-stable-step report."""
+    text = open(os.path.join(results, name + ".txt")).read()
+    steps = {}
+    for line in text.splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) >= 2 and cells[0] in ("distribution coefficients",
+                                            "none"):
+            steps[cells[0]] = float(cells[1])
+    dca, none = steps["distribution coefficients"], steps["none"]
+    return dca, none, dca / none
+
+
+def crossings(t, d):
+    """Times where d changes sign (linear interpolation), after t = 0."""
+    result = []
+    for i in range(1, len(t)):
+        if d[i - 1] != 0 and d[i - 1] * d[i] <= 0 and d[i] != d[i - 1]:
+            result.append(t[i - 1] + (t[i] - t[i - 1]) * d[i - 1] /
+                          (d[i - 1] - d[i]))
+    return result
+
+
+def period(t, d):
+    """Twice the slope of a least-squares line through the zero crossings."""
+    c = crossings(t, d)
+    if len(c) < 2:
+        return float("nan"), c
+    k = range(len(c))
+    mk, mc = sum(k) / len(c), sum(c) / len(c)
+    slope = (sum((a - mk) * (b - mc) for a, b in zip(k, c)) /
+             sum((a - mk) ** 2 for a in k))
+    return 2 * slope, c
+
+
+# --------------------------------------------------------------------------
+# Closed-form references
+
+
+def bessel_j(n, x):
+    return sum((-1) ** k * (x / 2) ** (2 * k + n) /
+               (math.factorial(k) * math.factorial(k + n)) for k in range(40))
+
+
+def bar_tip(t, length=0.5032, c=math.sqrt(1e11 / 2.0)):
+    """Tip displacement of the bar of Example 2 (tests/bar_wave.h)."""
+    d = 0.0
+    for n in range(1, 2001):
+        k = (2 * n - 1) * math.pi / (2 * length)
+        d += 200 / (length * c * k ** 3) * math.sin(c * k * t)
+    return d
+
+
+def shell_period(a=3.95, rho=2.7, E=7.038e11, nu=0.275):
+    mu = E / (2 * (1 + nu))
+    return math.pi * a * math.sqrt(rho / mu * (1 - nu) / (1 + nu))
+
+
+def disk_constants(R=0.6, rho=8.9, E=1.1e12, nu=0.34):
+    lam = E * nu / ((1 + nu) * (1 - 2 * nu))
+    mu = E / (2 * (1 + nu))
+    cp = math.sqrt((lam + 2 * mu) / rho)
+
+    def f(x):
+        return (1 - nu) / (1 - 2 * nu) * x * bessel_j(0, x) - bessel_j(1, x)
+
+    a, b = 1.0, 3.0
+    for _ in range(100):
+        m = 0.5 * (a + b)
+        if f(a) * f(m) <= 0:
+            b = m
+        else:
+            a = m
+    x1 = 0.5 * (a + b)
+    return x1, cp, 2 * math.pi * R / (cp * x1)
+
+
+# --------------------------------------------------------------------------
+# Page helpers
+
+
+def yes(ok):
+    return "yes" if ok else "**no**"
+
+
+def rel(a, b):
+    return abs(a - b) / abs(b)
+
+
+def table(rows):
+    lines = ["| quantity | paper or analytic | dcmpm | error | meets the aim |",
+             "|---|---|---|---|---|"]
+    lines += ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]
+    return "\n".join(lines)
+
+
+def main(results, figures, markdown):
+    os.makedirs(figures, exist_ok=True)
+    fig_rel = os.path.relpath(figures, os.path.dirname(markdown))
+    md = []
+    summary = []
+
+    def figure(name, caption):
+        md.append("![%s](%s/%s)\n" % (caption, fig_rel, name))
+
+    md.append("""# Verification: dcmpm against the paper and against analysis
+
+This page is written by `doc/verification/run_all.sh` (which runs every
+case at full size with the Release build and then calls
+`doc/verification/report.py`); do not edit it by hand. Every number
+below is computed from the runs; the reference values are the paper's
+(Distribution coefficient algorithm for small mass nodes in material point
+method, its Examples 1, 2, 4 and 5) or closed-form solutions computed in
+`report.py`. The ctest suite runs shortened versions of each case
+(see the end of the page).
+""")
+
+    # ---------------------------------------------------------------- 1
+    final = last_particle_table(results, "example_1")
+    positions = sorted(p["x"] for p in final)
+    text = log(results, "example_1")
+    removed = re.search(r"Removed 1 particle\(s\): the particle (\d+)", text)
+    max_stress = max(abs(p["stress_xx"]) for p in final)
+    rows = []
+    ok_all = status(results, "example_1") == 0
+    for paper, value in zip([0.871, 0.921, 0.971], positions):
+        ok = abs(value - paper) < 5e-4
+        ok_all &= ok
+        rows.append(["end position (cm)", paper, "%.6f" % value,
+                     "%.1e" % abs(value - paper), yes(ok)])
+    rows.append(["particles left / removed", "3 / 1 (the one from 0.575)",
+                 "%d / %s" % (len(final),
+                              "1 (id %s)" % removed.group(1) if removed
+                              else "none"),
+                 "", yes(len(final) == 3 and removed is not None
+                         and removed.group(1) == "3")])
+    rows.append(["largest stress (Pa)", "0", "%.1e" % (max_stress / 10),
+                 "", yes(max_stress < 1e-6)])
+    ok_all &= len(final) == 3 and max_stress < 1e-6
+    summary.append(("1. Example 1, four particles", ok_all))
+    md.append("""## 1. Paper Example 1: four particles translating out of the mesh
+
+`prm/paper_example_1.prm`: four particles at x = 0.425, 0.475, 0.525,
+0.575 cm in ten cells on [0, 1] cm, density 2.0 g/cm^3, E = 10 GPa, volume
+fraction 0.5, all moving at 10 m/s; 5000 steps of 8.92e-8 s with the
+distribution coefficients (alpha = 0.04) and `Particles leaving the mesh =
+remove`. The single-phase run (the paper's air phase is not modelled).
+
+""" + table(rows) + "\n")
+
+    # ---------------------------------------------------------------- 2
+    bar_runs = [("bar_dca", "DCA, dt = 3.0e-8"),
+                ("bar_none_3.0e-9", "no DCA, dt = 3.0e-9"),
+                ("bar_none_3.2e-9", "no DCA, dt = 3.2e-9")]
+    plt.figure(figsize=(7, 4))
+    t_ref = [i * 2e-5 / 800 for i in range(801)]
+    plt.plot([t * 1e6 for t in t_ref], [bar_tip(t) * 1e4 for t in t_ref],
+             "k-", lw=2.5, alpha=0.35, label="wave equation")
+    for name, label in bar_runs:
+        h = history(results, name)
+        plt.plot([t * 1e6 for t in h["time"]],
+                 [d * 1e4 for d in h["probe_displacement_x"]], label=label,
+                 lw=1)
+    plt.ylim(-1.2, 1.2)
+    plt.xlabel("time (microseconds)")
+    plt.ylabel("last particle's displacement (1e-4 cm)")
+    plt.title("Vibrating bar (paper Fig. 2)")
+    plt.legend(loc="lower left", fontsize=8)
+    plt.tight_layout()
+    plt.savefig(os.path.join(figures, "bar_displacement.png"), dpi=110)
+    plt.close()
+
+    h = history(results, "bar_dca")
+    T_bar = 4 * 0.5032 / math.sqrt(1e11 / 2.0)
+    T_dca, _ = period(h["time"], h["probe_displacement_x"])
+    amp_dca = max(abs(d) for d in h["probe_displacement_x"])
+    amp_ref = bar_tip(T_bar / 4)
+    h30 = history(results, "bar_none_3.0e-9")
+    T_30, _ = period(h30["time"], h30["probe_displacement_x"])
+    dca_dt, none_dt, ratio = stable_steps(results, "bar_stable_step")
+    rows = [
+        ["period, DCA at 3.0e-8 (us)", "%.4f" % (T_bar * 1e6),
+         "%.4f" % (T_dca * 1e6), "%.2f %%" % (100 * rel(T_dca, T_bar)),
+         yes(rel(T_dca, T_bar) < 0.01)],
+        ["tip amplitude, DCA (1e-5 cm)", "%.3f" % (amp_ref * 1e5),
+         "%.3f" % (amp_dca * 1e5), "%.1f %%" % (100 * rel(amp_dca, amp_ref)),
+         yes(rel(amp_dca, amp_ref) < 0.05)],
+        ["period, no DCA at 3.0e-9 (us)", "%.4f" % (T_bar * 1e6),
+         "%.4f" % (T_30 * 1e6), "%.2f %%" % (100 * rel(T_30, T_bar)),
+         yes(status(results, "bar_none_3.0e-9") == 0 and
+             rel(T_30, T_bar) < 0.01)],
+        ["no DCA at 3.2e-9", "unstable", "exit %d (%s)" % (
+            status(results, "bar_none_3.2e-9"),
+            "unstable" if status(results, "bar_none_3.2e-9") == 3
+            else "stable"), "", yes(status(results, "bar_none_3.2e-9") == 3)],
+        ["largest stable dt, no DCA", "3.0e-9 stable, 3.2e-9 not",
+         "%.3e" % none_dt, "", yes(3.0e-9 <= none_dt < 3.2e-9)],
+        ["largest stable dt, DCA", "(3.0e-8 used)", "%.3e" % dca_dt, "",
+         yes(dca_dt >= 3.0e-8)],
+        ["ratio DCA / no DCA", "10 (aim: at least 8)", "%.1f" % ratio, "",
+         yes(ratio >= 8)],
+    ]
+    ok = all(r[-1] == "yes" for r in rows)
+    summary.append(("2. Example 2, vibrating bar", ok))
+    md.append("""## 2. Paper Example 2: the vibrating bar
+
+`prm/vibrating_bar_1d.prm`: a bar fixed at x = 0 with initial velocity
+100 x cm/s; its last particle sits just past a node (x = 0.500075), so the
+next node holds 7.4e-5 of its neighbour's mass. The largest stable steps
+come from `dcmpm --find-stable-step prm/vibrating_bar_1d.prm` (bisection to
+1 %, each trial to t = 20 us).
+
+""" + table(rows) + "\n")
+    figure("bar_displacement.png", "bar displacement")
+    md.append("""The run without DCA at 3.2e-9 s stops where the stability monitor sees
+the blow-up; the curve ends there.
+""")
+
+    # ---------------------------------------------------------------- 3
+    T_shell = shell_period()
+    rows = []
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+    periods = {}
+    for dt in ("1e-8", "1e-9"):
+        for variant in ("dca", "none"):
+            name = "shell_%s_%s" % (variant, dt)
+            if status(results, name) == 0:
+                h = history(results, name)
+                periods[name], _ = period(h["time"],
+                                          h["probe_displacement_x"])
+    for variant, style in (("dca", "-"), ("none", "--")):
+        h = history(results, "shell_%s_1e-9" % variant)
+        label = "DCA" if variant == "dca" else "no DCA"
+        t = [x * 1e6 for x in h["time"]]
+        axes[0].plot(t, [k / 1e7 for k in h["kinetic_energy"]], style,
+                     label="kinetic, " + label)
+        axes[0].plot(t, [(k + u) / 1e7 for k, u in
+                         zip(h["kinetic_energy"], h["strain_energy"])],
+                     style, label="kinetic + strain, " + label)
+        axes[1].plot(t, [d * 1e2 for d in h["probe_displacement_x"]], style,
+                     label=label)
+    axes[0].set_xlabel("time (microseconds)")
+    axes[0].set_ylabel("energy (J)")
+    axes[0].set_title("Shell energies, dt = 0.001 us (paper Fig. 6)")
+    axes[0].legend(fontsize=7)
+    axes[1].set_xlabel("time (microseconds)")
+    axes[1].set_ylabel("radial displacement at the equator (1e-2 cm)")
+    axes[1].set_title("Shell mid-surface motion")
+    axes[1].legend(fontsize=8)
+    plt.tight_layout()
+    plt.savefig(os.path.join(figures, "shell_energy.png"), dpi=110)
+    plt.close()
+
+    for name, label, paper in (
+            ("shell_dca_1e-8", "period, DCA, dt = 0.01 us", "29.28"),
+            ("shell_dca_1e-9", "period, DCA, dt = 0.001 us", "29.28"),
+            ("shell_none_1e-9", "period, no DCA, dt = 0.001 us", "29.28")):
+        if name in periods:
+            T = periods[name]
+            rows.append([label + " (us)", "%.2f (paper: %s)" %
+                         (T_shell * 1e6, paper), "%.3f" % (T * 1e6),
+                         "%.2f %%" % (100 * rel(T, T_shell)),
+                         yes(rel(T, T_shell) < 0.003)])
+        else:
+            rows.append([label, "%.2f" % (T_shell * 1e6), "exit %d" %
+                         status(results, name), "", yes(False)])
+    s = status(results, "shell_none_1e-8")
+    rows.append(["no DCA, dt = 0.01 us", "unstable", "exit %d (%s)" %
+                 (s, "unstable" if s == 3 else "ran"), "", yes(s == 3)])
+    message = re.search(r"unstable: (Unstable at step \d+[^;]*)",
+                        log(results, "shell_none_1e-8"))
+    h_dca = history(results, "shell_dca_1e-9")
+    h_none = history(results, "shell_none_1e-9")
+    e_dca = (h_dca["total_energy"][-1] / h_dca["total_energy"][0] - 1) * 100
+    e_none = (h_none["total_energy"][-1] / h_none["total_energy"][0] - 1) * 100
+    ok = all(r[-1] == "yes" for r in rows)
+    summary.append(("3. Example 4, spherical shell (axisymmetric)", ok))
+    md.append("""## 3. Paper Example 4: the thin spherical shell (axisymmetric)
+
+`prm/paper_example_4_shell.prm`: an axisymmetric (r, z) run. The mesh is
+the box [3.45, 4.45] x [0, pi] of (radius, zenith angle) with 40 x 40 cells
+mapped by `Mesh/Transformation = x*sin(y); -x*cos(y)` onto a half annulus in
+the r-z plane: a curved, non-Cartesian mesh; `axis` conditions on its two
+edges on r = 0. The shell (inner radius 3.9 cm, outer 4.0 cm) fills the
+four middle radial layers with 2 x 2 particles per cell; density 2.7
+g/cm^3, E = 70.38 GPa, nu = 0.275, initial outward velocity 50 m/s, two
+periods (60 us). The period is measured from the zero crossings of the
+radial displacement of the particle nearest (3.95, 0). Theory:
+T = pi a sqrt((rho/mu)(1 - nu)/(1 + nu)) with a = 3.95 cm.
+
+""" + table(rows) + "\n")
+    if message:
+        md.append("The monitor's message for the run without DCA at 0.01 us: "
+                  "\"%s\".\n" % message.group(1))
+    md.append("""
+Change of the total energy over the two periods at dt = 0.001 us: %.3f %%
+with DCA, %.3f %% without.
+""" % (e_dca, e_none))
+    figure("shell_energy.png", "shell energies")
+
+    # ---------------------------------------------------------------- 4
+    x1, cp, T_disk = disk_constants()
+    rows = []
+    plt.figure(figsize=(7, 4))
+    for name, label in (("disk_dca", "DCA"), ("disk_none", "no DCA")):
+        h = history(results, name)
+        T, _ = period(h["time"], h["probe_displacement_x"])
+        rows.append(["period, %s, dt = 5e-8 s (us)" % label,
+                     "%.4f (paper: 2.63 with other constants)" %
+                     (T_disk * 1e6), "%.4f" % (T * 1e6),
+                     "%.2f %%" % (100 * rel(T, T_disk)),
+                     yes(status(results, name) == 0 and
+                         rel(T, T_disk) < 0.01)])
+        plt.plot([t * 1e6 for t in h["time"]],
+                 [d * 1e5 for d in h["probe_displacement_x"]], label=label)
+    k = x1 / 0.6
+    amplitude = 100 * bessel_j(1, k * 0.5) * T_disk / (2 * math.pi)
+    t_ref = [i * 2e-5 / 1000 for i in range(1001)]
+    plt.plot([t * 1e6 for t in t_ref],
+             [amplitude * math.sin(2 * math.pi * t / T_disk) * 1e5
+              for t in t_ref], "k:", label="fundamental mode")
+    plt.xlabel("time (microseconds)")
+    plt.ylabel("radial displacement at r = 0.5 cm (1e-5 cm)")
+    plt.title("Radial vibration of a copper disk")
+    plt.legend(fontsize=8)
+    plt.tight_layout()
+    plt.savefig(os.path.join(figures, "disk_displacement.png"), dpi=110)
+    plt.close()
+    ok = all(r[-1] == "yes" for r in rows)
+    summary.append(("4. Example 5, radial vibration of a disk", ok))
+    md.append("""## 4. Paper Example 5: radial vibration of an elastic disk
+
+`prm/paper_example_5_disk.prm`: plane strain, a 1 x 2 cm domain with 20 x
+40 square cells holding half of a disk of radius R = 0.6 cm centred at
+(0, 1), slip on the cut x = 0. The paper does not list its constants; we use
+copper's: E = 110 GPa, nu = 0.34, density 8.9 g/cm^3, so c_p =
+sqrt((lambda + 2 mu)/rho) = %.4g cm/s and x1 = %.5f (first root of
+((1 - nu)/(1 - 2 nu)) x J0(x) = J1(x)). The disk starts with the
+velocity of its fundamental mode, u_r = 100 J1(x1 r / R) cm/s, so one mode
+is excited; the period comes from the zero crossings of the radial
+displacement of the particle nearest (0.5, 1), over five periods.
+Theory: T = 2 pi R / (c_p x1).
+
+""" % (cp, x1) + table(rows) + "\n")
+    figure("disk_displacement.png", "disk displacement")
+
+    # ---------------------------------------------------------------- 5
+    h = history(results, "two_disks")
+    E0 = h["total_energy"][0]
+    p_scale = 0.5 * h["mass"][0] * math.sqrt(0.02)  # one disk's |momentum|
+    p_max = max(math.hypot(a, b) for a, b in zip(h["momentum_x"],
+                                                 h["momentum_y"]))
+    tables = sorted(glob.glob(os.path.join(results, "two_disks",
+                                           "particles-*.csv")))
+    times, centres, speeds = [], [], []
+    for i, f in enumerate(tables):
+        rows_p = particle_table(f)
+        c, v = [], []
+        for body in (0, 1):
+            ps = [p for p in rows_p if p["body"] == body]
+            m = sum(p["mass"] for p in ps)
+            c.append((sum(p["mass"] * p["x"] for p in ps) / m,
+                      sum(p["mass"] * p["y"] for p in ps) / m))
+            v.append((sum(p["mass"] * p["velocity_x"] for p in ps) / m,
+                      sum(p["mass"] * p["velocity_y"] for p in ps) / m))
+        times.append(rows_p[0]["time"])
+        centres.append(c)
+        speeds.append(v)
+    distance = [math.hypot(c[1][0] - c[0][0], c[1][1] - c[0][1])
+                for c in centres]
+    i_min = min(range(len(distance)), key=lambda i: distance[i])
+    # Before the disks reach the walls (t = 3.5).
+    i_sep = max(i for i in range(len(times)) if times[i] <= 3.0 + 1e-9)
+    t_wall = 3.0
+    k_wall = [e for t, e in zip(h["time"], h["total_energy"]) if t <= t_wall]
+    lost = 1 - k_wall[-1] / E0
+    lost_end = 1 - h["total_energy"][-1] / E0
+    v_after = speeds[i_sep][0]
+    rows = [
+        ["total momentum (max over the run)", "0",
+         "%.1e of one disk's" % (p_max / p_scale), "",
+         yes(p_max / p_scale < 1e-10)],
+        ["closest centre distance (contact: 0.4)", "< 0.4",
+         "%.3f at t = %.1f" % (distance[i_min], times[i_min]), "",
+         yes(distance[i_min] < 0.4)],
+        ["disk 0 velocity at t = 3 (before: 0.1, 0.1)", "rebound (< 0)",
+         "(%.4f, %.4f)" % v_after, "", yes(v_after[0] < 0 and v_after[1] < 0)],
+        ["centre distance at t = 3", "> 0.4 (separated)",
+         "%.3f" % distance[i_sep], "", yes(distance[i_sep] > 0.4)],
+        ["energy lost up to t = 3", "(report)", "%.2f %%" % (100 * lost), "",
+         "reported"],
+        ["energy lost up to t = 4 (walls at 3.5)", "(report)",
+         "%.2f %%" % (100 * lost_end), "", "reported"],
+    ]
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+    axes[0].plot(h["time"], h["kinetic_energy"], label="kinetic")
+    axes[0].plot(h["time"], h["strain_energy"], label="strain")
+    axes[0].plot(h["time"], h["total_energy"], label="total")
+    axes[0].set_xlabel("time")
+    axes[0].set_ylabel("energy")
+    axes[0].set_title("Two colliding disks: energies")
+    axes[0].legend(fontsize=8)
+    axes[1].plot(times, distance, "o-", ms=3)
+    axes[1].axhline(0.4, color="k", ls=":", lw=1)
+    axes[1].set_xlabel("time")
+    axes[1].set_ylabel("distance of the disk centres")
+    axes[1].set_title("Contact at 0.4 (dotted)")
+    plt.tight_layout()
+    plt.savefig(os.path.join(figures, "two_disks.png"), dpi=110)
+    plt.close()
+    ok = all(r[-1] in ("yes", "reported") for r in rows)
+    summary.append(("5. Two colliding disks", ok))
+    md.append("""## 5. Two colliding elastic disks (Sulsky, Chen and Schreyer 1994)
+
+`prm/two_disks_collision.prm`: the unit square with 20 x 20 cells, disks
+of radius 0.2 centred at (0.25, 0.25) and (0.75, 0.75) with velocities
++(0.1, 0.1) and -(0.1, 0.1), E = 1000, nu = 0.3, density 1000, dt = 1e-3
+to t = 4, DCA on. The single velocity field of MPM makes the contact. After
+the rebound the disks reach the walls of the unit square at t = 3.5; the
+set-up gives no condition there, so the walls are slip walls (without one
+a particle leaves the mesh at t = 3.58). The problem is point-symmetric,
+so the wall impulses cancel and the momentum stays zero.
+
+""" + table(rows) + "\n")
+    figure("two_disks.png", "two disks")
+    md.append("""The energy lost in the collision comes from the lumped mass matrix (the
+dissipation D of eqs. 36-37, in `history.csv` as `cumulative_dissipation`)
+and from the grid crossing of the contact zone.
+""")
+
+    # ---------------------------------------------------------------- 6
+    ratios, dca, none = [], [], []
+    for f in glob.glob(os.path.join(results, "time_scale_*.txt")):
+        r = float(re.search(r"time_scale_([0-9.e-]+)\.txt$", f).group(1))
+        d, n, _ = stable_steps(results, os.path.basename(f)[:-4])
+        ratios.append(r)
+        dca.append(d)
+        none.append(n)
+    order = sorted(range(len(ratios)), key=lambda i: ratios[i])
+    ratios = [ratios[i] for i in order]
+    dca = [dca[i] for i in order]
+    none = [none[i] for i in order]
+    cfl = 0.1 / math.sqrt(1 * (1 - 0.3) / ((1 + 0.3) * (1 - 0.6)) / 1)
+    # slope of log(dt) against log(delta) without DCA, delta/h <= 0.02
+    small = [i for i, r in enumerate(ratios) if r <= 0.02]
+    xs = [math.log(ratios[i]) for i in small]
+    ys = [math.log(none[i]) for i in small]
+    mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
+    slope = (sum((a - mx) * (b - my) for a, b in zip(xs, ys)) /
+             sum((a - mx) ** 2 for a in xs))
+    plt.figure(figsize=(6.5, 4.5))
+    plt.loglog(ratios, [d / cfl for d in dca], "o-", label="with DCA")
+    plt.loglog(ratios, [n / cfl for n in none], "s-", label="without DCA")
+    ref = [none[small[-1]] / cfl * math.sqrt(r / ratios[small[-1]])
+           for r in ratios]
+    plt.loglog(ratios, ref, "k:", label="sqrt(delta)")
+    plt.axhline(1.0, color="gray", lw=0.8)
+    plt.xlabel("delta / dx")
+    plt.ylabel("largest stable dt / (dx / c_p)")
+    plt.title("Stable step against the small-node distance")
+    plt.legend(fontsize=8)
+    plt.tight_layout()
+    plt.savefig(os.path.join(figures, "time_scale.png"), dpi=110)
+    plt.close()
+    lines = ["| delta / dx | dt with DCA / (dx/c_p) | dt without / (dx/c_p) "
+             "| ratio |", "|---|---|---|---|"]
+    for r, d, n in zip(ratios, dca, none):
+        lines.append("| %g | %.3f | %.4f | %.1f |" % (r, d / cfl, n / cfl,
+                                                      d / n))
+    ok_slope = abs(slope - 0.5) < 0.1
+    ok_dca = min(dca) / cfl > 0.15
+    summary.append(("6. Stable step against delta", ok_slope and ok_dca))
+    md.append("""## 6. The time scale of a small-mass node, shown directly
+
+`prm/small_mass_time_scale.prm` with the particle files of
+`doc/verification/time_scale_block.py`: a free 2D block (E = 1, density 1,
+nu = 0.3; 20 x 20 particles on a lattice of spacing dx/2, dx = 0.1) whose
+right-hand row of particles sits a distance delta past the cell boundary
+x = 1, so the nodes on x = 1.1 carry a mass of order delta/dx of their
+neighbours'. For each delta, `dcmpm --find-stable-step` bisects the largest
+stable step (to 1 %%, each trial to t = 10, about 115 CFL-1 steps) with and
+without the distribution coefficients. The step is given in units of the
+CFL-1 step dx / c_p = %.4f.
+
+""" % cfl + "\n".join(lines) + """
+
+Without DCA the fitted slope of log(dt) against log(delta) for delta/dx <=
+0.02 is %.3f (the paper's section 5: 1/2) - %s. With DCA the smallest
+stable step over all delta is %.2f dx/c_p - %s (aim: stays near the CFL
+limit).
+""" % (slope, "meets the aim" if ok_slope else "**misses the aim**",
+       min(dca) / cfl, "meets the aim" if ok_dca else "**misses the aim**"))
+    figure("time_scale.png", "time scale")
+    md.append("""With DCA the curve has a dip where it does not act: the algorithm only
+treats nodes whose mass ratio is below alpha = 0.04, so for delta/dx
+between about 0.05 and 0.2 the edge nodes are light (ratio 0.04 to 0.15)
+but not "small", and the step falls by up to sqrt(alpha/ratio_full) as the
+paper's 80 %% remark for alpha = 4 %% predicts. Below that the DCA restores
+the step.
+""")
+
+    # ---------------------------------------------------------------- end
+    md.insert(1, "## Summary\n\n| case | every aim met |\n|---|---|\n" +
+              "\n".join("| %s | %s |" % (name, yes(ok))
+                        for name, ok in summary) + "\n")
+    md.append("""## In the test suite
+
+Shortened versions run in ctest (Debug build, tests/verification/):
+`shell_axisymmetric` (one period of the shell with DCA at 0.01 us, the
+unstable run without), `disk_period` (two periods with and without DCA),
+`two_disks` (the collision to t = 3: momentum, rebound, energy),
+`time_scale_block` (the stable step at two distances, with and without
+DCA), `bar_stable_step` (the finder's ratio on the bar), and
+`axisymmetric_ring` (hoop-stress rate and ring volumes of the
+axisymmetric formulation against closed-form values).
+""")
+    with open(markdown, "w") as out:
+        out.write("\n".join(md))
+    for name, ok in summary:
+        print("  %-48s %s" % (name, "ok" if ok else "AIM MISSED"))
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 4:
+        sys.exit(__doc__)
+    main(*sys.argv[1:])
