@@ -57,6 +57,9 @@ run bar_none_3.0e-9 "$prm/vibrating_bar_1d.prm" "${no_vtu[@]}" \
   --set "Algorithm/Small mass algorithm=none" --set "Simulation/Time step=3.0e-9"
 run bar_none_3.2e-9 "$prm/vibrating_bar_1d.prm" "${no_vtu[@]}" \
   --set "Algorithm/Small mass algorithm=none" --set "Simulation/Time step=3.2e-9"
+run bar_none_3.2e-9_long "$prm/vibrating_bar_1d.prm" "${no_vtu[@]}" \
+  --set "Algorithm/Small mass algorithm=none" --set "Simulation/Time step=3.2e-9" \
+  --set "Simulation/End time=4e-4" --set "Output/History interval=100"
 stable bar_stable_step "$prm/vibrating_bar_1d.prm"
 
 echo "3. Paper Example 4 (thin spherical shell, axisymmetric)"

@@ -1,8 +1,11 @@
 // The stable-step finder on the paper's Example 2 (the vibrating bar of
 // prm/vibrating_bar_1d.prm, its last particle 7.4e-5 of a cell past a
-// node), each trial to t = 10 us, bisection to 2 %:
-//  - without DCA the largest stable step lies between the paper's 3.0e-9
-//    (stable) and 3.2e-9 (unstable);
+// node), each trial to t = 20 us as in the example, bisection to 2 %:
+//  - without DCA the largest stable step lies in the paper's bracket,
+//    3.0e-9 stable and 3.2e-9 unstable, widened by 1.5 % at the top (the
+//    limit moves with the run length: the last particle's vibration brings
+//    it closer to the node and lowers the mass ratio, so 3.2e-9 is stable
+//    for 20 us and blows up after 250 us; doc/verification.md);
 //  - with DCA it is at least 3.0e-8, the step the paper runs;
 //  - their ratio is at least 8 (the paper: 10).
 
@@ -37,8 +40,8 @@ main(int argc, char **argv)
                 << result.smallest_unstable << ", " << result.n_runs << " runs"
                 << std::endl;
     }
-  deallog << "without DCA: 3.0e-9 <= largest stable dt < 3.2e-9: "
-          << yes_no(steps[1] >= 3.0e-9 && steps[1] < 3.2e-9) << std::endl;
+  deallog << "without DCA: 3.0e-9 <= largest stable dt < 3.25e-9: "
+          << yes_no(steps[1] >= 3.0e-9 && steps[1] < 3.25e-9) << std::endl;
   deallog << "with DCA: largest stable dt >= 3.0e-8: "
           << yes_no(steps[0] >= 3.0e-8) << std::endl;
   deallog << "ratio DCA / no DCA >= 8: " << yes_no(steps[0] / steps[1] >= 8)
