@@ -11,11 +11,14 @@
 
 #include <dcmpm/stable_step.h>
 
+#include <deal.II/base/mpi.h>
+
 #include <iostream>
 
 #include "../tests.h"
 
 using namespace dcmpm;
+using namespace dealii;
 
 int
 main(int argc, char **argv)

@@ -10,6 +10,8 @@
 
 #include <dcmpm/stable_step.h>
 
+#include <deal.II/base/mpi.h>
+
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -17,6 +19,7 @@
 #include "../tests.h"
 
 using namespace dcmpm;
+using namespace dealii;
 
 int
 main(int argc, char **argv)
