@@ -346,7 +346,7 @@ exact particle position decide.
             T = periods[name]
             rows.append([label + " (us)", "%.2f (paper: %s)" %
                          (T_shell * 1e6, paper), "%.3f" % (T * 1e6),
-                         "%.2f %%" % (100 * rel(T, T_shell)),
+                         "%.3f %%" % (100 * rel(T, T_shell)),
                          yes(rel(T, T_shell) < 0.003)])
         else:
             rows.append([label, "%.2f" % (T_shell * 1e6), "exit %d" %
@@ -462,6 +462,8 @@ Theory: T = 2 pi R / (c_p x1).
     k_wall = [e for t, e in zip(h["time"], h["total_energy"]) if t <= t_wall]
     lost = 1 - k_wall[-1] / E0
     lost_end = 1 - h["total_energy"][-1] / E0
+    d_wall = [d for t, d in zip(h["time"], h["cumulative_dissipation"])
+              if t <= t_wall][-1] / E0
     v_after = speeds[i_sep][0]
     rows = [
         ["total momentum (max over the run)", "0",
@@ -478,6 +480,9 @@ Theory: T = 2 pi R / (c_p x1).
          "reported"],
         ["energy lost up to t = 4 (walls at 3.5)", "(report)",
          "%.2f %%" % (100 * lost_end), "", "reported"],
+        ["without DCA at dt = 1e-3", "(report)", "exit %d (%s)" % (
+            status(results, "two_disks_none"),
+            unstable_at(results, "two_disks_none")), "", "reported"],
     ]
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
     axes[0].plot(h["time"], h["kinetic_energy"], label="kinetic")
@@ -510,10 +515,15 @@ so the wall impulses cancel and the momentum stays zero.
 
 """ + table(rows) + "\n")
     figure("two_disks.png", "two disks")
-    md.append("""The energy lost in the collision comes from the lumped mass matrix (the
-dissipation D of eqs. 36-37, in `history.csv` as `cumulative_dissipation`)
-and from the grid crossing of the contact zone.
-""")
+    md.append("""Of the %.2f %% lost up to t = 3, the lumped mass matrix's dissipation D
+(eqs. 36-37, `cumulative_dissipation` in `history.csv`) accounts for
+%.2f %% of the initial energy. The rest is not the oscillation of K + U
+about the staggered energy either (the staggered energy has lost the same
+amount by t = 3); we have not traced it to one term. Without the
+distribution coefficients the run at the same step stops as unstable
+(table): once the disks touch and separate, particles enter nearly empty
+cells and leave nodes with mass ratios down to 1e-7.
+""" % (100 * lost, 100 * d_wall))
 
     # ---------------------------------------------------------------- 6
     ratios, dca, none = [], [], []
@@ -578,13 +588,19 @@ limit).
 """ % (slope, "meets the aim" if ok_slope else "**misses the aim**",
        min(dca) / cfl, "meets the aim" if ok_dca else "**misses the aim**"))
     figure("time_scale.png", "time scale")
-    md.append("""With DCA the curve has a dip where it does not act: the algorithm only
-treats nodes whose mass ratio is below alpha = 0.04, so for delta/dx
-between about 0.05 and 0.2 the edge nodes are light (ratio 0.04 to 0.15)
-but not "small", and the step falls by up to sqrt(alpha/ratio_full) as the
-paper's 80 %% remark for alpha = 4 %% predicts. Below that the DCA restores
-the step.
-""")
+    same = [r for r, d, n in zip(ratios, dca, none) if abs(d / n - 1) < 0.02]
+    md.append("""Where the two curves coincide (delta/dx = %s) the DCA does not act:
+it treats only nodes whose mass ratio is below alpha = 0.04, and there the
+edge nodes hold more (about delta/dx / 1.5 of their neighbour's mass, 0.07
+at delta/dx = 0.1). Those nodes are light but not "small", so the step
+there is set by them alone; its lowest value, %.2f dx/c_p at the largest
+delta just above the threshold, is the worst case that the choice of
+alpha allows (the paper's remark that alpha = 4 %% permits an 80 %%
+reduction of the step, sqrt(0.04) = 0.2). Below the threshold the DCA
+holds the step at %.2f dx/c_p whatever delta is.
+""" % (", ".join("%g" % r for r in same),
+       min(d for r, d in zip(ratios, dca) if r in same) / cfl,
+       min(d for r, d in zip(ratios, dca) if r not in same) / cfl))
 
     # ---------------------------------------------------------------- end
     md.insert(1, "## Summary\n\n| case | every aim met |\n|---|---|\n" +

@@ -78,6 +78,8 @@ run disk_none "$prm/paper_example_5_disk.prm" "${no_vtu[@]}" \
 echo "5. Two colliding disks"
 run two_disks "$prm/two_disks_collision.prm" "${no_vtu[@]}" \
   --set "Output/Write particle table=true"
+run two_disks_none "$prm/two_disks_collision.prm" "${no_vtu[@]}" \
+  --set "Algorithm/Small mass algorithm=none"
 
 echo "6. Largest stable step against the small-node distance delta"
 for ratio in 0.5 0.2 0.1 0.05 0.02 0.01 0.005 0.002 0.001; do
