@@ -15,9 +15,11 @@
 #include <deal.II/grid/grid_tools_cache.h>
 #include <deal.II/grid/tria.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/la_parallel_vector.h>
 #include <deal.II/lac/vector.h>
 
 #include <fstream>
+#include <map>
 
 namespace dcmpm
 {
@@ -30,6 +32,11 @@ namespace dcmpm
     MappingQ1<dim>                         mapping;
     std::unique_ptr<GridTools::Cache<dim>> cache;
     std::vector<typename Triangulation<dim>::active_cell_iterator> cells;
+    IndexSet owned_nodes, ghost_nodes;
+    // One partitioner and one vector per number of components per node,
+    // made on first use by exchange().
+    mutable std::map<unsigned int, LinearAlgebra::distributed::Vector<double>>
+      exchange_vectors;
   };
 
 
@@ -164,29 +171,61 @@ namespace dcmpm
   BackgroundGrid<dim>::cache_cell_data()
   {
     const Triangulation<dim> &tria    = *deal->triangulation;
+    const DoFHandler<dim>    &dofs_h  = *deal->dof_handler;
     const unsigned int        n_cells = tria.n_active_cells();
+    const MPI_Comm            comm    = get_communicator();
+    this_process                      = Utilities::MPI::this_mpi_process(comm);
+    n_processes                       = Utilities::MPI::n_mpi_processes(comm);
+
+    // Local node numbering: owned nodes first, then the ghost nodes.
+    deal->owned_nodes = dofs_h.locally_owned_dofs();
+    IndexSet relevant;
+    DoFTools::extract_locally_relevant_dofs(dofs_h, relevant);
+    deal->ghost_nodes = relevant;
+    deal->ghost_nodes.subtract_set(deal->owned_nodes);
+    n_owned = deal->owned_nodes.n_elements();
+    global_nodes.clear();
+    for (const auto g : deal->owned_nodes)
+      global_nodes.push_back(g);
+    for (const auto g : deal->ghost_nodes)
+      global_nodes.push_back(g);
+    const auto local_node = [this](const types::global_dof_index g) {
+      return static_cast<unsigned int>(
+        deal->owned_nodes.is_element(g) ?
+          deal->owned_nodes.index_within_set(g) :
+          n_owned + deal->ghost_nodes.index_within_set(g));
+    };
+
     cell_nodes_.resize(n_cells);
     vertices.resize(n_cells);
     cartesian.assign(n_cells, false);
     lower_corner.resize(n_cells);
     inverse_size.resize(n_cells);
     measures.resize(n_cells);
+    cell_owner.assign(n_cells, numbers::invalid_unsigned_int);
     deal->cells.resize(n_cells);
-    node_positions.resize(deal->dof_handler->n_dofs());
+    node_positions.resize(global_nodes.size());
     min_cell_size = std::numeric_limits<double>::max();
     all_cartesian = true;
 
     std::vector<types::global_dof_index> dofs(nodes_per_cell);
-    for (const auto &cell : deal->dof_handler->active_cell_iterators())
+    for (const auto &cell : dofs_h.active_cell_iterators())
       {
         const unsigned int c = cell->active_cell_index();
         deal->cells[c]       = cell;
-        cell->get_dof_indices(dofs);
         for (unsigned int v = 0; v < nodes_per_cell; ++v)
+          vertices[c][v] = cell->vertex(v);
+        if (cell->is_artificial())
+          cell_nodes_[c].fill(numbers::invalid_unsigned_int);
+        else
           {
-            cell_nodes_[c][v]       = dofs[v];
-            vertices[c][v]          = cell->vertex(v);
-            node_positions[dofs[v]] = cell->vertex(v);
+            cell_owner[c] = cell->subdomain_id();
+            cell->get_dof_indices(dofs);
+            for (unsigned int v = 0; v < nodes_per_cell; ++v)
+              {
+                cell_nodes_[c][v]                 = local_node(dofs[v]);
+                node_positions[cell_nodes_[c][v]] = cell->vertex(v);
+              }
           }
         measures[c] = cell->measure();
         min_cell_size =
@@ -210,6 +249,7 @@ namespace dcmpm
         for (unsigned int d = 0; d < dim; ++d)
           inverse_size[c][d] = 1.0 / (upper[d] - lower[d]);
       }
+    min_cell_size = Utilities::MPI::min(min_cell_size, comm);
 
     // Cells sharing a vertex: the search list for relocation.
     neighbours.assign(n_cells, {});
@@ -226,9 +266,19 @@ namespace dcmpm
         list.erase(std::unique(list.begin(), list.end()), list.end());
       }
 
-    // The node adjacency N(l) of the DCA is the Q1 sparsity pattern.
-    DynamicSparsityPattern dsp(deal->dof_handler->n_dofs());
-    DoFTools::make_sparsity_pattern(*deal->dof_handler, dsp);
+    // The node adjacency N(l) of the DCA: the nodes sharing a cell, as in
+    // the Q1 sparsity pattern, built from the owned and the ghost cells so
+    // that the row of every owned node is complete.
+    DynamicSparsityPattern               dsp(n_nodes());
+    std::vector<types::global_dof_index> row(nodes_per_cell);
+    for (unsigned int c = 0; c < n_cells; ++c)
+      if (cell_owner[c] != numbers::invalid_unsigned_int)
+        {
+          for (unsigned int v = 0; v < nodes_per_cell; ++v)
+            row[v] = cell_nodes_[c][v];
+          for (unsigned int v = 0; v < nodes_per_cell; ++v)
+            dsp.add_entries(row[v], row.begin(), row.end());
+        }
     adjacency_offsets.assign(1, 0);
     adjacency_indices.clear();
     adjacency_indices.reserve(dsp.n_nonzero_elements());
@@ -238,6 +288,109 @@ namespace dcmpm
           adjacency_indices.push_back(entry->column());
         adjacency_offsets.push_back(adjacency_indices.size());
       }
+    deal->exchange_vectors.clear();
+  }
+
+
+
+  template <int dim>
+  types::global_dof_index
+  BackgroundGrid<dim>::n_global_nodes() const
+  {
+    return deal->dof_handler->n_dofs();
+  }
+
+
+
+  template <int dim>
+  MPI_Comm
+  BackgroundGrid<dim>::get_communicator() const
+  {
+    return deal->triangulation->get_communicator();
+  }
+
+
+
+  template <int dim>
+  std::string
+  BackgroundGrid<dim>::cell_id(const unsigned int c) const
+  {
+    return deal->cells[c]->id().to_string();
+  }
+
+
+
+  template <int dim>
+  unsigned int
+  BackgroundGrid<dim>::cell_index(const std::string &id) const
+  {
+    return deal->triangulation->create_cell_iterator(CellId(id))
+      ->active_cell_index();
+  }
+
+
+
+  template <int dim>
+  void
+  BackgroundGrid<dim>::exchange(double            *data,
+                                const unsigned int n_components,
+                                const bool         add) const
+  {
+    if (n_processes == 1)
+      return;
+    auto &vectors = deal->exchange_vectors;
+    auto  found   = vectors.find(n_components);
+    if (found == vectors.end())
+      {
+        // Index k * g + c for component c of global node g: the layout of
+        // n_components doubles per node, owned nodes first.
+        const types::global_dof_index n = n_global_nodes() * n_components;
+        IndexSet                      owned(n), ghost(n);
+        for (const auto g : deal->owned_nodes)
+          owned.add_range(g * n_components, (g + 1) * n_components);
+        for (const auto g : deal->ghost_nodes)
+          ghost.add_range(g * n_components, (g + 1) * n_components);
+        owned.compress();
+        ghost.compress();
+        found = vectors
+                  .emplace(n_components,
+                           LinearAlgebra::distributed::Vector<double>(
+                             owned,
+                             ghost,
+                             get_communicator()))
+                  .first;
+      }
+    LinearAlgebra::distributed::Vector<double> &vector = found->second;
+    const unsigned int n_local  = n_nodes() * n_components;
+    const unsigned int n_owned_ = n_owned * n_components;
+    vector.zero_out_ghost_values();
+    for (unsigned int i = 0; i < (add ? n_local : n_owned_); ++i)
+      vector.local_element(i) = data[i];
+    if (add)
+      vector.compress(VectorOperation::add);
+    vector.update_ghost_values();
+    for (unsigned int i = (add ? 0 : n_owned_); i < n_local; ++i)
+      data[i] = vector.local_element(i);
+  }
+
+
+
+  template <int dim>
+  void
+  BackgroundGrid<dim>::sum_over_processes(double            *data,
+                                          const unsigned int n_components) const
+  {
+    exchange(data, n_components, true);
+  }
+
+
+
+  template <int dim>
+  void
+  BackgroundGrid<dim>::update_ghosts(double            *data,
+                                     const unsigned int n_components) const
+  {
+    exchange(data, n_components, false);
   }
 
 

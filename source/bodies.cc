@@ -5,6 +5,7 @@
 #include <dcmpm/particle_store.h>
 
 #include <deal.II/base/function.h>
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/numbers.h>
 
 #include <deal.II/lac/vector.h>
@@ -173,6 +174,9 @@ namespace dcmpm
                                   name << ": particle " << k << " at ("
                                        << positions[k] << ") from <" << filename
                                        << "> lies outside the mesh.");
+                // Each process keeps the particles of its own cells.
+                if (!grid.is_locally_owned(c))
+                  continue;
                 const double volume =
                   (volumes[k] >= 0 ? volumes[k] : body.particle_volume);
                 DCMPM_CHECK_INPUT(volume > 0,
@@ -190,27 +194,39 @@ namespace dcmpm
             double             values[Q1<dim>::n_nodes];
             Tensor<1, dim>     gradients[Q1<dim>::n_nodes];
             for (unsigned int c = 0; c < grid.n_cells(); ++c)
-              for (unsigned int k = 0; k < n_sub; ++k)
-                {
-                  Point<dim>   xi;
-                  unsigned int rest = k;
-                  for (unsigned int d = 0; d < dim; ++d)
-                    {
-                      xi[d] = (rest % n + 0.5) / n;
-                      rest /= n;
-                    }
-                  const Point<dim> x = grid.map_to_real(c, xi);
-                  if (!inside(x))
-                    continue;
-                  const double jacobian =
-                    grid.shape_values_and_gradients(c, xi, values, gradients);
-                  add(x, xi, c, std::abs(jacobian) / n_sub);
-                }
+              if (grid.is_locally_owned(c))
+                for (unsigned int k = 0; k < n_sub; ++k)
+                  {
+                    Point<dim>   xi;
+                    unsigned int rest = k;
+                    for (unsigned int d = 0; d < dim; ++d)
+                      {
+                        xi[d] = (rest % n + 0.5) / n;
+                        rest /= n;
+                      }
+                    const Point<dim> x = grid.map_to_real(c, xi);
+                    if (!inside(x))
+                      continue;
+                    const double jacobian =
+                      grid.shape_values_and_gradients(c, xi, values, gradients);
+                    add(x, xi, c, std::abs(jacobian) / n_sub);
+                  }
           }
-        DCMPM_CHECK_INPUT(particles.size() > n_before,
+        DCMPM_CHECK_INPUT(Utilities::MPI::sum(particles.size() - n_before,
+                                              grid.get_communicator()) > 0,
                           name << " holds no particle: its region does not "
                                   "overlap the mesh.");
       }
+    // Ids: the creation order, numbered across the processes in rank order
+    // (on one process, the order of the lines of a particle file and of
+    // the cells).
+    unsigned int       offset = 0;
+    const unsigned int n      = particles.size();
+    MPI_Exscan(&n, &offset, 1, MPI_UNSIGNED, MPI_SUM, grid.get_communicator());
+    if (Utilities::MPI::this_mpi_process(grid.get_communicator()) == 0)
+      offset = 0;
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      particles.id[p] += offset;
     particles.sort_by_cell(grid.n_cells());
   }
 

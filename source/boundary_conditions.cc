@@ -30,14 +30,14 @@ namespace dcmpm
 
     std::vector<bool> is_fixed(grid.n_nodes());
     std::map<unsigned int, std::vector<Tensor<1, dim>>> node_normals;
-    std::vector<types::global_dof_index>                dofs(
-      dof_handler.get_fe().n_dofs_per_cell());
 
+    // Owned and ghost cells: the conditions must hold at every node this
+    // process computes a velocity for.
     for (const auto &cell : dof_handler.active_cell_iterators())
       {
-        if (!cell->is_locally_owned() || !cell->at_boundary())
+        if (cell->is_artificial() || !cell->at_boundary())
           continue;
-        cell->get_dof_indices(dofs);
+        const auto &cell_nodes = grid.cell_nodes(cell->active_cell_index());
         for (const unsigned int f : cell->face_indices())
           {
             if (!cell->face(f)->at_boundary())
@@ -65,7 +65,7 @@ namespace dcmpm
             for (const unsigned int v : cell->face(f)->vertex_indices())
               {
                 const unsigned int node =
-                  dofs[GeometryInfo<dim>::face_to_cell_vertices(f, v)];
+                  cell_nodes[GeometryInfo<dim>::face_to_cell_vertices(f, v)];
                 if (condition->second == BoundaryType::fixed)
                   is_fixed[node] = true;
                 else

@@ -14,7 +14,8 @@ namespace dcmpm
   template <int dim>
   void
   EnergyBalance<dim>::evaluate(const ParticleStore<dim> &particles,
-                               const double              work)
+                               const double              work,
+                               const MPI_Comm            communicator)
   {
     kinetic       = 0;
     strain        = 0;
@@ -28,6 +29,22 @@ namespace dcmpm
         strain += particles.strain_energy[p];
         mass += particles.mass[p];
         momentum += particles.mass[p] * particles.velocity[p];
+      }
+    if (Utilities::MPI::n_mpi_processes(communicator) > 1)
+      {
+        // One reduction for all sums over the particles of every process.
+        double local[3 + dim] = {kinetic, strain, mass};
+        for (unsigned int d = 0; d < dim; ++d)
+          local[3 + d] = momentum[d];
+        double global[3 + dim];
+        Utilities::MPI::sum(ArrayView<const double>(local, 3 + dim),
+                            communicator,
+                            ArrayView<double>(global, 3 + dim));
+        kinetic = global[0];
+        strain  = global[1];
+        mass    = global[2];
+        for (unsigned int d = 0; d < dim; ++d)
+          momentum[d] = global[3 + d];
       }
   }
 
@@ -74,10 +91,10 @@ namespace dcmpm
       }
 
     // The node with the largest velocity change is where an explicit
-    // instability grows fastest.
+    // instability grows fastest: search the owned nodes of every process.
     unsigned int worst   = 0;
     double       largest = -1;
-    for (unsigned int i = 0; i < nodes.mass.size(); ++i)
+    for (unsigned int i = 0; i < grid.n_owned_nodes(); ++i)
       {
         const double change =
           (nodes.lagrangian_velocity[i] - nodes.velocity[i]).norm();
@@ -89,15 +106,31 @@ namespace dcmpm
               break;
           }
       }
+    // (change, global index, mass ratio, position) of each process's worst
+    std::vector<double> candidate = {std::isfinite(largest) ? largest : 1e300,
+                                     double(grid.global_node(worst)),
+                                     coefficients.mass_ratio(worst)};
+    for (unsigned int d = 0; d < dim; ++d)
+      candidate.push_back(grid.node_position(worst)[d]);
+    if (grid.n_owned_nodes() == 0)
+      candidate[0] = -2;
+    for (const auto &other :
+         Utilities::MPI::all_gather(grid.get_communicator(), candidate))
+      if (other[0] > candidate[0])
+        candidate = other;
+    Point<dim> position;
+    for (unsigned int d = 0; d < dim; ++d)
+      position[d] = candidate[3 + d];
     std::ostringstream message;
     message << std::setprecision(4) << "Unstable at step " << step
             << " (t = " << time << ", dt = " << dt << "): "
             << (finite ? "total energy grew from " :
                          "non-finite values; total energy went from ")
             << initial_total << " to " << energies.total()
-            << "; it started at node " << worst << " at ("
-            << grid.node_position(worst) << ") with mass ratio "
-            << coefficients.mass_ratio(worst) << " to its largest neighbour. "
+            << "; it started at node "
+            << static_cast<types::global_dof_index>(candidate[1]) << " at ("
+            << position << ") with mass ratio " << candidate[2]
+            << " to its largest neighbour. "
             << (dca_enabled ?
                   "Use a smaller time step." :
                   "Set 'Small mass algorithm = distribution coefficients' or "
@@ -108,12 +141,20 @@ namespace dcmpm
 
 
   template <int dim>
-  History<dim>::History(const std::string &filename, const bool probe)
-    : out(filename)
+  History<dim>::History(const std::string &filename,
+                        const bool         probe,
+                        const MPI_Comm     communicator)
+    : active(Utilities::MPI::this_mpi_process(communicator) == 0)
     , probe(probe)
   {
-    DCMPM_CHECK_INPUT(out.good(),
+    // Process 0 writes; every process learns whether it could.
+    if (active)
+      out.open(filename);
+    DCMPM_CHECK_INPUT(Utilities::MPI::logical_or(active && out.good(),
+                                                 communicator),
                       "Cannot write the history file <" << filename << ">.");
+    if (!active)
+      return;
     out << "step,time,dt,kinetic_energy,strain_energy,external_work,"
            "total_energy";
     const char *axes = "xyz";
@@ -139,6 +180,8 @@ namespace dcmpm
                       const EnergyBalance<dim> &energies,
                       const StepRecord<dim>    &record)
   {
+    if (!active)
+      return;
     out << step << ',' << time << ',' << dt << ',' << energies.kinetic << ','
         << energies.strain << ',' << energies.external_work << ','
         << energies.total();

@@ -11,13 +11,15 @@ namespace dcmpm
                                     const std::vector<unsigned int> &offsets,
                                     const std::vector<unsigned int> &indices,
                                     const double                     threshold,
-                                    const bool                       enabled)
+                                    const bool                       enabled,
+                                    const unsigned int n_classified)
   {
-    const unsigned int n_nodes = node_mass.size();
+    const unsigned int n_nodes =
+      std::min<unsigned int>(node_mass.size(), n_classified);
     small_nodes.clear();
     treated_nodes.clear();
-    small_flag.assign(n_nodes, false);
-    ratio.assign(n_nodes, 1.0);
+    small_flag.assign(node_mass.size(), false);
+    ratio.assign(node_mass.size(), 1.0);
     smallest_ratio = 1.0;
     row_offsets.assign(1, 0);
     row_nodes.clear();
@@ -70,6 +72,18 @@ namespace dcmpm
           }
         row_offsets.push_back(row_nodes.size());
       }
+  }
+
+
+
+  void
+  DistributionCoefficients::set_ghost_ratios(
+    const std::vector<double> &node_mass,
+    const double               threshold,
+    const unsigned int         n_classified)
+  {
+    for (unsigned int l = n_classified; l < node_mass.size(); ++l)
+      small_flag[l] = (node_mass[l] > 0 && ratio[l] < threshold);
   }
 
 

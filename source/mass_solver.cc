@@ -7,11 +7,13 @@
 #include <deal.II/base/index_set.h>
 
 #include <deal.II/dofs/dof_handler.h>
+#include <deal.II/dofs/dof_tools.h>
 #include <deal.II/lac/diagonal_matrix.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
@@ -85,7 +87,8 @@ namespace dcmpm
                               const ConsistentMassParameters   &parameters,
                               const std::vector<unsigned char> &constrained,
                               const MPI_Comm                    communicator)
-    : constrained(constrained)
+    : grid(&grid)
+    , constrained(constrained)
     , type(type)
     , parameters(parameters)
   {
@@ -93,13 +96,25 @@ namespace dcmpm
       return;
     trilinos        = std::make_unique<TrilinosObjects>();
     trilinos->owned = grid.get_dof_handler().locally_owned_dofs();
-    DynamicSparsityPattern dsp(grid.n_nodes());
+    // The Q1 pattern in global node numbers; rows of ghost nodes go to
+    // their owners.
+    IndexSet relevant;
+    DoFTools::extract_locally_relevant_dofs(grid.get_dof_handler(), relevant);
+    DynamicSparsityPattern dsp(relevant);
     for (unsigned int i = 0; i < grid.n_nodes(); ++i)
       for (unsigned int k = grid.adjacency_offsets[i];
            k < grid.adjacency_offsets[i + 1];
            ++k)
-        dsp.add(i, grid.adjacency_indices[k]);
-    trilinos->matrix.reinit(trilinos->owned, dsp, communicator);
+        dsp.add(grid.global_node(i),
+                grid.global_node(grid.adjacency_indices[k]));
+    SparsityTools::distribute_sparsity_pattern(dsp,
+                                               trilinos->owned,
+                                               communicator,
+                                               relevant);
+    trilinos->matrix.reinit(trilinos->owned,
+                            trilinos->owned,
+                            dsp,
+                            communicator);
     trilinos->x.reinit(trilinos->owned, communicator);
     trilinos->b.reinit(trilinos->owned, communicator);
   }
@@ -158,21 +173,22 @@ namespace dcmpm
                   local(a, b) = 0;
                 }
         for (unsigned int a = 0; a < n; ++a)
-          indices[a] = cell_nodes[a];
+          indices[a] = grid.global_node(cell_nodes[a]);
         matrix.add(indices, local);
       }
     matrix.compress(VectorOperation::add);
 
     // Massless nodes: identity rows, so that the system is regular there.
-    for (const auto i : trilinos->owned)
+    for (unsigned int i = 0; i < grid.n_owned_nodes(); ++i)
       if (!(nodes.mass[i] > 0))
-        matrix.set(i, i, 1.0);
+        matrix.set(grid.global_node(i), grid.global_node(i), 1.0);
     matrix.compress(VectorOperation::insert);
     TrilinosWrappers::MPI::Vector &inverse =
       trilinos->preconditioner.get_vector();
     inverse.reinit(trilinos->owned, matrix.get_mpi_communicator());
-    for (const auto i : trilinos->owned)
-      inverse[i] = (nodes.mass[i] > 0 ? 1.0 / nodes.mass[i] : 1.0);
+    for (unsigned int i = 0; i < grid.n_owned_nodes(); ++i)
+      inverse[grid.global_node(i)] =
+        (nodes.mass[i] > 0 ? 1.0 / nodes.mass[i] : 1.0);
     inverse.compress(VectorOperation::insert);
     iterations = 0;
     residual   = 0;
@@ -197,27 +213,31 @@ namespace dcmpm
         // Warm start: the previous step's solution where the node had
         // mass then, the lumped solution (O(dx^2) from the consistent one,
         // eq. 6 versus eq. 3) at nodes that just got mass.
-        for (const auto i : trilinos->owned)
+        // Local node i < n_owned is the global row g.
+        const unsigned int n_owned = grid->n_owned_nodes();
+        for (unsigned int i = 0; i < n_owned; ++i)
           {
+            const auto g      = grid->global_node(i);
             const bool active = lumped_mass[i] > 0;
-            b[i]              = active ? rhs[i][d] : 0.0;
-            x[i]              = !active             ? 0.0 :
+            b[g]              = active ? rhs[i][d] : 0.0;
+            x[g]              = !active             ? 0.0 :
                                 previous[i][d] != 0 ? previous[i][d] :
                                                       rhs[i][d] / lumped_mass[i];
           }
         std::vector<types::global_dof_index> fixed;
-        for (const auto i : trilinos->owned)
+        for (unsigned int i = 0; i < n_owned; ++i)
           if (constrained[i] & (1u << d))
             {
-              fixed.push_back(i);
-              b[i] = x[i] = 0;
+              const auto g = grid->global_node(i);
+              fixed.push_back(g);
+              b[g] = x[g] = 0;
             }
         b.compress(VectorOperation::insert);
         x.compress(VectorOperation::insert);
         const double norm = b.l2_norm();
         if (norm == 0)
           {
-            for (const auto i : trilinos->owned)
+            for (unsigned int i = 0; i < grid->n_nodes(); ++i)
               solution[i][d] = previous[i][d] = 0;
             continue;
           }
@@ -248,8 +268,14 @@ namespace dcmpm
           }
         iterations += control.last_step();
         residual = std::max(residual, control.last_value() / norm);
-        for (const auto i : trilinos->owned)
-          solution[i][d] = previous[i][d] = x[i];
+        for (unsigned int i = 0; i < n_owned; ++i)
+          solution[i][d] = previous[i][d] = x[grid->global_node(i)];
+      }
+    // The owners solved for their nodes; the ghost copies follow.
+    if (Utilities::MPI::n_mpi_processes(grid->get_communicator()) > 1)
+      {
+        grid->update_ghosts(&solution[0][0], dim);
+        previous = solution;
       }
   }
 
@@ -314,16 +340,16 @@ namespace dcmpm
     double sum = 0;
     if (type != MassMatrixType::consistent)
       {
-        for (unsigned int i = 0; i < du.size(); ++i)
+        for (unsigned int i = 0; i < grid->n_owned_nodes(); ++i)
           sum += lumped_mass[i] * du[i].norm_square();
-        return sum;
+        return Utilities::MPI::sum(sum, grid->get_communicator());
       }
     TrilinosWrappers::MPI::Vector &x = trilinos->x;
     TrilinosWrappers::MPI::Vector &y = trilinos->b;
     for (unsigned int d = 0; d < dim; ++d)
       {
-        for (const auto i : trilinos->owned)
-          x[i] = du[i][d];
+        for (unsigned int i = 0; i < grid->n_owned_nodes(); ++i)
+          x[grid->global_node(i)] = du[i][d];
         x.compress(VectorOperation::insert);
         trilinos->matrix.vmult(y, x);
         sum += x * y;

@@ -20,17 +20,6 @@ namespace dcmpm
 {
   namespace
   {
-    std::string
-    numbered(const std::string &base,
-             const unsigned int n,
-             const char        *extension = ".vtu")
-    {
-      std::ostringstream name;
-      name << base << '-' << std::setw(5) << std::setfill('0') << n
-           << extension;
-      return name.str();
-    }
-
     void
     write_pvd(const std::string                                 &filename,
               const std::vector<std::pair<double, std::string>> &records)
@@ -46,16 +35,72 @@ namespace dcmpm
 
   template <int dim>
   OutputWriter<dim>::OutputWriter(const OutputParameters &parameters,
-                                  const bool              axisymmetric)
+                                  const bool              axisymmetric,
+                                  const MPI_Comm          communicator)
     : parameters(parameters)
     , axisymmetric(axisymmetric)
+    , communicator(communicator)
+    , this_process(Utilities::MPI::this_mpi_process(communicator))
+    , n_processes(Utilities::MPI::n_mpi_processes(communicator))
   {
     std::error_code error;
-    std::filesystem::create_directories(parameters.directory, error);
-    DCMPM_CHECK_INPUT(!error,
+    if (this_process == 0)
+      std::filesystem::create_directories(parameters.directory, error);
+    std::string message = error ? error.message() : "";
+    message             = Utilities::MPI::broadcast(communicator, message, 0);
+    DCMPM_CHECK_INPUT(message.empty(),
                       "Cannot create the output directory <"
-                        << parameters.directory << ">: " << error.message()
-                        << ".");
+                        << parameters.directory << ">: " << message << ".");
+  }
+
+
+
+  template <int dim>
+  std::string
+  OutputWriter<dim>::piece_name(const std::string &base,
+                                const unsigned int process,
+                                const char        *extension) const
+  {
+    std::ostringstream name;
+    name << base << '-' << std::setw(5) << std::setfill('0') << n_written;
+    if (n_processes > 1)
+      name << '.' << std::setw(4) << std::setfill('0') << process;
+    name << extension;
+    return name.str();
+  }
+
+
+
+  template <int dim>
+  std::string
+  OutputWriter<dim>::write_piece_record(
+    const std::string              &base,
+    const std::vector<std::string> &names,
+    const std::vector<
+      std::tuple<unsigned int,
+                 unsigned int,
+                 std::string,
+                 DataComponentInterpretation::DataComponentInterpretation>>
+      &ranges) const
+  {
+    if (n_processes == 1)
+      return piece_name(base, 0, ".vtu");
+    std::ostringstream record;
+    record << base << '-' << std::setw(5) << std::setfill('0') << n_written
+           << ".pvtu";
+    if (this_process == 0)
+      {
+        std::vector<std::string> pieces;
+        for (unsigned int r = 0; r < n_processes; ++r)
+          pieces.push_back(piece_name(base, r, ".vtu"));
+        std::ofstream out(parameters.directory + "/" + record.str());
+        DataOutBase::write_pvtu_record(out,
+                                       pieces,
+                                       names,
+                                       ranges,
+                                       DataOutBase::VtkFlags());
+      }
+    return record.str();
   }
 
 
@@ -70,27 +115,38 @@ namespace dcmpm
                            const DistributionCoefficients &coefficients)
   {
     (void)step;
+    // One file per process and a .pvtu record in parallel runs; the .pvd
+    // series lists the records (or, on one process, the files).
     if (parameters.write_particles)
       {
-        const std::string name = numbered("particles", n_written);
-        write_particles(parameters.directory + "/" + name, particles);
-        particle_records.emplace_back(time, name);
-        write_pvd(parameters.directory + "/particles.pvd", particle_records);
+        const std::string name =
+          write_particles(parameters.directory + "/" +
+                            piece_name("particles", this_process, ".vtu"),
+                          particles);
+        (void)name;
+        particle_records.emplace_back(time,
+                                      write_piece_record("particles",
+                                                         particle_names(),
+                                                         particle_ranges()));
+        if (this_process == 0)
+          write_pvd(parameters.directory + "/particles.pvd", particle_records);
       }
     if (parameters.write_particle_table)
       write_particle_table(parameters.directory + "/" +
-                             numbered("particles", n_written, ".csv"),
+                             piece_name("particles", this_process, ".csv"),
                            time,
                            particles);
     if (parameters.write_grid)
       {
-        const std::string name = numbered("grid", n_written);
+        const std::string name = piece_name("grid", this_process, ".vtu");
         write_grid(parameters.directory + "/" + name,
                    grid,
                    nodes,
                    coefficients);
-        grid_records.emplace_back(time, name);
-        write_pvd(parameters.directory + "/grid.pvd", grid_records);
+        grid_records.emplace_back(time,
+                                  write_piece_record("grid", grid_names(), {}));
+        if (this_process == 0)
+          write_pvd(parameters.directory + "/grid.pvd", grid_records);
       }
     ++n_written;
   }
@@ -98,12 +154,11 @@ namespace dcmpm
 
 
   template <int dim>
-  void
-  OutputWriter<dim>::write_particles(const std::string        &filename,
-                                     const ParticleStore<dim> &particles) const
+  std::vector<std::string>
+  OutputWriter<dim>::particle_names() const
   {
     // Field layout: velocity (dim), stress (dim*dim, as a full tensor so that
-    // ParaView shows it as one), mass, volume, body, id.
+    // ParaView shows it as one), (hoop stress,) mass, volume, body, id.
     std::vector<std::string> names;
     for (unsigned int d = 0; d < dim; ++d)
       names.push_back("velocity");
@@ -114,12 +169,16 @@ namespace dcmpm
       names.emplace_back("hoop_stress");
     for (const char *name : {"mass", "volume", "body", "id"})
       names.emplace_back(name);
-    std::vector<
-      std::tuple<unsigned int,
-                 unsigned int,
-                 std::string,
-                 DataComponentInterpretation::DataComponentInterpretation>>
-      vector_ranges;
+    return names;
+  }
+
+
+
+  template <int dim>
+  typename OutputWriter<dim>::Ranges
+  OutputWriter<dim>::particle_ranges() const
+  {
+    Ranges vector_ranges;
     vector_ranges.emplace_back(
       0,
       dim - 1,
@@ -130,6 +189,34 @@ namespace dcmpm
       dim + dim * dim - 1,
       "stress",
       DataComponentInterpretation::component_is_part_of_tensor);
+    return vector_ranges;
+  }
+
+
+
+  template <int dim>
+  std::vector<std::string>
+  OutputWriter<dim>::grid_names() const
+  {
+    std::vector<std::string> names = {"node_mass",
+                                      "small_node",
+                                      "node_mass_ratio"};
+    for (unsigned int d = 0; d < dim; ++d)
+      names.push_back(std::string("node_velocity_") + axes[d]);
+    if (n_processes > 1)
+      names.emplace_back("subdomain");
+    return names;
+  }
+
+
+
+  template <int dim>
+  std::string
+  OutputWriter<dim>::write_particles(const std::string        &filename,
+                                     const ParticleStore<dim> &particles) const
+  {
+    const std::vector<std::string> names         = particle_names();
+    const auto                     vector_ranges = particle_ranges();
 
     std::vector<DataOutBase::Patch<0, dim>> patches(particles.size());
     for (unsigned int p = 0; p < particles.size(); ++p)
@@ -152,12 +239,14 @@ namespace dcmpm
         patch.data(k++, 0) = particles.id[p];
       }
     std::ofstream out(filename);
-    DCMPM_CHECK_INPUT(out.good(), "Cannot write <" << filename << ">.");
+    DCMPM_CHECK_INPUT(!Utilities::MPI::logical_or(!out.good(), communicator),
+                      "Cannot write <" << filename << ">.");
     DataOutBase::write_vtu(patches,
                            names,
                            vector_ranges,
                            DataOutBase::VtkFlags(),
                            out);
+    return filename;
   }
 
 
@@ -170,8 +259,8 @@ namespace dcmpm
     const ParticleStore<dim> &particles) const
   {
     std::ofstream out(filename);
-    DCMPM_CHECK_INPUT(out.good(), "Cannot write <" << filename << ">.");
-    const char *axes = "xyz";
+    DCMPM_CHECK_INPUT(!Utilities::MPI::logical_or(!out.good(), communicator),
+                      "Cannot write <" << filename << ">.");
     out << "time,id,body";
     for (unsigned int d = 0; d < dim; ++d)
       out << ',' << axes[d];
@@ -211,16 +300,19 @@ namespace dcmpm
     const NodeFields<dim>          &nodes,
     const DistributionCoefficients &coefficients) const
   {
-    const unsigned int          n = grid.n_nodes();
+    // Vectors over the global node numbers; this process fills its
+    // locally relevant nodes, which are all DataOut reads on its cells.
+    const unsigned int          n = grid.n_global_nodes();
     Vector<double>              mass(n), small(n), ratio(n);
     std::vector<Vector<double>> velocity(dim, Vector<double>(n));
-    for (unsigned int i = 0; i < n; ++i)
+    for (unsigned int i = 0; i < grid.n_nodes(); ++i)
       {
-        mass[i]  = nodes.mass[i];
-        small[i] = coefficients.is_small(i) ? 1 : 0;
-        ratio[i] = coefficients.mass_ratio(i);
+        const auto g = grid.global_node(i);
+        mass[g]      = nodes.mass[i];
+        small[g]     = coefficients.is_small(i) ? 1 : 0;
+        ratio[g]     = coefficients.mass_ratio(i);
         for (unsigned int d = 0; d < dim; ++d)
-          velocity[d][i] = nodes.lagrangian_velocity[i][d];
+          velocity[d][g] = nodes.lagrangian_velocity[i][d];
       }
     DataOut<dim> data_out;
     data_out.attach_dof_handler(grid.get_dof_handler());
@@ -230,9 +322,16 @@ namespace dcmpm
     for (unsigned int d = 0; d < dim; ++d)
       data_out.add_data_vector(velocity[d],
                                std::string("node_velocity_") + axes[d]);
+    Vector<float> subdomain(grid.get_triangulation().n_active_cells());
+    if (n_processes > 1)
+      {
+        subdomain = this_process;
+        data_out.add_data_vector(subdomain, "subdomain");
+      }
     data_out.build_patches();
     std::ofstream out(filename);
-    DCMPM_CHECK_INPUT(out.good(), "Cannot write <" << filename << ">.");
+    DCMPM_CHECK_INPUT(!Utilities::MPI::logical_or(!out.good(), communicator),
+                      "Cannot write <" << filename << ">.");
     data_out.write_vtu(out);
   }
 

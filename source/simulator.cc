@@ -12,9 +12,11 @@
 #include <deal.II/lac/vector.h>
 
 #include <cctype>
+#include <cstring>
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -71,6 +73,7 @@ namespace dcmpm
                             const MPI_Comm    communicator)
     : parameters(parameters)
     , communicator(communicator)
+    , n_processes(Utilities::MPI::n_mpi_processes(communicator))
     , grid(parameters.mesh, parameters.input_directory, communicator)
     , materials(create_materials<dim>(parameters))
     , boundary_conditions(grid, parameters.boundary)
@@ -113,13 +116,17 @@ namespace dcmpm
         Point<dim> target;
         for (unsigned int d = 0; d < dim; ++d)
           target[d] = parameters.output.probe_point[d];
-        double nearest = std::numeric_limits<double>::max();
+        // The nearest particle over all processes (ties: the smaller id).
+        std::pair<double, int> nearest(std::numeric_limits<double>::max(), -1);
         for (unsigned int p = 0; p < particles.size(); ++p)
-          if (particles.position[p].distance(target) < nearest)
-            {
-              nearest  = particles.position[p].distance(target);
-              probe_id = particles.id[p];
-            }
+          nearest =
+            std::min(nearest,
+                     std::make_pair(particles.position[p].distance(target),
+                                    static_cast<int>(particles.id[p])));
+        for (const auto &candidate :
+             Utilities::MPI::all_gather(communicator, nearest))
+          nearest = std::min(nearest, candidate);
+        probe_id = nearest.second;
       }
     if (probe_id >= 0)
       {
@@ -130,16 +137,17 @@ namespace dcmpm
               probe_origin = particles.position[p];
               found        = true;
             }
-        DCMPM_CHECK_INPUT(found,
+        DCMPM_CHECK_INPUT(Utilities::MPI::logical_or(found, communicator),
                           "Output/Probe particle = "
                             << parameters.output.probe_particle
-                            << " but there are only " << particles.size()
-                            << " particles (ids 0 to " << particles.size() - 1
-                            << ").");
+                            << " but there are only "
+                            << Utilities::MPI::sum(particles.size(),
+                                                   communicator)
+                            << " particles.");
       }
 
     nodes.reinit(grid.n_nodes());
-    energies.evaluate(particles, 0.0);
+    energies.evaluate(particles, 0.0, communicator);
     monitor.initialize(energies);
     record.staggered_total_energy = energies.total();
     update_record();
@@ -178,7 +186,8 @@ namespace dcmpm
       fastest = std::max(fastest,
                          materials[particles.body[p]].wave_speed() +
                            particles.velocity[p].norm());
-    return grid.minimum_cell_size() / fastest;
+    return grid.minimum_cell_size() /
+           Utilities::MPI::max(fastest, communicator);
   }
 
 
@@ -203,6 +212,37 @@ namespace dcmpm
     nodes.reinit(grid.n_nodes());
     transfer.evaluate_shape_functions(grid, particles);
     transfer.particles_to_grid(grid, particles, nodes);
+    if (n_processes > 1)
+      {
+        // Nodes on partition boundaries got sums from the particles of
+        // several processes: add them up, in one exchange of
+        // (mass, touched, momentum, force) per node.
+        constexpr unsigned int n_values = 2 + 2 * dim;
+        std::vector<double>    buffer(n_values * grid.n_nodes());
+        for (unsigned int i = 0; i < grid.n_nodes(); ++i)
+          {
+            double *b = &buffer[n_values * i];
+            b[0]      = nodes.mass[i];
+            b[1]      = nodes.touched[i];
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                b[2 + d]       = nodes.momentum[i][d];
+                b[2 + dim + d] = nodes.internal_force[i][d];
+              }
+          }
+        grid.sum_over_processes(buffer.data(), n_values);
+        for (unsigned int i = 0; i < grid.n_nodes(); ++i)
+          {
+            const double *b  = &buffer[n_values * i];
+            nodes.mass[i]    = b[0];
+            nodes.touched[i] = (b[1] > 0);
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                nodes.momentum[i][d]       = b[2 + d];
+                nodes.internal_force[i][d] = b[2 + dim + d];
+              }
+          }
+      }
   }
 
 
@@ -244,14 +284,31 @@ namespace dcmpm
   Simulator<dim>::apply_distribution_coefficients()
   {
     TimerOutput::Scope t(*timer, "2 distribution coefficients");
+    const double       threshold = parameters.algorithm.small_mass_threshold;
     coefficients.compute(nodes.mass,
                          nodes.touched,
                          grid.adjacency_offsets,
                          grid.adjacency_indices,
-                         parameters.algorithm.small_mass_threshold,
+                         threshold,
                          parameters.algorithm.small_mass_algorithm ==
-                           SmallMassAlgorithm::distribution_coefficients);
-    coefficients.distribute_forces(nodes.internal_force);
+                           SmallMassAlgorithm::distribution_coefficients,
+                         grid.n_owned_nodes());
+    if (n_processes == 1)
+      {
+        coefficients.distribute_forces(nodes.internal_force);
+        return;
+      }
+    // Each process distributes the forces of the small nodes it owns; what
+    // that moves onto nodes of other processes is added there.
+    grid.update_ghosts(coefficients.mass_ratios().data(), 1);
+    coefficients.set_ghost_ratios(nodes.mass, threshold, grid.n_owned_nodes());
+    std::vector<Tensor<1, dim>> change = nodes.internal_force;
+    coefficients.distribute_forces(change);
+    for (unsigned int i = 0; i < grid.n_nodes(); ++i)
+      change[i] -= nodes.internal_force[i];
+    grid.sum_over_processes(&change[0][0], dim);
+    for (unsigned int i = 0; i < grid.n_nodes(); ++i)
+      nodes.internal_force[i] += change[i];
   }
 
 
@@ -265,11 +322,13 @@ namespace dcmpm
     boundary_conditions.apply(nodes.lagrangian_velocity);
 
     // Work of the body forces over the step with the mid-step velocity
-    // (the third term of eq. 32).
-    for (unsigned int i = 0; i < grid.n_nodes(); ++i)
+    // (the third term of eq. 32), over the owned nodes of every process.
+    double work = 0;
+    for (unsigned int i = 0; i < grid.n_owned_nodes(); ++i)
       if (nodes.mass[i] > 0)
-        external_work += 0.5 * dt * nodes.external_force[i] *
-                         (nodes.lagrangian_velocity[i] + nodes.velocity[i]);
+        work += 0.5 * dt * nodes.external_force[i] *
+                (nodes.lagrangian_velocity[i] + nodes.velocity[i]);
+    external_work += Utilities::MPI::sum(work, communicator);
   }
 
 
@@ -279,7 +338,17 @@ namespace dcmpm
   Simulator<dim>::update_particles(const double dt)
   {
     TimerOutput::Scope t(*timer, "5 grid to particles");
-    const auto sums = transfer.grid_to_particles(grid, nodes, dt, particles);
+    auto sums = transfer.grid_to_particles(grid, nodes, dt, particles);
+    if (n_processes > 1)
+      {
+        double local[2] = {sums.change_squared, sums.old_times_new};
+        double global[2];
+        Utilities::MPI::sum(ArrayView<const double>(local, 2),
+                            communicator,
+                            ArrayView<double>(global, 2));
+        sums.change_squared = global[0];
+        sums.old_times_new  = global[1];
+      }
     // The staggered energy sum_p m_p u_p^n . u_p^{n+1} / 2 + U^n - W^n is
     // what this explicit scheme conserves (for a linear spring exactly, as
     // the leapfrog method does); K + U - W at one instant oscillates about
@@ -310,6 +379,9 @@ namespace dcmpm
     TimerOutput::Scope t(*timer, "6 stress update");
     coefficients.weight_velocities(nodes.lagrangian_velocity,
                                    nodes.weighted_velocity);
+    // The owners weighted their nodes; the ghost copies follow.
+    if (n_processes > 1)
+      grid.update_ghosts(&nodes.weighted_velocity[0][0], dim);
     transfer.update_stresses(grid, nodes, materials, dt, particles);
   }
 
@@ -321,29 +393,154 @@ namespace dcmpm
   {
     TimerOutput::Scope        t(*timer, "7 relocate");
     std::vector<unsigned int> outside;
-    const bool                changed = particles.relocate(grid, outside);
-    if (!outside.empty())
+    bool                      changed = particles.relocate(grid, outside);
+    const unsigned int        n_outside =
+      Utilities::MPI::sum(static_cast<unsigned int>(outside.size()),
+                          communicator);
+    if (n_outside > 0)
       {
-        const unsigned int p = outside.front();
-        std::ostringstream where;
-        where << "particle " << particles.id[p] << " (body "
-              << particles.body[p] << ") left the mesh at step " << step + 1
-              << " (t = " << time + last_time_step << "), now at ("
-              << particles.position[p] << ")";
+        std::string where;
+        if (!outside.empty())
+          {
+            const unsigned int p = outside.front();
+            std::ostringstream text;
+            text << "particle " << particles.id[p] << " (body "
+                 << particles.body[p] << ") left the mesh at step " << step + 1
+                 << " (t = " << time + last_time_step << "), now at ("
+                 << particles.position[p] << ")";
+            where = text.str();
+          }
+        // Every process reports the same particle: the first one found.
+        if (n_processes > 1)
+          for (const std::string &other :
+               Utilities::MPI::all_gather(communicator, where))
+            if (!other.empty())
+              {
+                where = other;
+                break;
+              }
         if (parameters.algorithm.leaving_policy == LeavingPolicy::error)
           throw ParticleLeftMeshError(
-            "A " + where.str() +
+            "A " + where +
             "; set 'Particles leaving the mesh = remove' to delete such "
             "particles.");
-        if (parameters.output.progress)
-          std::cout << "Removed " << outside.size() << " particle(s): the "
-                    << where.str() << (outside.size() > 1 ? ", ..." : "")
-                    << '\n';
+        if (parameters.output.progress &&
+            Utilities::MPI::this_mpi_process(communicator) == 0)
+          std::cout << "Removed " << n_outside << " particle(s): the " << where
+                    << (n_outside > 1 ? ", ..." : "") << '\n';
         particles.remove(outside);
-        n_removed += outside.size();
+        n_removed += n_outside;
       }
+    if (n_processes > 1)
+      changed = migrate_particles() || changed;
     if (changed)
       particles.sort_by_cell(grid.n_cells());
+  }
+
+
+
+  namespace
+  {
+    // Raw bytes of trivially copyable values (points, tensors, numbers)
+    // for the particle messages between processes.
+    template <typename T>
+    void
+    append(std::vector<char> &buffer, const T &value)
+    {
+      const char *bytes = reinterpret_cast<const char *>(&value);
+      buffer.insert(buffer.end(), bytes, bytes + sizeof(T));
+    }
+
+    template <typename T>
+    T
+    extract(const std::vector<char> &buffer, std::size_t &position)
+    {
+      T value;
+      std::memcpy(reinterpret_cast<char *>(&value),
+                  buffer.data() + position,
+                  sizeof(T));
+      position += sizeof(T);
+      return value;
+    }
+  } // namespace
+
+
+
+  template <int dim>
+  bool
+  Simulator<dim>::migrate_particles()
+  {
+    // Particles now in a ghost cell go to that cell's owner. A particle
+    // cannot get past the ghost layer in one step unless it moved more
+    // than a cell: CFL > 1, or a blow-up.
+    std::map<unsigned int, std::vector<char>> outgoing;
+    std::vector<unsigned int>                 leaving;
+    unsigned int                              n_too_far = 0;
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      {
+        const unsigned int c = particles.cell[p];
+        if (grid.is_locally_owned(c))
+          continue;
+        if (grid.owner(c) == numbers::invalid_unsigned_int)
+          {
+            ++n_too_far;
+            continue;
+          }
+        std::vector<char> &buffer = outgoing[grid.owner(c)];
+        const std::string  id     = grid.cell_id(c);
+        append(buffer, static_cast<unsigned int>(id.size()));
+        buffer.insert(buffer.end(), id.begin(), id.end());
+        append(buffer, particles.position[p]);
+        append(buffer, particles.reference_position[p]);
+        append(buffer, particles.velocity[p]);
+        append(buffer, particles.mass[p]);
+        append(buffer, particles.volume[p]);
+        append(buffer, particles.stress[p]);
+        append(buffer, particles.hoop_stress[p]);
+        append(buffer, particles.deformation_gradient[p]);
+        append(buffer, particles.strain_energy[p]);
+        append(buffer, particles.body[p]);
+        append(buffer, particles.id[p]);
+        leaving.push_back(p);
+      }
+    if (Utilities::MPI::sum(n_too_far, communicator) > 0)
+      throw InstabilityError(
+        "Unstable at step " + std::to_string(step + 1) +
+        ": a particle moved by more than one cell in one step (a CFL number "
+        "above 1 or a blow-up). Use a smaller time step.");
+
+    const std::map<unsigned int, std::vector<char>> incoming =
+      Utilities::MPI::some_to_some(communicator, outgoing);
+    particles.remove(leaving);
+    for (const auto &[from, buffer] : incoming)
+      {
+        (void)from;
+        std::size_t position = 0;
+        while (position < buffer.size())
+          {
+            const unsigned int length = extract<unsigned int>(buffer, position);
+            const std::string  id(buffer.data() + position, length);
+            position += length;
+            const unsigned int c  = grid.cell_index(id);
+            const auto         x  = extract<Point<dim>>(buffer, position);
+            const auto         xi = extract<Point<dim>>(buffer, position);
+            const auto         u  = extract<Tensor<1, dim>>(buffer, position);
+            const double       m  = extract<double>(buffer, position);
+            const double       v  = extract<double>(buffer, position);
+            particles.add(x, xi, c, u, m, v, 0);
+            const unsigned int p = particles.size() - 1;
+            particles.stress[p] =
+              extract<SymmetricTensor<2, dim>>(buffer, position);
+            particles.hoop_stress[p] = extract<double>(buffer, position);
+            particles.deformation_gradient[p] =
+              extract<Tensor<2, dim>>(buffer, position);
+            particles.strain_energy[p] = extract<double>(buffer, position);
+            particles.body[p] = extract<unsigned int>(buffer, position);
+            particles.id[p]   = extract<unsigned int>(buffer, position);
+            Assert(grid.is_locally_owned(c), ExcInternalError());
+          }
+      }
+    return !leaving.empty() || !incoming.empty();
   }
 
 
@@ -352,7 +549,7 @@ namespace dcmpm
   void
   Simulator<dim>::monitor_stability(const double dt)
   {
-    energies.evaluate(particles, external_work);
+    energies.evaluate(particles, external_work, communicator);
     monitor.check(step,
                   time,
                   dt,
@@ -393,15 +590,23 @@ namespace dcmpm
   void
   Simulator<dim>::update_record()
   {
-    record.smallest_mass_ratio = coefficients.smallest_mass_ratio();
-    record.n_small_nodes       = coefficients.n_small_nodes();
-    record.n_particles         = particles.size();
-    record.cg_iterations       = mass_solver.last_iterations();
-    record.cg_residual         = mass_solver.last_residual();
+    record.smallest_mass_ratio =
+      Utilities::MPI::min(coefficients.smallest_mass_ratio(), communicator);
+    record.n_small_nodes =
+      Utilities::MPI::sum(coefficients.n_small_nodes(), communicator);
+    record.n_particles   = Utilities::MPI::sum(particles.size(), communicator);
+    record.cg_iterations = mass_solver.last_iterations();
+    record.cg_residual   = mass_solver.last_residual();
     if (probe_id >= 0)
-      for (unsigned int p = 0; p < particles.size(); ++p)
-        if (particles.id[p] == static_cast<unsigned int>(probe_id))
-          record.probe_displacement = particles.position[p] - probe_origin;
+      {
+        // The probe lives on one process; the others add zero.
+        Tensor<1, dim> displacement;
+        for (unsigned int p = 0; p < particles.size(); ++p)
+          if (particles.id[p] == static_cast<unsigned int>(probe_id))
+            displacement = particles.position[p] - probe_origin;
+        record.probe_displacement =
+          Utilities::MPI::sum(displacement, communicator);
+      }
   }
 
 
@@ -414,9 +619,11 @@ namespace dcmpm
     ConditionalOStream pcout(std::cout, root && parameters.output.progress);
     OutputWriter<dim>  writer(parameters.output,
                              parameters.simulation.geometry ==
-                               Geometry::axisymmetric);
+                               Geometry::axisymmetric,
+                             communicator);
     History<dim>       history(parameters.output.directory + "/history.csv",
-                         probe_id >= 0);
+                         probe_id >= 0,
+                         communicator);
     Timer              wall_timer;
     if (parameters.output.progress)
       timer->enable_output();
@@ -424,9 +631,14 @@ namespace dcmpm
     const SimulationParameters &s = parameters.simulation;
     const bool dca                = parameters.algorithm.small_mass_algorithm ==
                      SmallMassAlgorithm::distribution_coefficients;
-    pcout << "dcmpm: " << dim << "D, " << grid.n_cells() << " cells, "
-          << grid.n_nodes() << " nodes, " << particles.size() << " particles, "
-          << (mass_solver.is_consistent() ?
+    pcout << "dcmpm: " << dim << "D, "
+          << grid.get_triangulation().n_global_active_cells() << " cells, "
+          << grid.n_global_nodes() << " nodes, "
+          << Utilities::MPI::sum(particles.size(), communicator)
+          << " particles, ";
+    if (n_processes > 1)
+      pcout << n_processes << " MPI processes, ";
+    pcout << (mass_solver.is_consistent() ?
                 (parameters.consistent_mass.lump_small_nodes ?
                    "consistent mass (small nodes lumped), " :
                    "consistent mass, ") :
@@ -459,7 +671,7 @@ namespace dcmpm
     bool         written_last   = true;
     while (!finished())
       {
-        particle_steps += particles.size();
+        particle_steps += record.n_particles;
         advance();
         written_last = false;
         if (step % parameters.output.history_interval == 0 || finished())
@@ -509,6 +721,7 @@ namespace dcmpm
     pcout << '\n';
     if (parameters.output.progress && root)
       timer->print_summary();
+    // (On other processes the timer's table goes nowhere.)
     return summary;
   }
 

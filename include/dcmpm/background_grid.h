@@ -7,9 +7,11 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
+#include <deal.II/base/types.h>
 
 #include <array>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace dealii
@@ -72,12 +74,82 @@ namespace dcmpm
       return cell_nodes_.size();
     }
 
-    /// Number of nodes (Q1 degrees of freedom).
+    /**
+     * Number of nodes (Q1 degrees of freedom) this process stores: the
+     * locally relevant ones, numbered locally with the locally owned nodes
+     * first (0 ... n_owned_nodes()-1, in the order of their global
+     * indices), then the ghost nodes (sorted by global index). This is the
+     * storage layout of a deal.II LinearAlgebra::distributed::Vector, so
+     * node arrays exchange with sum_to_owners() and update_ghosts() without
+     * reordering. On one process local and global numbers agree.
+     */
     unsigned int
     n_nodes() const
     {
       return node_positions.size();
     }
+
+    /// Number of locally owned nodes (the first ones of the local numbering).
+    unsigned int
+    n_owned_nodes() const
+    {
+      return n_owned;
+    }
+
+    /// Total number of nodes over all processes.
+    types::global_dof_index
+    n_global_nodes() const;
+
+    /// The global index (deal.II's DoF index) of local node @p i.
+    types::global_dof_index
+    global_node(const unsigned int i) const
+    {
+      return global_nodes[i];
+    }
+
+    /**
+     * Whether cell @p c is locally owned: this process holds its particles.
+     * Ghost cells (owned by a neighbour process) have nodes too; artificial
+     * cells have none (their cell_nodes() are invalid).
+     */
+    bool
+    is_locally_owned(const unsigned int c) const
+    {
+      return cell_owner[c] == this_process;
+    }
+
+    /// The process owning cell @p c, or numbers::invalid_unsigned_int for an
+    /// artificial cell.
+    unsigned int
+    owner(const unsigned int c) const
+    {
+      return cell_owner[c];
+    }
+
+    /// deal.II's CellId of cell @p c, as a string (stable across processes).
+    std::string
+    cell_id(const unsigned int c) const;
+
+    /// The local index of the cell with CellId @p id (from cell_id()).
+    unsigned int
+    cell_index(const std::string &id) const;
+
+    /// The MPI communicator of the mesh.
+    MPI_Comm
+    get_communicator() const;
+
+    /**
+     * Add, on every process, the values that other processes hold for its
+     * owned nodes, then copy the sums to the ghost nodes: afterwards every
+     * locally relevant node holds the global sum. @p data holds
+     * @p n_components doubles per local node. Does nothing on one process.
+     */
+    void
+    sum_over_processes(double *data, const unsigned int n_components) const;
+
+    /// Copy the owners' values of every node to its ghost copies.
+    void
+    update_ghosts(double *data, const unsigned int n_components) const;
 
     /// The nodes of cell @p c in the order of the Q1 shape functions.
     const std::array<unsigned int, nodes_per_cell> &
@@ -179,6 +251,12 @@ namespace dcmpm
     struct DealIIObjects;
     std::unique_ptr<DealIIObjects> deal;
 
+    unsigned int                         this_process = 0;
+    unsigned int                         n_processes  = 1;
+    unsigned int                         n_owned      = 0;
+    std::vector<types::global_dof_index> global_nodes;
+    std::vector<unsigned int>            cell_owner;
+
     std::vector<std::array<unsigned int, nodes_per_cell>> cell_nodes_;
     std::vector<Point<dim>>                               node_positions;
     std::vector<std::array<Point<dim>, nodes_per_cell>>   vertices;
@@ -192,6 +270,12 @@ namespace dcmpm
 
     void
     cache_cell_data();
+
+    // The exchange of sum_over_processes() and update_ghosts().
+    void
+    exchange(double            *data,
+             const unsigned int n_components,
+             const bool         add) const;
   };
 } // namespace dcmpm
 

@@ -3,6 +3,7 @@
 
 #include <dcmpm/parameters.h>
 
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
 
@@ -48,7 +49,9 @@ namespace dcmpm
 
     /// Sum the particle quantities; @p external_work is carried over.
     void
-    evaluate(const ParticleStore<dim> &particles, const double work);
+    evaluate(const ParticleStore<dim> &particles,
+             const double              work,
+             const MPI_Comm            communicator = MPI_COMM_SELF);
   };
 
   /**
@@ -123,7 +126,10 @@ namespace dcmpm
   public:
     /// Open @p filename and write the header; with @p probe the columns
     /// probe_displacement_x, ... follow.
-    History(const std::string &filename, const bool probe);
+    /// In a parallel run only process 0 of @p communicator writes.
+    History(const std::string &filename,
+            const bool         probe,
+            const MPI_Comm     communicator = MPI_COMM_SELF);
 
     /// One row.
     void
@@ -135,6 +141,7 @@ namespace dcmpm
 
   private:
     std::ofstream out;
+    bool          active;
     bool          probe;
   };
 } // namespace dcmpm

@@ -1,6 +1,7 @@
 #ifndef dcmpm_distribution_coefficients_h
 #define dcmpm_distribution_coefficients_h
 
+#include <deal.II/base/numbers.h>
 #include <deal.II/base/tensor.h>
 
 #include <vector>
@@ -35,6 +36,11 @@ namespace dcmpm
      * (each row including the node itself). When @p enabled is false, no
      * row is built (C = I) but the small nodes are still counted, so runs
      * without the DCA report how many nodes it would have treated.
+     *
+     * Only nodes l < @p n_classified are classified and get rows: in a
+     * parallel run the locally owned ones, whose adjacency rows are
+     * complete; the ghost nodes' ratios come from their owners through
+     * mass_ratios() and set_ghost_ratios().
      */
     void
     compute(const std::vector<double>       &node_mass,
@@ -42,7 +48,24 @@ namespace dcmpm
             const std::vector<unsigned int> &offsets,
             const std::vector<unsigned int> &indices,
             const double                     threshold,
-            const bool                       enabled);
+            const bool                       enabled,
+            const unsigned int n_classified = numbers::invalid_unsigned_int);
+
+    /// The mass ratios of all nodes (for the exchange with other processes).
+    std::vector<double> &
+    mass_ratios()
+    {
+      return ratio;
+    }
+
+    /**
+     * After the owners' ratios have been copied into mass_ratios(): flag the
+     * ghost nodes l >= @p n_classified that are small.
+     */
+    void
+    set_ghost_ratios(const std::vector<double> &node_mass,
+                     const double               threshold,
+                     const unsigned int         n_classified);
 
     /**
      * Replace the internal forces f by f_i = sum_l C_li f_l (eq. 18: the

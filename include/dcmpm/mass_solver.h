@@ -124,11 +124,13 @@ namespace dcmpm
   private:
     struct TrilinosObjects;
     std::unique_ptr<TrilinosObjects> trilinos;
-    std::vector<unsigned char>       constrained;
-    MassMatrixType                   type;
-    ConsistentMassParameters         parameters;
-    unsigned int                     iterations = 0;
-    double                           residual   = 0;
+    /// The mesh: its local node numbering and the ghost exchange.
+    const BackgroundGrid<dim> *grid;
+    std::vector<unsigned char> constrained;
+    MassMatrixType             type;
+    ConsistentMassParameters   parameters;
+    unsigned int               iterations = 0;
+    double                     residual   = 0;
 
     /// The solutions of the previous step: the CG starting values.
     std::vector<Tensor<1, dim>> previous_velocity, previous_increment;

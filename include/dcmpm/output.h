@@ -3,7 +3,12 @@
 
 #include <dcmpm/parameters.h>
 
+#include <deal.II/base/mpi.h>
+
+#include <deal.II/numerics/data_component_interpretation.h>
+
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -29,9 +34,15 @@ namespace dcmpm
   class OutputWriter
   {
   public:
-    /// With @p axisymmetric the particle files carry the hoop stress too.
+    /**
+     * With @p axisymmetric the particle files carry the hoop stress too. In
+     * a parallel run (more than one process in @p communicator) every
+     * process writes its own NAME-NNNNN.RRRR.vtu and process 0 the
+     * NAME-NNNNN.pvtu record and the .pvd series.
+     */
     explicit OutputWriter(const OutputParameters &parameters,
-                          const bool              axisymmetric = false);
+                          const bool              axisymmetric = false,
+                          const MPI_Comm          communicator = MPI_COMM_SELF);
 
     /// Write one snapshot (as the parameters ask) and update the .pvd files.
     void
@@ -50,13 +61,44 @@ namespace dcmpm
     }
 
   private:
+    using Ranges = std::vector<
+      std::tuple<unsigned int,
+                 unsigned int,
+                 std::string,
+                 DataComponentInterpretation::DataComponentInterpretation>>;
+
     OutputParameters                            parameters;
     bool                                        axisymmetric;
+    MPI_Comm                                    communicator;
+    unsigned int                                this_process;
+    unsigned int                                n_processes;
     unsigned int                                n_written = 0;
     std::vector<std::pair<double, std::string>> particle_records;
     std::vector<std::pair<double, std::string>> grid_records;
 
-    void
+    /// NAME-NNNNN(.RRRR)EXT of this snapshot for process @p process.
+    std::string
+    piece_name(const std::string &base,
+               const unsigned int process,
+               const char        *extension) const;
+
+    /// In parallel, write the .pvtu record (process 0); returns the name
+    /// the .pvd series lists.
+    std::string
+    write_piece_record(const std::string              &base,
+                       const std::vector<std::string> &names,
+                       const Ranges                   &ranges) const;
+
+    std::vector<std::string>
+    particle_names() const;
+
+    Ranges
+    particle_ranges() const;
+
+    std::vector<std::string>
+    grid_names() const;
+
+    std::string
     write_particles(const std::string        &filename,
                     const ParticleStore<dim> &particles) const;
 

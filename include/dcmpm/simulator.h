@@ -176,6 +176,7 @@ namespace dcmpm
   private:
     const Parameters                parameters;
     const MPI_Comm                  communicator;
+    const unsigned int              n_processes;
     BackgroundGrid<dim>             grid;
     ParticleStore<dim>              particles;
     std::vector<LinearElastic<dim>> materials;
@@ -207,6 +208,11 @@ namespace dcmpm
 
     double
     compute_time_step() const;
+
+    /// Send the particles that entered cells of other processes to their
+    /// owners; returns whether any particle came or went.
+    bool
+    migrate_particles();
 
     void
     map_particles_to_grid();
