@@ -377,6 +377,57 @@ namespace dcmpm
 
   template <int dim>
   void
+  BackgroundGrid<dim>::repartition(
+    const std::function<unsigned int(const unsigned int)>      &weight,
+    const std::function<std::vector<char>(const unsigned int)> &pack,
+    const std::function<void(const unsigned int, const std::vector<char> &)>
+      &unpack)
+  {
+    if constexpr (dim == 1)
+      {
+        (void)weight;
+        (void)pack;
+        (void)unpack;
+      }
+    else
+      {
+        auto &tria = dynamic_cast<parallel::distributed::Triangulation<dim> &>(
+          *deal->triangulation);
+        using cell_iterator   = typename Triangulation<dim>::cell_iterator;
+        const auto connection = tria.signals.weight.connect(
+          [&weight](const cell_iterator &cell,
+                    const typename Triangulation<dim>::CellStatus) {
+            return weight(cell->active_cell_index());
+          });
+        const unsigned int handle = tria.register_data_attach(
+          [&pack](const cell_iterator &cell,
+                  const typename Triangulation<dim>::CellStatus) {
+            return pack(cell->active_cell_index());
+          },
+          /*returns_variable_size_data=*/true);
+        tria.repartition();
+        connection.disconnect();
+
+        deal->dof_handler->distribute_dofs(deal->fe);
+        cache_cell_data();
+
+        tria.notify_ready_to_unpack(
+          handle,
+          [&unpack](
+            const cell_iterator &cell,
+            const typename Triangulation<dim>::CellStatus,
+            const boost::iterator_range<std::vector<char>::const_iterator>
+              &data) {
+            unpack(cell->active_cell_index(),
+                   std::vector<char>(data.begin(), data.end()));
+          });
+      }
+  }
+
+
+
+  template <int dim>
+  void
   BackgroundGrid<dim>::sum_over_processes(double            *data,
                                           const unsigned int n_components) const
   {

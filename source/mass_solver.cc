@@ -92,6 +92,21 @@ namespace dcmpm
     , type(type)
     , parameters(parameters)
   {
+    reinit(grid, constrained, communicator);
+  }
+
+
+
+  template <int dim>
+  void
+  MassSolver<dim>::reinit(const BackgroundGrid<dim>        &grid,
+                          const std::vector<unsigned char> &constrained,
+                          const MPI_Comm                    communicator)
+  {
+    this->grid        = &grid;
+    this->constrained = constrained;
+    previous_velocity.clear();
+    previous_increment.clear();
     if (type != MassMatrixType::consistent)
       return;
     trilinos        = std::make_unique<TrilinosObjects>();

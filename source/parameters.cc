@@ -447,6 +447,26 @@ namespace dcmpm
     }
     prm.leave_subsection();
 
+    prm.enter_subsection("Parallel");
+    {
+      prm.declare_entry("Load balancing interval",
+                        "100",
+                        Patterns::Integer(0),
+                        "In runs on several MPI processes: repartition the "
+                        "mesh every this many steps so that the cell weights "
+                        "(1000 per cell plus 'Particle weight' per particle) "
+                        "are balanced, moving the particles with their "
+                        "cells; 0 keeps the first partition.");
+      prm.declare_entry("Particle weight",
+                        "10000",
+                        Patterns::Integer(0),
+                        "Load of one particle against p4est's 1000 per cell "
+                        "in the load balancing: the particle loops dominate "
+                        "the cost of a step, so the default balances "
+                        "particle counts.");
+    }
+    prm.leave_subsection();
+
     prm.enter_subsection("Stable step finder");
     {
       prm.declare_entry("Lower bound",
@@ -621,6 +641,12 @@ namespace dcmpm
     prm.enter_subsection("Stability monitor");
     stability.energy_growth_tolerance =
       prm.get_double("Energy growth tolerance");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Parallel");
+    parallel.load_balancing_interval =
+      prm.get_integer("Load balancing interval");
+    parallel.particle_weight = prm.get_integer("Particle weight");
     prm.leave_subsection();
 
     prm.enter_subsection("Stable step finder");

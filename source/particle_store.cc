@@ -4,6 +4,7 @@
 #include <deal.II/base/numbers.h>
 
 #include <algorithm>
+#include <cstring>
 
 namespace dcmpm
 {
@@ -123,6 +124,84 @@ namespace dcmpm
           }
       }
     return changed;
+  }
+
+
+
+  namespace
+  {
+    // Raw bytes of trivially copyable values (points, tensors, numbers).
+    template <typename T>
+    void
+    append(std::vector<char> &buffer, const T &value)
+    {
+      const char *bytes = reinterpret_cast<const char *>(&value);
+      buffer.insert(buffer.end(), bytes, bytes + sizeof(T));
+    }
+
+    template <typename T>
+    T
+    extract(const std::vector<char> &buffer, std::size_t &position)
+    {
+      Assert(position + sizeof(T) <= buffer.size(), ExcInternalError());
+      T value;
+      std::memcpy(reinterpret_cast<char *>(&value),
+                  buffer.data() + position,
+                  sizeof(T));
+      position += sizeof(T);
+      return value;
+    }
+  } // namespace
+
+
+
+  template <int dim>
+  void
+  ParticleStore<dim>::pack(const unsigned int p,
+                           std::vector<char> &buffer) const
+  {
+    append(buffer, position[p]);
+    append(buffer, reference_position[p]);
+    append(buffer, velocity[p]);
+    append(buffer, mass[p]);
+    append(buffer, volume[p]);
+    append(buffer, stress[p]);
+    append(buffer, hoop_stress[p]);
+    append(buffer, deformation_gradient[p]);
+    append(buffer, strain_energy[p]);
+    append(buffer, body[p]);
+    append(buffer, id[p]);
+  }
+
+
+
+  template <int dim>
+  void
+  ParticleStore<dim>::unpack(const std::vector<char> &buffer,
+                             std::size_t             &offset,
+                             const unsigned int       cell_index)
+  {
+    position.push_back(extract<Point<dim>>(buffer, offset));
+    reference_position.push_back(extract<Point<dim>>(buffer, offset));
+    velocity.push_back(extract<Tensor<1, dim>>(buffer, offset));
+    mass.push_back(extract<double>(buffer, offset));
+    volume.push_back(extract<double>(buffer, offset));
+    stress.push_back(extract<SymmetricTensor<2, dim>>(buffer, offset));
+    hoop_stress.push_back(extract<double>(buffer, offset));
+    deformation_gradient.push_back(extract<Tensor<2, dim>>(buffer, offset));
+    strain_energy.push_back(extract<double>(buffer, offset));
+    body.push_back(extract<unsigned int>(buffer, offset));
+    id.push_back(extract<unsigned int>(buffer, offset));
+    cell.push_back(cell_index);
+  }
+
+
+
+  template <int dim>
+  void
+  ParticleStore<dim>::clear()
+  {
+    gather({});
   }
 
 

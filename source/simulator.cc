@@ -439,33 +439,6 @@ namespace dcmpm
 
 
 
-  namespace
-  {
-    // Raw bytes of trivially copyable values (points, tensors, numbers)
-    // for the particle messages between processes.
-    template <typename T>
-    void
-    append(std::vector<char> &buffer, const T &value)
-    {
-      const char *bytes = reinterpret_cast<const char *>(&value);
-      buffer.insert(buffer.end(), bytes, bytes + sizeof(T));
-    }
-
-    template <typename T>
-    T
-    extract(const std::vector<char> &buffer, std::size_t &position)
-    {
-      T value;
-      std::memcpy(reinterpret_cast<char *>(&value),
-                  buffer.data() + position,
-                  sizeof(T));
-      position += sizeof(T);
-      return value;
-    }
-  } // namespace
-
-
-
   template <int dim>
   bool
   Simulator<dim>::migrate_particles()
@@ -488,19 +461,11 @@ namespace dcmpm
           }
         std::vector<char> &buffer = outgoing[grid.owner(c)];
         const std::string  id     = grid.cell_id(c);
-        append(buffer, static_cast<unsigned int>(id.size()));
+        const unsigned int length = id.size();
+        const char        *bytes  = reinterpret_cast<const char *>(&length);
+        buffer.insert(buffer.end(), bytes, bytes + sizeof(length));
         buffer.insert(buffer.end(), id.begin(), id.end());
-        append(buffer, particles.position[p]);
-        append(buffer, particles.reference_position[p]);
-        append(buffer, particles.velocity[p]);
-        append(buffer, particles.mass[p]);
-        append(buffer, particles.volume[p]);
-        append(buffer, particles.stress[p]);
-        append(buffer, particles.hoop_stress[p]);
-        append(buffer, particles.deformation_gradient[p]);
-        append(buffer, particles.strain_energy[p]);
-        append(buffer, particles.body[p]);
-        append(buffer, particles.id[p]);
+        particles.pack(p, buffer);
         leaving.push_back(p);
       }
     if (Utilities::MPI::sum(n_too_far, communicator) > 0)
@@ -518,29 +483,56 @@ namespace dcmpm
         std::size_t position = 0;
         while (position < buffer.size())
           {
-            const unsigned int length = extract<unsigned int>(buffer, position);
-            const std::string  id(buffer.data() + position, length);
+            unsigned int length;
+            std::memcpy(&length, buffer.data() + position, sizeof(length));
+            position += sizeof(length);
+            const std::string id(buffer.data() + position, length);
             position += length;
-            const unsigned int c  = grid.cell_index(id);
-            const auto         x  = extract<Point<dim>>(buffer, position);
-            const auto         xi = extract<Point<dim>>(buffer, position);
-            const auto         u  = extract<Tensor<1, dim>>(buffer, position);
-            const double       m  = extract<double>(buffer, position);
-            const double       v  = extract<double>(buffer, position);
-            particles.add(x, xi, c, u, m, v, 0);
-            const unsigned int p = particles.size() - 1;
-            particles.stress[p] =
-              extract<SymmetricTensor<2, dim>>(buffer, position);
-            particles.hoop_stress[p] = extract<double>(buffer, position);
-            particles.deformation_gradient[p] =
-              extract<Tensor<2, dim>>(buffer, position);
-            particles.strain_energy[p] = extract<double>(buffer, position);
-            particles.body[p] = extract<unsigned int>(buffer, position);
-            particles.id[p]   = extract<unsigned int>(buffer, position);
+            const unsigned int c = grid.cell_index(id);
             Assert(grid.is_locally_owned(c), ExcInternalError());
+            particles.unpack(buffer, position, c);
           }
       }
     return !leaving.empty() || !incoming.empty();
+  }
+
+
+
+  template <int dim>
+  void
+  Simulator<dim>::balance_load()
+  {
+    TimerOutput::Scope t(*timer, "8 load balancing");
+    // Cell weights: p4est's 1000 per cell plus the particles' share.
+    const unsigned int  particle_weight = parameters.parallel.particle_weight;
+    ParticleStore<dim> &old             = particles;
+    ParticleStore<dim>  moved;
+    grid.repartition(
+      [&](const unsigned int c) {
+        return particle_weight *
+               (old.cell_offsets[c + 1] - old.cell_offsets[c]);
+      },
+      [&](const unsigned int c) {
+        std::vector<char> buffer;
+        for (unsigned int p = old.cell_offsets[c]; p < old.cell_offsets[c + 1];
+             ++p)
+          old.pack(p, buffer);
+        return buffer;
+      },
+      [&](const unsigned int c, const std::vector<char> &buffer) {
+        std::size_t position = 0;
+        while (position < buffer.size())
+          moved.unpack(buffer, position, c);
+      });
+    particles = std::move(moved);
+    particles.sort_by_cell(grid.n_cells());
+    // Everything built on the old numbering.
+    boundary_conditions = BoundaryConditions<dim>(grid, parameters.boundary);
+    mass_solver.reinit(grid,
+                       boundary_conditions.constrained_components(
+                         grid.n_nodes()),
+                       communicator);
+    nodes.reinit(grid.n_nodes());
   }
 
 
@@ -580,6 +572,9 @@ namespace dcmpm
 
     time += dt;
     ++step;
+    const unsigned int interval = parameters.parallel.load_balancing_interval;
+    if (n_processes > 1 && interval > 0 && step % interval == 0)
+      balance_load();
     update_record();
     monitor_stability(dt);
   }

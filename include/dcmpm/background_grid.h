@@ -10,6 +10,7 @@
 #include <deal.II/base/types.h>
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -146,6 +147,23 @@ namespace dcmpm
      */
     void
     sum_over_processes(double *data, const unsigned int n_components) const;
+
+    /**
+     * Repartition the mesh (p4est) so that the weights 1000 + @p weight(c)
+     * of the cells are balanced over the processes. @p pack(c) returns the
+     * bytes that travel with cell c (its particles) and is called for every
+     * locally owned cell before the move; after the new partition is set
+     * up (node numbering, cell data, adjacency), @p unpack(c, bytes) is
+     * called for every new locally owned cell c with what was packed for
+     * it. Cell and node numbers change. In 1D (serial mesh) nothing
+     * happens.
+     */
+    void
+    repartition(
+      const std::function<unsigned int(const unsigned int)>      &weight,
+      const std::function<std::vector<char>(const unsigned int)> &pack,
+      const std::function<void(const unsigned int, const std::vector<char> &)>
+        &unpack);
 
     /// Copy the owners' values of every node to its ghost copies.
     void

@@ -69,6 +69,12 @@ namespace dcmpm
 
     ~MassSolver();
 
+    /// Set up again for a new partition of the mesh (after load balancing).
+    void
+    reinit(const BackgroundGrid<dim>        &grid,
+           const std::vector<unsigned char> &constrained,
+           const MPI_Comm                    communicator);
+
     /// Build the consistent matrix (nothing for lumped).
     void
     assemble(const BackgroundGrid<dim>      &grid,

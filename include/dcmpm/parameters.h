@@ -220,6 +220,15 @@ namespace dcmpm
     double energy_growth_tolerance = 0.2;
   };
 
+  /// Subsection "Parallel".
+  struct ParallelParameters
+  {
+    /// Steps between repartitionings by particle count; 0: never.
+    unsigned int load_balancing_interval = 100;
+    /// Weight of one particle against p4est's 1000 per cell.
+    unsigned int particle_weight = 10000;
+  };
+
   /// Subsection "Stable step finder" (used by `dcmpm --find-stable-step`).
   struct StableStepParameters
   {
@@ -250,6 +259,7 @@ namespace dcmpm
     OutputParameters            output;
     StabilityParameters         stability;
     StableStepParameters        stable_step;
+    ParallelParameters          parallel;
 
     /// Directory of the parameter file; relative file names start here.
     std::string input_directory = ".";

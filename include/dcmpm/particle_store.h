@@ -98,6 +98,22 @@ namespace dcmpm
     void
     remove(const std::vector<unsigned int> &indices);
 
+    /// Append the state of particle @p p (all but its cell) to @p buffer,
+    /// for moving it to another process.
+    void
+    pack(const unsigned int p, std::vector<char> &buffer) const;
+
+    /// Add a particle in cell @p cell_index from the bytes at @p position
+    /// of @p buffer written by pack(); advances @p position.
+    void
+    unpack(const std::vector<char> &buffer,
+           std::size_t             &position,
+           const unsigned int       cell_index);
+
+    /// Remove every particle.
+    void
+    clear();
+
     /// Bytes stored per particle (the persistent arrays above).
     static constexpr std::size_t
     bytes_per_particle()

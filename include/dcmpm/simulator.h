@@ -50,6 +50,9 @@ namespace dcmpm
    *  7. relocate_particles():          new cells, the leaving policy
    *  8. monitor_stability():           energies, blow-up detection
    *
+   * In parallel runs, balance_load() repartitions the mesh every
+   * 'Parallel/Load balancing interval' steps.
+   *
    * Steps 2 and 3 only need the node masses of step 1, so the order between
    * them is free; the DCA comes first because the consistent mass matrix's
    * small-mass remedy uses its classification of small nodes.
@@ -213,6 +216,11 @@ namespace dcmpm
     /// owners; returns whether any particle came or went.
     bool
     migrate_particles();
+
+    /// Repartition the mesh by particle counts (p4est, cell weights) and
+    /// move the particles with their cells.
+    void
+    balance_load();
 
     void
     map_particles_to_grid();
