@@ -6,7 +6,9 @@
 #include <dcmpm/stable_step.h>
 
 #include <deal.II/base/exceptions.h>
+#include <deal.II/base/mpi.h>
 
+#include <fstream>
 #include <iostream>
 
 namespace dcmpm
@@ -36,6 +38,22 @@ namespace dcmpm
       "Exit codes: 0 success, 2 bad input, 3 unstable run, 4 internal\n"
       "error, 5 a particle left the mesh, 6 a mass-matrix solve failed.\n";
 
+    // Where process > 0 writes what only process 0 prints.
+    std::ostream &
+    null_stream()
+    {
+      static std::ofstream null;
+      return null;
+    }
+
+    // An error on one process of a parallel run: stop all of them.
+    void
+    abort_other_processes(const int code)
+    {
+      if (Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1)
+        MPI_Abort(MPI_COMM_WORLD, code);
+    }
+
     template <int dim>
     void
     run_case(const Parameters &parameters)
@@ -50,9 +68,17 @@ namespace dcmpm
   int
   run_application(const std::vector<std::string> &arguments)
   {
+    // Errors that every process meets in the same way (bad input, a
+    // blow-up seen by the global energies, a particle leaving the mesh, a
+    // CG failure) are printed once, by process 0, and every process
+    // returns the same exit code. Anything else may have hit one process
+    // only: it prints its message and aborts all of them, so that none is
+    // left waiting in a collective call.
+    const bool root   = (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0);
+    std::ostream &err = root ? std::cerr : null_stream();
     if (arguments.empty())
       {
-        std::cerr << "dcmpm: error: expected a parameter file.\n" << usage;
+        err << "dcmpm: error: expected a parameter file.\n" << usage;
         return ExitCode::input_error;
       }
     const bool find_stable_step =
@@ -60,18 +86,19 @@ namespace dcmpm
     const std::string &argument = arguments[find_stable_step ? 1 : 0];
     if (argument == "--help" || argument == "-h")
       {
-        std::cout << usage;
+        if (root)
+          std::cout << usage;
         return ExitCode::success;
       }
     if (argument == "--print-parameters")
       {
-        print_parameters(std::cout);
+        if (root)
+          print_parameters(std::cout);
         return ExitCode::success;
       }
     if (!argument.empty() && argument[0] == '-')
       {
-        std::cerr << "dcmpm: error: unknown option '" << argument << "'.\n"
-                  << usage;
+        err << "dcmpm: error: unknown option '" << argument << "'.\n" << usage;
         return ExitCode::input_error;
       }
     std::vector<std::string> overrides;
@@ -79,9 +106,9 @@ namespace dcmpm
       {
         if (arguments[k] != "--set" || k + 1 == arguments.size())
           {
-            std::cerr << "dcmpm: error: unexpected argument '" << arguments[k]
-                      << "' after the parameter file (only --set S/E=V "
-                         "may follow).\n";
+            err << "dcmpm: error: unexpected argument '" << arguments[k]
+                << "' after the parameter file (only --set S/E=V "
+                   "may follow).\n";
             return ExitCode::input_error;
           }
         overrides.push_back(arguments[++k]);
@@ -91,9 +118,14 @@ namespace dcmpm
       {
         const Parameters parameters =
           Parameters::read_file(argument, overrides);
+        DCMPM_CHECK_INPUT(
+          parameters.simulation.dimension > 1 ||
+            Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) == 1,
+          "Dimension = 1 runs on one MPI process only (p4est has no 1D "
+          "forest); run it without mpirun, or with -np 1.");
         if (find_stable_step)
           {
-            report_stable_steps(parameters, std::cout);
+            report_stable_steps(parameters, root ? std::cout : null_stream());
             return ExitCode::success;
           }
         switch (parameters.simulation.dimension)
@@ -112,32 +144,34 @@ namespace dcmpm
       }
     catch (const InputError &e)
       {
-        std::cerr << "dcmpm: error: " << e.what() << '\n';
+        err << "dcmpm: error: " << e.what() << '\n';
         return ExitCode::input_error;
       }
     catch (const InstabilityError &e)
       {
-        std::cerr << "dcmpm: unstable: " << e.what() << '\n';
+        err << "dcmpm: unstable: " << e.what() << '\n';
         return ExitCode::instability;
       }
     catch (const ParticleLeftMeshError &e)
       {
-        std::cerr << "dcmpm: error: " << e.what() << '\n';
+        err << "dcmpm: error: " << e.what() << '\n';
         return ExitCode::particle_left_mesh;
       }
     catch (const SolverError &e)
       {
-        std::cerr << "dcmpm: solver failure: " << e.what() << '\n';
+        err << "dcmpm: solver failure: " << e.what() << '\n';
         return ExitCode::solver_failure;
       }
     catch (const dealii::ExceptionBase &e)
       {
         std::cerr << "dcmpm: internal error: " << one_line_message(e) << '\n';
+        abort_other_processes(ExitCode::internal_error);
         return ExitCode::internal_error;
       }
     catch (const std::exception &e)
       {
         std::cerr << "dcmpm: internal error: " << e.what() << '\n';
+        abort_other_processes(ExitCode::internal_error);
         return ExitCode::internal_error;
       }
   }

@@ -90,7 +90,13 @@ namespace dcmpm
                                      << parameters.simulation.dimension);
     if (parameters.simulation.geometry == Geometry::axisymmetric)
       check_half_plane(grid);
+    timer = std::make_unique<TimerOutput>(std::cout,
+                                          TimerOutput::never,
+                                          TimerOutput::wall_times);
     create_particles(parameters, grid, particles);
+    // p4est's first partition balances cells; balance particles at once.
+    if (n_processes > 1 && parameters.parallel.load_balancing_interval > 0)
+      balance_load();
 
     body_force = parse_expression<dim>(parameters.body_force.expression,
                                        parameters.body_force.constants,
@@ -103,9 +109,6 @@ namespace dcmpm
       for (unsigned int d = 0; d < dim; ++d)
         constant_body_force[d] = body_force->value(Point<dim>(), d);
 
-    timer = std::make_unique<TimerOutput>(std::cout,
-                                          TimerOutput::never,
-                                          TimerOutput::wall_times);
 
     probe_id = parameters.output.probe_particle;
     if (!parameters.output.probe_point.empty())

@@ -1,6 +1,7 @@
 # deal.II's test harness: each NAME.cc + NAME.output in unit/ is compiled at
 # ctest time against dcmpm_lib (verification/ holds the shortened cases of
-# doc/verification.md); each NAME.prm + NAME.output in runs/ runs the
+# doc/verification.md; parallel/ the NAME.mpirun=N.output tests that
+# compare runs on N MPI processes with serial runs); each NAME.prm + NAME.output in runs/ runs the
 # dcmpm executable. Outputs are compared with numdiff.
 set(TEST_LIBRARIES dcmpm_lib)
 set(TEST_TARGET dcmpm)
@@ -8,3 +9,11 @@ include_directories(${CMAKE_CURRENT_SOURCE_DIR})
 add_subdirectory(unit)
 add_subdirectory(runs)
 add_subdirectory(verification)
+add_subdirectory(parallel)
+
+# Errors under MPI: reported once, the right exit code on every process, no
+# hang (a script, since the harness compares output files only).
+add_test(NAME parallel/errors
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/errors.sh
+          $<TARGET_FILE:dcmpm> ${CMAKE_SOURCE_DIR})
+set_tests_properties(parallel/errors PROPERTIES TIMEOUT 600)

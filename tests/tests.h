@@ -25,6 +25,14 @@ initlog()
   dealii::deallog << std::setprecision(8);
 }
 
+/// For tests run under mpirun: only process 0 writes "output".
+inline void
+mpi_initlog()
+{
+  if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+    initlog();
+}
+
 /// "yes" or "no", for verdict lines.
 inline const char *
 yes_no(const bool condition)
