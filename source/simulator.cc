@@ -635,7 +635,16 @@ namespace dcmpm
           << Utilities::MPI::sum(particles.size(), communicator)
           << " particles, ";
     if (n_processes > 1)
-      pcout << n_processes << " MPI processes, ";
+      {
+        const auto particle_counts = Utilities::MPI::min_max_avg(
+          static_cast<double>(particles.size()), communicator);
+        pcout << n_processes << " MPI processes ("
+              << particle_counts.min << " to " << particle_counts.max
+              << " particles and up to "
+              << Utilities::MPI::max(grid.n_nodes() - grid.n_owned_nodes(),
+                                     communicator)
+              << " ghost nodes per process), ";
+      }
     pcout << (mass_solver.is_consistent() ?
                 (parameters.consistent_mass.lump_small_nodes ?
                    "consistent mass (small nodes lumped), " :
