@@ -636,11 +636,11 @@ namespace dcmpm
           << " particles, ";
     if (n_processes > 1)
       {
-        const auto particle_counts = Utilities::MPI::min_max_avg(
-          static_cast<double>(particles.size()), communicator);
-        pcout << n_processes << " MPI processes ("
-              << particle_counts.min << " to " << particle_counts.max
-              << " particles and up to "
+        const auto particle_counts =
+          Utilities::MPI::min_max_avg(static_cast<double>(particles.size()),
+                                      communicator);
+        pcout << n_processes << " MPI processes (" << particle_counts.min
+              << " to " << particle_counts.max << " particles and up to "
               << Utilities::MPI::max(grid.n_nodes() - grid.n_owned_nodes(),
                                      communicator)
               << " ghost nodes per process), ";

@@ -119,7 +119,7 @@ namespace dcmpm
     bytes_per_particle()
     {
       return 3 * sizeof(Point<dim>) + sizeof(SymmetricTensor<2, dim>) +
-             sizeof(Tensor<2, dim>) + 3 * sizeof(double) +
+             sizeof(Tensor<2, dim>) + 4 * sizeof(double) +
              3 * sizeof(unsigned int);
     }
 
