@@ -11,6 +11,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "../probe_crossings.h"
 #include "../tests.h"
 
 using namespace dcmpm;
@@ -46,19 +47,7 @@ main(int argc, char **argv)
         Parameters::read_file(SOURCE_DIR "/../../prm/paper_example_5_disk.prm",
                               {"Simulation/End time=8.5e-6",
                                "Algorithm/Small mass algorithm=" + algorithm}));
-      std::vector<double> crossings;
-      double              previous = 0, previous_time = 0;
-      while (!simulator.finished())
-        {
-          simulator.advance();
-          const double d = simulator.get_step_record().probe_displacement[0];
-          if (previous != 0 && previous * d <= 0)
-            crossings.push_back(previous_time +
-                                (simulator.get_time() - previous_time) *
-                                  previous / (previous - d));
-          previous      = d;
-          previous_time = simulator.get_time();
-        }
+      const std::vector<double> crossings = probe_zero_crossings(simulator);
       // Crossings at T/2, T, 3T/2, 2T: the mean of the full periods.
       const double period =
         (crossings.size() >= 4 ? 0.5 * ((crossings[2] - crossings[0]) +

@@ -15,6 +15,7 @@
 
 #include <iostream>
 
+#include "../probe_crossings.h"
 #include "../tests.h"
 
 using namespace dcmpm;
@@ -45,19 +46,7 @@ main(int argc, char **argv)
                       5e-3)
             << std::endl;
 
-    std::vector<double> crossings;
-    double              previous = 0, previous_time = 0;
-    while (!simulator.finished())
-      {
-        simulator.advance();
-        const double d = simulator.get_step_record().probe_displacement[0];
-        if (previous != 0 && previous * d <= 0)
-          crossings.push_back(previous_time +
-                              (simulator.get_time() - previous_time) *
-                                previous / (previous - d));
-        previous      = d;
-        previous_time = simulator.get_time();
-      }
+    const std::vector<double> crossings = probe_zero_crossings(simulator);
     // Crossings at T/2 and T.
     const double period =
       (crossings.size() >= 2 ? 2 * (crossings[1] - crossings[0]) : 0);
