@@ -10,6 +10,16 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Debug CACHE STRING "Debug or Release" FORCE)
 endif()
 
+# AddressSanitizer and UndefinedBehaviorSanitizer for everything built here
+# (library, executable, tests); deal.II itself stays uninstrumented. .ci/run
+# runs the unit tests in such a build.
+option(DCMPM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(DCMPM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined
+                      -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # The library: everything but main.cc, so that tests and benchmarks link it.
 file(GLOB DCMPM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/*.cc)
 list(REMOVE_ITEM DCMPM_SOURCES ${CMAKE_SOURCE_DIR}/source/main.cc)

@@ -16,7 +16,7 @@ best_time() { # np interval
   local best=1e30 t
   for run in 1 2 3; do
     mpirun -np $1 --bind-to core "$build/dcmpm" "$here/strong_scaling_2d.prm" \
-      --set "Output/Directory=$out/run" \
+      --set "Output/Directory=$out/run" --overwrite \
       --set "Parallel/Load balancing interval=$2" > "$out/log" 2>&1
     t=$(sed -n 's/^Finished .* in \([0-9.e+-]*\) s:.*/\1/p' "$out/log")
     best=$(python3 -c "print(min($best, $t))")

@@ -52,7 +52,7 @@ def run(dcmpm, prm, directory, mass, dca, dt=None, write_files=False):
     args = [dcmpm, prm,
             "--set", "Algorithm/Mass matrix=" + mass,
             "--set", "Algorithm/Small mass algorithm=" + dca,
-            "--set", "Output/Directory=" + directory,
+            "--set", "Output/Directory=" + directory, "--overwrite",
             "--set", "Output/Write particles=" + ("true" if write_files else "false"),
             "--set", "Output/Write grid=false",
             "--set", "Output/Progress=true"]

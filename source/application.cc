@@ -17,7 +17,7 @@ namespace dcmpm
   {
     const char *usage =
       "Usage: dcmpm [--help | --print-parameters |\n"
-      "              [--find-stable-step] FILE.prm [--set S/E=V]...]\n"
+      "              [--find-stable-step] FILE.prm [--set S/E=V]... [--overwrite]]\n"
       "\n"
       "dcmpm runs the explicit material point method with the distribution\n"
       "coefficient algorithm for small-mass nodes on a deal.II mesh.\n"
@@ -25,6 +25,8 @@ namespace dcmpm
       "  FILE.prm            run the case described by the parameter file\n"
       "  --set S/E=V         then set entry E of subsection S to V, e.g.\n"
       "                      --set 'Simulation/Time step=1e-8' (repeatable)\n"
+      "  --overwrite         replace an earlier run's results in the output\n"
+      "                      directory (otherwise the run refuses to start)\n"
       "  --find-stable-step  instead of one run, bisect the largest stable\n"
       "                      fixed step up to the end time, with and without\n"
       "                      distribution coefficients (subsection 'Stable\n"
@@ -104,11 +106,16 @@ namespace dcmpm
     std::vector<std::string> overrides;
     for (unsigned int k = (find_stable_step ? 2 : 1); k < arguments.size(); ++k)
       {
+        if (arguments[k] == "--overwrite")
+          {
+            overrides.emplace_back("Output/Overwrite=true");
+            continue;
+          }
         if (arguments[k] != "--set" || k + 1 == arguments.size())
           {
             err << "dcmpm: error: unexpected argument '" << arguments[k]
-                << "' after the parameter file (only --set S/E=V "
-                   "may follow).\n";
+                << "' after the parameter file (only --set S/E=V and "
+                   "--overwrite may follow).\n";
             return ExitCode::input_error;
           }
         overrides.push_back(arguments[++k]);

@@ -10,6 +10,7 @@
 
 #include <deal.II/lac/vector.h>
 
+#include <cmath>
 #include <fstream>
 #include <functional>
 #include <sstream>
@@ -138,6 +139,7 @@ namespace dcmpm
                                 false,
                                 name + "/Initial velocity");
         Vector<double> u_values(dim);
+        std::string    bad_velocity;
         const auto     add = [&](const Point<dim>  &x,
                              const Point<dim>  &xi,
                              const unsigned int c,
@@ -146,6 +148,19 @@ namespace dcmpm
           Tensor<1, dim> u;
           for (unsigned int d = 0; d < dim; ++d)
             u[d] = u_values[d];
+          if (!std::isfinite(u.norm()))
+            {
+              // Reported after the body, by every process alike.
+              if (bad_velocity.empty())
+                {
+                  std::ostringstream message;
+                  message << name << "/Initial velocity = '"
+                          << body.initial_velocity
+                          << "' is not a finite number at (" << x << ").";
+                  bad_velocity = message.str();
+                }
+              return;
+            }
           // An axisymmetric particle is a ring: its volume is its area in
           // the r-z plane times 2 pi r.
           const double ring =
@@ -163,6 +178,9 @@ namespace dcmpm
             std::vector<Point<dim>> positions;
             std::vector<double>     volumes;
             read_particle_file(filename, name, positions, volumes);
+            DCMPM_CHECK_INPUT(!positions.empty(),
+                              name << ": the particle file <" << filename
+                                   << "> holds no particle.");
             for (unsigned int k = 0; k < positions.size(); ++k)
               {
                 unsigned int c;
@@ -212,6 +230,9 @@ namespace dcmpm
                     add(x, xi, c, std::abs(jacobian) / n_sub);
                   }
           }
+        for (const std::string &message :
+             Utilities::MPI::all_gather(grid.get_communicator(), bad_velocity))
+          DCMPM_CHECK_INPUT(message.empty(), message);
         DCMPM_CHECK_INPUT(Utilities::MPI::sum(particles.size() - n_before,
                                               grid.get_communicator()) > 0,
                           name << " holds no particle: its region does not "

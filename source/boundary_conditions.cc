@@ -8,8 +8,11 @@
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q1.h>
+#include <deal.II/grid/tria.h>
 
+#include <algorithm>
 #include <map>
+#include <sstream>
 
 namespace dcmpm
 {
@@ -20,6 +23,22 @@ namespace dcmpm
   {
     if (parameters.conditions.empty())
       return;
+
+    // A condition on an id the mesh does not have is a typo, not a no-op.
+    const std::vector<types::boundary_id> ids =
+      grid.get_triangulation().get_boundary_ids();
+    for (const auto &[id, type] : parameters.conditions)
+      if (std::find(ids.begin(), ids.end(), id) == ids.end())
+        {
+          std::ostringstream list;
+          for (unsigned int k = 0; k < ids.size(); ++k)
+            list << (k > 0 ? ", " : "") << static_cast<unsigned int>(ids[k]);
+          throw InputError("Boundary conditions/Velocity conditions: boundary "
+                           "id " +
+                           std::to_string(id) +
+                           " does not occur on the mesh (its boundary ids: " +
+                           list.str() + ").");
+        }
 
     const DoFHandler<dim> &dof_handler = grid.get_dof_handler();
     MappingQ1<dim>         mapping;

@@ -29,6 +29,65 @@ namespace dcmpm
     }
 
     const char *axes = "xyz";
+
+    // The files a run writes into its directory.
+    bool
+    is_result_file(const std::string &name)
+    {
+      const auto ends_with = [&name](const std::string &suffix) {
+        return name.size() >= suffix.size() &&
+               name.compare(name.size() - suffix.size(),
+                            suffix.size(),
+                            suffix) == 0;
+      };
+      return name == "history.csv" || ends_with(".pvd") ||
+             ((name.rfind("particles-", 0) == 0 ||
+               name.rfind("grid-", 0) == 0) &&
+              (ends_with(".vtu") || ends_with(".pvtu") || ends_with(".csv")));
+    }
+
+    // Create the output directory, or check that it holds no earlier
+    // results (or delete them when overwriting). Returns an error message,
+    // empty on success.
+    std::string
+    prepare_directory(const OutputParameters &parameters)
+    {
+      namespace fs = std::filesystem;
+      std::error_code error;
+      const fs::path  directory(parameters.directory);
+      if (fs::is_directory(directory, error))
+        {
+          std::vector<fs::path> earlier;
+          for (const auto &entry : fs::directory_iterator(directory, error))
+            if (is_result_file(entry.path().filename().string()))
+              earlier.push_back(entry.path());
+          if (!earlier.empty() && !parameters.overwrite)
+            return "Output/Directory <" + parameters.directory +
+                   "> holds an earlier run's results (" +
+                   (fs::exists(directory / "history.csv") ?
+                      std::string("history.csv") :
+                      earlier.front().filename().string()) +
+                   "); choose another directory, remove it, or set "
+                   "'Output/Overwrite = true' (dcmpm --overwrite).";
+          for (const fs::path &file : earlier)
+            fs::remove(file, error);
+        }
+      else
+        fs::create_directories(directory, error);
+      if (error)
+        return "Cannot use the output directory <" + parameters.directory +
+               ">: " + error.message() + ".";
+      // Can we write there at all?
+      const fs::path probe = directory / ".dcmpm-write-test";
+      {
+        std::ofstream out(probe);
+        if (!out.good())
+          return "Cannot write into the output directory <" +
+                 parameters.directory + ">.";
+      }
+      fs::remove(probe, error);
+      return "";
+    }
   } // namespace
 
 
@@ -43,14 +102,12 @@ namespace dcmpm
     , this_process(Utilities::MPI::this_mpi_process(communicator))
     , n_processes(Utilities::MPI::n_mpi_processes(communicator))
   {
-    std::error_code error;
+    // Process 0 looks at the directory; every process gets its verdict.
+    std::string message;
     if (this_process == 0)
-      std::filesystem::create_directories(parameters.directory, error);
-    std::string message = error ? error.message() : "";
-    message             = Utilities::MPI::broadcast(communicator, message, 0);
-    DCMPM_CHECK_INPUT(message.empty(),
-                      "Cannot create the output directory <"
-                        << parameters.directory << ">: " << message << ".");
+      message = prepare_directory(parameters);
+    message = Utilities::MPI::broadcast(communicator, message, 0);
+    DCMPM_CHECK_INPUT(message.empty(), message);
   }
 
 

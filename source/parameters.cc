@@ -385,6 +385,15 @@ namespace dcmpm
                         "Directory for VTU/PVD files and history.csv, "
                         "created if missing, relative to the working "
                         "directory.");
+      prm.declare_entry("Overwrite",
+                        "false",
+                        Patterns::Bool(),
+                        "A run into a directory that holds an earlier run's "
+                        "results (history.csv or a .pvd file) stops with a "
+                        "message unless this is true (or the command line "
+                        "has --overwrite); then the earlier run's files "
+                        "(history.csv, *.pvd, particles-*, grid-*) are "
+                        "deleted first.");
       prm.declare_entry("Output interval",
                         "0",
                         Patterns::Double(0),
@@ -627,6 +636,7 @@ namespace dcmpm
     prm.enter_subsection("Output");
     {
       output.directory            = prm.get("Directory");
+      output.overwrite            = prm.get_bool("Overwrite");
       output.output_interval      = prm.get_double("Output interval");
       output.write_particles      = prm.get_bool("Write particles");
       output.write_grid           = prm.get_bool("Write grid");

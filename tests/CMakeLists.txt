@@ -17,3 +17,17 @@ add_test(NAME parallel/errors
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/errors.sh
           $<TARGET_FILE:dcmpm> ${CMAKE_SOURCE_DIR})
 set_tests_properties(parallel/errors PROPERTIES TIMEOUT 600)
+
+# Why each tests/runs/bad_*.prm fails: exit code 2, one line naming the
+# cause, no result files.
+add_test(NAME runs/bad_input_messages
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_bad_input.sh
+          $<TARGET_FILE:dcmpm> ${CMAKE_CURRENT_SOURCE_DIR}/runs)
+
+# The VTU/PVTU/PVD files read back with VTK's own readers (Debian's
+# python3-vtk9), against history.csv, serially and on 2 processes.
+find_program(DCMPM_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+add_test(NAME output/vtk_readback
+  COMMAND ${DCMPM_SYSTEM_PYTHON}
+          ${CMAKE_CURRENT_SOURCE_DIR}/output/vtk_readback.py
+          $<TARGET_FILE:dcmpm>)

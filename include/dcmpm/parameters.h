@@ -197,6 +197,8 @@ namespace dcmpm
   struct OutputParameters
   {
     std::string directory = "results";
+    /// Replace an earlier run's results in the directory.
+    bool overwrite = false;
     /// Simulated time between VTU snapshots; 0 writes the first and last.
     double output_interval = 0.0;
     bool   write_particles = true;

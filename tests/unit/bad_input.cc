@@ -27,6 +27,7 @@ subsection Simulation
 end
 subsection Output
   set Directory = results-bad-input
+  set Overwrite = true
   set Progress = false
 end
 subsection Body 0
@@ -128,6 +129,62 @@ main(int argc, char **argv)
       replace(replace(valid_case, "set End time = 0.01", "set End time = 1"),
               "set Density = 1",
               "set Density = 1\n  set Initial velocity = 1; 0"));
+  // The cases of the reliability issue; none may leave result files.
+  const auto new_case = [](const std::string &name, const std::string &text) {
+    run(name, replace(text, "results-bad-input", "results-" + name));
+    deallog << "  no result files left: "
+            << yes_no(!std::ifstream("results-" + name + "/history.csv") &&
+                      !std::ifstream("results-" + name + "/particles.pvd"))
+            << std::endl;
+  };
+  new_case("unbalanced.prm", valid_case + "subsection Mesh\n");
+  new_case("zero_particles_per_cell.prm",
+           replace(valid_case,
+                   "set Density = 1",
+                   "set Density = 1\n  set Particles per cell per direction "
+                   "= 0"));
+  new_case("zero_time_step.prm",
+           replace(valid_case, "set Time step = 0.005", "set Time step = 0"));
+  new_case("cfl_above_one.prm",
+           replace(valid_case,
+                   "set Time step = 0.005",
+                   "set Time step mode = cfl\n  set CFL number = 1.5"));
+  new_case("unknown_boundary.prm",
+           valid_case + "subsection Boundary conditions\n  set Velocity "
+                        "conditions = 7: fixed\nend\n");
+  new_case(
+    "nan_velocity.prm",
+    replace(valid_case,
+            "set Density = 1",
+            "set Density = 1\n  set Initial velocity = sqrt(x - 0.5); 0"));
+  {
+    std::ofstream file("not_a_mesh.msh");
+    file << "this is not a mesh\n";
+  }
+  new_case("unreadable_mesh.prm",
+           replace(valid_case,
+                   "set Subdivisions = 4",
+                   "set Type = gmsh\n  set Gmsh file = not_a_mesh.msh"));
+  {
+    std::ofstream file("empty.txt");
+    file << "# no particles\n";
+  }
+  new_case("empty_body.prm",
+           replace(replace(valid_case, "set Region = box", "set Region = file"),
+                   "set Density = 1",
+                   "set Density = 1\n  set Particle file = empty.txt\n"
+                   "  set Particle volume = 0.01"));
+  run("unwritable_output.prm",
+      replace(valid_case,
+              "set Directory = results-bad-input",
+              "set Directory = /proc/dcmpm-results"));
+  // valid.prm left its results in results-bad-input: a second run there
+  // without Overwrite is refused, and the earlier results stay.
+  run("refuses_overwrite.prm",
+      replace(valid_case, "set Overwrite = true", "set Overwrite = false"));
+  deallog << "  the earlier history is still there: "
+          << yes_no(bool(std::ifstream("results-bad-input/history.csv")))
+          << std::endl;
   run_file("no-such-file.prm");
   {
     std::ostringstream captured;
@@ -151,7 +208,8 @@ main(int argc, char **argv)
   bar_text = replace(bar_text, "results-vibrating-bar-1d", "results-unstable");
   bar_text = replace(bar_text,
                      "set History interval = 1",
-                     "set History interval = 1\n  set Progress = false");
+                     "set History interval = 1\n  set Progress = false\n"
+                     "  set Overwrite = true");
   // The energies in the message are those of the run; check its parts.
   run("unstable.prm", bar_text, false);
   for (const std::string part :

@@ -64,6 +64,7 @@ subsection Body 0
 end
 subsection Output
   set Directory = results-output-test
+  set Overwrite = true
   set Output interval = 0.05
   set History interval = 3
   set Progress = false

@@ -1,0 +1,115 @@
+#!/usr/bin/env python3
+"""ctest output/vtk_readback: the files users open, read with VTK's own readers.
+
+Runs dcmpm on a small 2D case (a spinning, translating disk, the DCA on)
+serially and on 2 MPI processes, then reads every snapshot listed in
+particles.pvd and grid.pvd with VTK's XML readers (vtkXMLUnstructuredGridReader
+for .vtu, vtkXMLPUnstructuredGridReader for the .pvtu records of parallel
+runs) and checks, against history.csv at the same time:
+  - the number of particle points is n_particles;
+  - the sum of the 'mass' field is the total mass, and sum m |u|^2 / 2 from
+    the 'velocity' field is the kinetic energy (float32 files: 1e-5);
+  - the grid has the mesh's 400 cells (summed over the pieces) and its
+    'node_mass' field is non-negative with a positive maximum.
+Usage: vtk_readback.py DCMPM
+"""
+import csv
+import os
+import subprocess
+import sys
+import tempfile
+import xml.etree.ElementTree as ElementTree
+
+import vtk
+from vtk.util.numpy_support import vtk_to_numpy
+
+CASE = """set Dimension = 2
+subsection Simulation
+  set End time = 0.2
+  set Time step = 1e-2
+end
+subsection Mesh
+  set Box lower corner = 0, 0
+  set Box upper corner = 1, 1
+  set Subdivisions = 20
+end
+subsection Body 0
+  set Region = sphere
+  set Center = 0.513, 0.494
+  set Radius = 0.2
+  set Density = 1000
+  set Young's modulus = 1000
+  set Poisson's ratio = 0.3
+  set Initial velocity = 0.1 - 2 * (y - 0.494); 0.05 + 2 * (x - 0.513)
+end
+subsection Output
+  set Directory = results
+  set Output interval = 0.05
+  set Progress = false
+end
+"""
+
+
+def read(filename):
+    reader = (vtk.vtkXMLPUnstructuredGridReader()
+              if filename.endswith(".pvtu")
+              else vtk.vtkXMLUnstructuredGridReader())
+    reader.SetFileName(filename)
+    reader.Update()
+    return reader.GetOutput()
+
+
+def series(pvd):
+    root = ElementTree.parse(pvd).getroot()
+    return [(float(d.get("timestep")), d.get("file"))
+            for d in root.iter("DataSet")]
+
+
+def check(directory, label):
+    history = {}
+    with open(os.path.join(directory, "history.csv")) as f:
+        for row in csv.DictReader(f):
+            history[round(float(row["time"]), 9)] = row
+    ok = True
+    snapshots = series(os.path.join(directory, "particles.pvd"))
+    for time, name in snapshots:
+        row = history[round(time, 9)]
+        data = read(os.path.join(directory, name))
+        n = data.GetNumberOfPoints()
+        mass = vtk_to_numpy(data.GetPointData().GetArray("mass"))
+        velocity = vtk_to_numpy(data.GetPointData().GetArray("velocity"))
+        kinetic = 0.5 * float((mass * (velocity ** 2).sum(axis=1)).sum())
+        ok &= n == int(float(row["n_particles"]))
+        ok &= abs(mass.sum() / float(row["mass"]) - 1) < 1e-5
+        ok &= abs(kinetic / float(row["kinetic_energy"]) - 1) < 1e-5
+    grids = series(os.path.join(directory, "grid.pvd"))
+    for time, name in grids:
+        data = read(os.path.join(directory, name))
+        node_mass = vtk_to_numpy(data.GetPointData().GetArray("node_mass"))
+        ok &= data.GetNumberOfCells() == 400
+        ok &= node_mass.min() >= 0 and node_mass.max() > 0
+    ok &= len(snapshots) == 5 and len(grids) == 5
+    print("%s: %d particle and %d grid snapshots read by VTK and equal to "
+          "history.csv: %s" % (label, len(snapshots), len(grids),
+                               "yes" if ok else "no"))
+    return ok
+
+
+def main():
+    dcmpm = sys.argv[1]
+    all_ok = True
+    for processes in (1, 2):
+        with tempfile.TemporaryDirectory() as work:
+            with open(os.path.join(work, "case.prm"), "w") as f:
+                f.write(CASE)
+            command = [dcmpm, "case.prm"]
+            if processes > 1:
+                command = ["mpirun", "-np", str(processes)] + command
+            subprocess.run(command, cwd=work, check=True)
+            all_ok &= check(os.path.join(work, "results"),
+                            "%d process(es)" % processes)
+    sys.exit(0 if all_ok else 1)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,32 @@
+#!/bin/bash
+# ctest runs/bad_input_messages: the harness's expect=run tests only check
+# that each tests/runs/bad_*.prm fails; this checks why. For each one,
+# dcmpm must exit with code 2, print exactly one line on stderr that
+# contains the message of bad_NAME.expect=run.output (the text between
+# "... " and " ..."), and leave no history.csv or .pvd behind.
+#   check_bad_input.sh DCMPM TESTS_RUNS_DIR
+set -u
+dcmpm=$1
+dir=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+failures=0
+for prm in "$dir"/bad_*.prm; do
+  name=$(basename "$prm" .prm)
+  expected=$(sed -n 's/^dcmpm: error: \.\.\. \(.*\) \.\.\.$/\1/p' \
+    "$dir/$name.expect=run.output")
+  status=0
+  "$dcmpm" "$prm" > out.txt 2> err.txt || status=$?
+  lines=$(wc -l < err.txt)
+  if [ "$status" = 2 ] && [ "$lines" = 1 ] && grep -qF -- "$expected" err.txt \
+     && [ ! -e results/history.csv ] && ! ls results/*.pvd > /dev/null 2>&1; then
+    echo "$name: yes"
+  else
+    echo "$name: no (exit $status, $lines lines, expected '$expected')"
+    cat err.txt
+    failures=$((failures + 1))
+  fi
+  rm -rf results
+done
+exit $failures
