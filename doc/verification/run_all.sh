@@ -6,7 +6,7 @@
 #
 # BUILD_DIR defaults to build-release (configured and built if missing).
 # Results go to doc/verification/results/ (not committed); the figures to
-# doc/verification/figures/. Needs Debian's python3-matplotlib. About ten
+# doc/verification/figures/. Needs Debian's python3-matplotlib. About four
 # minutes on two cores.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
