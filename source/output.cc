@@ -176,11 +176,9 @@ namespace dcmpm
     // series lists the records (or, on one process, the files).
     if (parameters.write_particles)
       {
-        const std::string name =
-          write_particles(parameters.directory + "/" +
-                            piece_name("particles", this_process, ".vtu"),
-                          particles);
-        (void)name;
+        write_particles(parameters.directory + "/" +
+                          piece_name("particles", this_process, ".vtu"),
+                        particles);
         particle_records.emplace_back(time,
                                       write_piece_record("particles",
                                                          particle_names(),
@@ -268,7 +266,7 @@ namespace dcmpm
 
 
   template <int dim>
-  std::string
+  void
   OutputWriter<dim>::write_particles(const std::string        &filename,
                                      const ParticleStore<dim> &particles) const
   {
@@ -303,7 +301,6 @@ namespace dcmpm
                            vector_ranges,
                            DataOutBase::VtkFlags(),
                            out);
-    return filename;
   }
 
 

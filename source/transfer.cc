@@ -52,6 +52,12 @@ namespace dcmpm
         // -v_p sigma_p, so that the force is (v sigma) applied to grad S.
         const Tensor<2, dim> vs =
           -particles.volume[p] * Tensor<2, dim>(particles.stress[p]);
+        // Axisymmetric runs: the hoop stress pulls the material towards the
+        // axis, f_i,r -= v_p sigma_thetatheta S_i(x_p) / r_p.
+        const double hoop_force =
+          axisymmetric ?
+            -particles.volume[p] * particles.hoop_stress[p] / radius[p] :
+            0.0;
         for (unsigned int v = 0; v < nodes_per_cell; ++v)
           {
             const unsigned int i = cell_nodes[v];
@@ -59,20 +65,10 @@ namespace dcmpm
             nodes.touched[i] = 1;
             nodes.momentum[i] += N[v] * mu;
             nodes.internal_force[i] += vs * dN[v];
+            if (axisymmetric)
+              nodes.internal_force[i][0] += hoop_force * N[v];
           }
       }
-    if (axisymmetric)
-      for (unsigned int p = 0; p < particles.size(); ++p)
-        {
-          // The hoop stress pulls the material towards the axis:
-          // f_i,r -= v_p sigma_thetatheta S_i(x_p) / r_p.
-          const auto   &cell_nodes = grid.cell_nodes(particles.cell[p]);
-          const double *N          = &values[p * nodes_per_cell];
-          const double  hoop_force =
-            -particles.volume[p] * particles.hoop_stress[p] / radius[p];
-          for (unsigned int v = 0; v < nodes_per_cell; ++v)
-            nodes.internal_force[cell_nodes[v]][0] += hoop_force * N[v];
-        }
   }
 
 
@@ -139,14 +135,13 @@ namespace dcmpm
               u_radial += N[v] * nodes.weighted_velocity[cell_nodes[v]][0];
             hoop_rate = u_radial / radius[p];
           }
-        const LinearElastic<dim> &material = materials[particles.body[p]];
-        const double              energy_density =
-          (axisymmetric ? material.update_stress(particles.stress[p],
-                                                 particles.hoop_stress[p],
-                                                 L,
-                                                 hoop_rate,
-                                                 dt) :
-                          material.update_stress(particles.stress[p], L, dt));
+        const double energy_density =
+          materials[particles.body[p]].update_stress(
+            particles.stress[p],
+            L,
+            dt,
+            axisymmetric ? &particles.hoop_stress[p] : nullptr,
+            hoop_rate);
         const double energy = particles.volume[p] * energy_density;
         particles.strain_energy[p] += energy;
         added_energy += energy;

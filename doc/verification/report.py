@@ -56,16 +56,22 @@ def particle_table(filename):
                 for row in csv.DictReader(f)]
 
 
+def stable_step_table(results, name):
+    """{algorithm: (largest stable dt, smallest unstable dt)} from a
+    --find-stable-step report."""
+    table = {}
+    for line in open(os.path.join(results, name + ".txt")):
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) >= 3 and cells[0] in ("distribution coefficients",
+                                            "none"):
+            table[cells[0]] = (float(cells[1]), float(cells[2]))
+    return table
+
+
 def stable_steps(results, name):
     """(dt with DCA, dt without, ratio) from a --find-stable-step report."""
-    text = open(os.path.join(results, name + ".txt")).read()
-    steps = {}
-    for line in text.splitlines():
-        cells = [c.strip() for c in line.strip().strip("|").split("|")]
-        if len(cells) >= 2 and cells[0] in ("distribution coefficients",
-                                            "none"):
-            steps[cells[0]] = float(cells[1])
-    dca, none = steps["distribution coefficients"], steps["none"]
+    table = stable_step_table(results, name)
+    dca, none = table["distribution coefficients"][0], table["none"][0]
     return dca, none, dca / none
 
 
@@ -73,15 +79,6 @@ def unstable_at(results, name):
     """'unstable at t = ...' from a run's log, or 'stable'."""
     m = re.search(r"Unstable at step \d+ \(t = ([0-9.e+-]+)", log(results, name))
     return "unstable at t = %.3g s" % float(m.group(1)) if m else "stable"
-
-
-def stable_steps_unstable(results, name):
-    """The smallest unstable step without DCA of a --find-stable-step report."""
-    for line in open(os.path.join(results, name + ".txt")):
-        cells = [c.strip() for c in line.strip().strip("|").split("|")]
-        if cells and cells[0] == "none":
-            return float(cells[2])
-    return float("nan")
 
 
 def crossings(t, d):
@@ -301,7 +298,7 @@ the node at 0.5 and lowers the node's mass ratio from 4e-3 to 1e-3 at the
 far end of its swing; the instability then needs many periods to grow.
 The difference from the paper is within what the run length and the
 exact particle position decide.
-""" % (none_dt, stable_steps_unstable(results, "bar_stable_step")))
+""" % (none_dt, stable_step_table(results, "bar_stable_step")["none"][1]))
 
     # ---------------------------------------------------------------- 3
     T_shell = shell_period()

@@ -63,58 +63,48 @@ namespace dcmpm
      * Advance @p stress over @p dt with the velocity gradient @p L. Returns
      * the stress power per unit volume times dt, sigma_mid : D dt with the
      * mid-step stress, for the strain energy (eq. 31).
+     *
+     * In an axisymmetric (r, z) run @p hoop_stress points to the particle's
+     * sigma_thetatheta and @p hoop_rate is the hoop strain rate u_r / r: it
+     * enters the volumetric rate of the in-plane stress, and the hoop stress
+     * and its power are advanced too; the spin lies in the r-z plane, so it
+     * does not rotate the hoop stress. With the defaults the run is planar.
      */
     double
     update_stress(SymmetricTensor<2, dim> &stress,
                   const Tensor<2, dim>    &L,
-                  const double             dt) const
+                  const double             dt,
+                  double                  *hoop_stress = nullptr,
+                  const double             hoop_rate   = 0) const
     {
       const SymmetricTensor<2, dim> D          = symmetrize(L);
       const SymmetricTensor<2, dim> old_stress = stress;
       if (dim == 1)
-        stress += (dt * youngs_modulus) * D;
-      else
         {
-          const Tensor<2, dim> W = 0.5 * (L - transpose(L));
-          const Tensor<2, dim> sigma(old_stress);
-          // W sigma - sigma W is symmetric for symmetric sigma; symmetrize()
-          // only removes round-off.
-          const SymmetricTensor<2, dim> rotation =
-            symmetrize(Tensor<2, dim>(W * sigma - sigma * W));
-          stress += dt * (lambda() * trace(D) * unit_symmetric_tensor<dim>() +
-                          2 * mu() * D + rotation);
+          Assert(hoop_stress == nullptr,
+                 ExcMessage("Axisymmetric runs are 2D."));
+          stress += (dt * youngs_modulus) * D;
+          return 0.5 * ((old_stress + stress) * D) * dt;
         }
-      return 0.5 * ((old_stress + stress) * D) * dt;
-    }
-
-    /**
-     * The axisymmetric (r, z) version of update_stress(): @p hoop_stress is
-     * sigma_thetatheta and @p hoop_rate the hoop strain rate u_r / r. The
-     * hoop rate enters the volumetric rate of the in-plane stress; the spin
-     * lies in the r-z plane, so it does not rotate the hoop stress.
-     */
-    double
-    update_stress(SymmetricTensor<2, dim> &stress,
-                  double                  &hoop_stress,
-                  const Tensor<2, dim>    &L,
-                  const double             hoop_rate,
-                  const double             dt) const
-    {
-      Assert(dim == 2, ExcMessage("Axisymmetric runs are 2D."));
-      const SymmetricTensor<2, dim> D          = symmetrize(L);
-      const SymmetricTensor<2, dim> old_stress = stress;
-      const double                  old_hoop   = hoop_stress;
-      const Tensor<2, dim>          W          = 0.5 * (L - transpose(L));
-      const Tensor<2, dim>          sigma(old_stress);
+      const Tensor<2, dim> W = 0.5 * (L - transpose(L));
+      const Tensor<2, dim> sigma(old_stress);
+      // W sigma - sigma W is symmetric for symmetric sigma; symmetrize()
+      // only removes round-off.
       const SymmetricTensor<2, dim> rotation =
         symmetrize(Tensor<2, dim>(W * sigma - sigma * W));
       const double volumetric_rate = trace(D) + hoop_rate;
       stress +=
         dt * (lambda() * volumetric_rate * unit_symmetric_tensor<dim>() +
               2 * mu() * D + rotation);
-      hoop_stress += dt * (lambda() * volumetric_rate + 2 * mu() * hoop_rate);
-      return 0.5 * ((old_stress + stress) * D) * dt +
-             0.5 * (old_hoop + hoop_stress) * hoop_rate * dt;
+      double power = 0.5 * ((old_stress + stress) * D) * dt;
+      if (hoop_stress != nullptr)
+        {
+          const double old_hoop = *hoop_stress;
+          *hoop_stress +=
+            dt * (lambda() * volumetric_rate + 2 * mu() * hoop_rate);
+          power += 0.5 * (old_hoop + *hoop_stress) * hoop_rate * dt;
+        }
+      return power;
     }
   };
 } // namespace dcmpm

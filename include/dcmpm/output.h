@@ -98,7 +98,7 @@ namespace dcmpm
     std::vector<std::string>
     grid_names() const;
 
-    std::string
+    void
     write_particles(const std::string        &filename,
                     const ParticleStore<dim> &particles) const;
 
