@@ -1,4 +1,5 @@
 #include <dcmpm/application.h>
+#include <dcmpm/checkpoint.h>
 #include <dcmpm/exceptions.h>
 #include <dcmpm/mass_solver.h>
 #include <dcmpm/parameters.h>
@@ -10,6 +11,7 @@
 
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 namespace dcmpm
 {
@@ -17,7 +19,8 @@ namespace dcmpm
   {
     const char *usage =
       "Usage: dcmpm [--help | --print-parameters |\n"
-      "              [--find-stable-step] FILE.prm [--set S/E=V]... [--overwrite]]\n"
+      "              [--find-stable-step] FILE.prm [--set S/E=V]... [--overwrite] |\n"
+      "              --resume DIR [--set S/E=V]...]\n"
       "\n"
       "dcmpm runs the explicit material point method with the distribution\n"
       "coefficient algorithm for small-mass nodes on a deal.II mesh.\n"
@@ -27,6 +30,11 @@ namespace dcmpm
       "                      --set 'Simulation/Time step=1e-8' (repeatable)\n"
       "  --overwrite         replace an earlier run's results in the output\n"
       "                      directory (otherwise the run refuses to start)\n"
+      "  --resume DIR        continue the run saved in the checkpoint DIR, or\n"
+      "                      in DIR/checkpoint if DIR is an output directory,\n"
+      "                      with the parameters saved there (--set may\n"
+      "                      change e.g. the end time); it may run on another\n"
+      "                      number of MPI processes\n"
       "  --find-stable-step  instead of one run, bisect the largest stable\n"
       "                      fixed step up to the end time, with and without\n"
       "                      distribution coefficients (subsection 'Stable\n"
@@ -37,8 +45,37 @@ namespace dcmpm
       "\n"
       "Results (VTU/PVD for ParaView, history.csv) go to the directory\n"
       "named by 'subsection Output / set Directory'.\n"
+      "Checkpoints (subsection 'Checkpoint') go to DIR/checkpoint; SIGINT\n"
+      "and SIGTERM write one and stop the run.\n"
       "Exit codes: 0 success, 2 bad input, 3 unstable run, 4 internal\n"
-      "error, 5 a particle left the mesh, 6 a mass-matrix solve failed.\n";
+      "error, 5 a particle left the mesh, 6 a mass-matrix solve failed,\n"
+      "128 + N stopped by signal N after writing a checkpoint.\n";
+
+    // The parameters of `dcmpm --resume ARGUMENT`: those saved in the
+    // checkpoint, then @p overrides, then 'Checkpoint/Resume from'.
+    Parameters
+    resume_parameters(const std::string       &argument,
+                      std::vector<std::string> overrides,
+                      const MPI_Comm           communicator)
+    {
+      const std::string directory = checkpoint::locate(argument);
+      std::string       message;
+      if (Utilities::MPI::this_mpi_process(communicator) == 0)
+        message = checkpoint::verify(directory);
+      message = Utilities::MPI::broadcast(communicator, message, 0);
+      DCMPM_CHECK_INPUT(message.empty(), message);
+      const auto         manifest = checkpoint::read_manifest(directory);
+      std::ifstream      in(directory + "/parameters.prm");
+      std::ostringstream text;
+      text << in.rdbuf();
+      overrides.push_back("Checkpoint/Resume from=" + directory);
+      return Parameters::read_string(text.str(),
+                                     manifest.count("input_directory") ?
+                                       manifest.at("input_directory") :
+                                       std::string("."),
+                                     overrides,
+                                     directory + "/parameters.prm");
+    }
 
     // Where process > 0 writes what only process 0 prints.
     std::ostream &
@@ -85,7 +122,15 @@ namespace dcmpm
       }
     const bool find_stable_step =
       (arguments[0] == "--find-stable-step" && arguments.size() > 1);
-    const std::string &argument = arguments[find_stable_step ? 1 : 0];
+    const bool resume = (arguments[0] == "--resume");
+    if (resume && arguments.size() < 2)
+      {
+        err << "dcmpm: error: --resume needs a checkpoint or output "
+               "directory.\n";
+        return ExitCode::input_error;
+      }
+    const std::string &argument =
+      arguments[(find_stable_step || resume) ? 1 : 0];
     if (argument == "--help" || argument == "-h")
       {
         if (root)
@@ -98,15 +143,17 @@ namespace dcmpm
           print_parameters(std::cout);
         return ExitCode::success;
       }
-    if (!argument.empty() && argument[0] == '-')
+    if (!resume && !argument.empty() && argument[0] == '-')
       {
         err << "dcmpm: error: unknown option '" << argument << "'.\n" << usage;
         return ExitCode::input_error;
       }
     std::vector<std::string> overrides;
-    for (unsigned int k = (find_stable_step ? 2 : 1); k < arguments.size(); ++k)
+    for (unsigned int k = ((find_stable_step || resume) ? 2 : 1);
+         k < arguments.size();
+         ++k)
       {
-        if (arguments[k] == "--overwrite")
+        if (arguments[k] == "--overwrite" && !resume)
           {
             overrides.emplace_back("Output/Overwrite=true");
             continue;
@@ -124,7 +171,8 @@ namespace dcmpm
     try
       {
         const Parameters parameters =
-          Parameters::read_file(argument, overrides);
+          resume ? resume_parameters(argument, overrides, MPI_COMM_WORLD) :
+                   Parameters::read_file(argument, overrides);
         DCMPM_CHECK_INPUT(
           parameters.simulation.dimension > 1 ||
             Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) == 1,
@@ -153,6 +201,11 @@ namespace dcmpm
       {
         err << "dcmpm: error: " << e.what() << '\n';
         return ExitCode::input_error;
+      }
+    catch (const InterruptedError &e)
+      {
+        err << "dcmpm: " << e.what() << '\n';
+        return ExitCode::interrupted_base + e.signal();
       }
     catch (const InstabilityError &e)
       {

@@ -18,6 +18,8 @@
 #include <deal.II/lac/la_parallel_vector.h>
 #include <deal.II/lac/vector.h>
 
+#include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <map>
 
@@ -46,6 +48,8 @@ namespace dcmpm
                                       const std::string    &input_directory,
                                       const MPI_Comm        communicator)
     : deal(std::make_unique<DealIIObjects>())
+    , mesh_parameters(parameters)
+    , input_directory(input_directory)
   {
     // 1D meshes are serial: p4est has no 1D forest. In 2D and 3D we use the
     // distributed triangulation even on one process so that the MPI work
@@ -59,8 +63,56 @@ namespace dcmpm
       deal->triangulation =
         std::make_unique<parallel::distributed::Triangulation<dim>>(
           communicator);
+    create_coarse_mesh();
     Triangulation<dim> &tria = *deal->triangulation;
+    tria.refine_global(parameters.global_refinements);
+    if (!parameters.transformation.empty())
+      {
+        const std::unique_ptr<Function<dim>> map =
+          parse_expression<dim>(parameters.transformation,
+                                parameters.transformation_constants,
+                                dim,
+                                false,
+                                "Mesh/Transformation");
+        Vector<double> values(dim);
+        GridTools::transform(
+          [&](const Point<dim> &x) {
+            map->vector_value(x, values);
+            Point<dim> y;
+            for (unsigned int d = 0; d < dim; ++d)
+              y[d] = values[d];
+            return y;
+          },
+          tria);
+        for (const auto &cell : tria.active_cell_iterators())
+          DCMPM_CHECK_INPUT(cell->measure() > 0,
+                            "Mesh/Transformation = '"
+                              << parameters.transformation
+                              << "' turns the cell at (" << cell->center()
+                              << ") inside out or flat; if the map reverses "
+                                 "the orientation, change the sign of one "
+                                 "component.");
+      }
+    if (parameters.random_distortion > 0)
+      GridTools::distort_random(parameters.random_distortion,
+                                tria,
+                                /*keep_boundary=*/true);
 
+    deal->dof_handler = std::make_unique<DoFHandler<dim>>(tria);
+    deal->dof_handler->distribute_dofs(deal->fe);
+    deal->cache = std::make_unique<GridTools::Cache<dim>>(tria, deal->mapping);
+
+    cache_cell_data();
+  }
+
+
+
+  template <int dim>
+  void
+  BackgroundGrid<dim>::create_coarse_mesh()
+  {
+    const MeshParameters &parameters = mesh_parameters;
+    Triangulation<dim>   &tria       = *deal->triangulation;
     if (parameters.type == "box")
       {
         Point<dim>                lower, upper;
@@ -101,44 +153,6 @@ namespace dcmpm
                              std::to_string(dim) + ".");
           }
       }
-    tria.refine_global(parameters.global_refinements);
-    if (!parameters.transformation.empty())
-      {
-        const std::unique_ptr<Function<dim>> map =
-          parse_expression<dim>(parameters.transformation,
-                                parameters.transformation_constants,
-                                dim,
-                                false,
-                                "Mesh/Transformation");
-        Vector<double> values(dim);
-        GridTools::transform(
-          [&](const Point<dim> &x) {
-            map->vector_value(x, values);
-            Point<dim> y;
-            for (unsigned int d = 0; d < dim; ++d)
-              y[d] = values[d];
-            return y;
-          },
-          tria);
-        for (const auto &cell : tria.active_cell_iterators())
-          DCMPM_CHECK_INPUT(cell->measure() > 0,
-                            "Mesh/Transformation = '"
-                              << parameters.transformation
-                              << "' turns the cell at (" << cell->center()
-                              << ") inside out or flat; if the map reverses "
-                                 "the orientation, change the sign of one "
-                                 "component.");
-      }
-    if (parameters.random_distortion > 0)
-      GridTools::distort_random(parameters.random_distortion,
-                                tria,
-                                /*keep_boundary=*/true);
-
-    deal->dof_handler = std::make_unique<DoFHandler<dim>>(tria);
-    deal->dof_handler->distribute_dofs(deal->fe);
-    deal->cache = std::make_unique<GridTools::Cache<dim>>(tria, deal->mapping);
-
-    cache_cell_data();
   }
 
 
@@ -228,8 +242,10 @@ namespace dcmpm
               }
           }
         measures[c] = cell->measure();
-        min_cell_size =
-          std::min(min_cell_size, cell->minimum_vertex_distance());
+        // Artificial cells may have stale vertices (see pack_cell()).
+        if (!cell->is_artificial())
+          min_cell_size =
+            std::min(min_cell_size, cell->minimum_vertex_distance());
 
         // Axis-aligned box: every vertex is lower + bits(v) * size.
         const Point<dim> lower = vertices[c][0];
@@ -244,7 +260,7 @@ namespace dcmpm
                 box = false;
             }
         cartesian[c]    = box;
-        all_cartesian   = all_cartesian && box;
+        all_cartesian   = all_cartesian && (box || cell->is_artificial());
         lower_corner[c] = lower;
         for (unsigned int d = 0; d < dim; ++d)
           inverse_size[c][d] = 1.0 / (upper[d] - lower[d]);
@@ -376,6 +392,74 @@ namespace dcmpm
 
 
   template <int dim>
+  std::vector<char>
+  BackgroundGrid<dim>::pack_cell(
+    const unsigned int                                          c,
+    const std::function<std::vector<char>(const unsigned int)> &pack) const
+  {
+    // The vertices first: they cannot be rebuilt on another partition (the
+    // Transformation acts on the refined mesh, and distort_random draws its
+    // shifts by vertex number, which depends on the partition), so the
+    // geometry travels with the cell.
+    std::vector<char> bytes(sizeof(vertices[c]));
+    std::memcpy(bytes.data(), vertices[c].data(), sizeof(vertices[c]));
+    const std::vector<char> data = pack(c);
+    bytes.insert(bytes.end(), data.begin(), data.end());
+    return bytes;
+  }
+
+
+
+  template <int dim>
+  void
+  BackgroundGrid<dim>::unpack_cell(
+    const unsigned int c,
+    const char        *begin,
+    const char        *end,
+    std::vector<bool> &moved,
+    const std::function<void(const unsigned int, const std::vector<char> &)>
+      &unpack)
+  {
+    std::array<Point<dim>, nodes_per_cell> saved;
+    Assert(end - begin >= static_cast<std::ptrdiff_t>(sizeof(saved)),
+           ExcInternalError());
+    std::memcpy(saved.data(), begin, sizeof(saved));
+    const auto &cell = deal->cells[c];
+    for (unsigned int v = 0; v < nodes_per_cell; ++v)
+      {
+        cell->vertex(v)              = saved[v];
+        moved[cell->vertex_index(v)] = true;
+      }
+    unpack(c, std::vector<char>(begin + sizeof(saved), end));
+  }
+
+
+
+  template <int dim>
+  void
+  BackgroundGrid<dim>::finish_vertex_moves(std::vector<bool> &moved)
+  {
+    if constexpr (dim > 1)
+      {
+        auto &tria = dynamic_cast<parallel::distributed::Triangulation<dim> &>(
+          *deal->triangulation);
+        // Ghost cells get their vertices from the owners.
+        const std::vector<bool> owned = GridTools::get_locally_owned_vertices(
+          static_cast<const Triangulation<dim> &>(tria));
+        for (unsigned int v = 0; v < moved.size(); ++v)
+          moved[v] = moved[v] && owned[v];
+        tria.communicate_locally_moved_vertices(moved);
+      }
+    (void)moved;
+    // The cache's search trees hold vertex positions.
+    deal->cache = std::make_unique<GridTools::Cache<dim>>(*deal->triangulation,
+                                                          deal->mapping);
+    cache_cell_data();
+  }
+
+
+
+  template <int dim>
   void
   BackgroundGrid<dim>::repartition(
     const std::function<unsigned int(const unsigned int)>      &weight,
@@ -400,9 +484,9 @@ namespace dcmpm
             return weight(cell->active_cell_index());
           });
         const unsigned int handle = tria.register_data_attach(
-          [&pack](const cell_iterator &cell,
-                  const typename Triangulation<dim>::CellStatus) {
-            return pack(cell->active_cell_index());
+          [&](const cell_iterator &cell,
+              const typename Triangulation<dim>::CellStatus) {
+            return pack_cell(cell->active_cell_index(), pack);
           },
           /*returns_variable_size_data=*/true);
         tria.repartition();
@@ -410,17 +494,159 @@ namespace dcmpm
 
         deal->dof_handler->distribute_dofs(deal->fe);
         cache_cell_data();
+        unpack_attached_data(handle, unpack);
+      }
+  }
 
+
+
+  template <int dim>
+  void
+  BackgroundGrid<dim>::unpack_attached_data(
+    const unsigned int handle,
+    const std::function<void(const unsigned int, const std::vector<char> &)>
+      &unpack)
+  {
+    if constexpr (dim > 1)
+      {
+        auto &tria = dynamic_cast<parallel::distributed::Triangulation<dim> &>(
+          *deal->triangulation);
+        using cell_iterator = typename Triangulation<dim>::cell_iterator;
+        std::vector<bool> moved(tria.n_vertices(), false);
         tria.notify_ready_to_unpack(
           handle,
-          [&unpack](
-            const cell_iterator &cell,
-            const typename Triangulation<dim>::CellStatus,
-            const boost::iterator_range<std::vector<char>::const_iterator>
-              &data) {
-            unpack(cell->active_cell_index(),
-                   std::vector<char>(data.begin(), data.end()));
+          [&](const cell_iterator &cell,
+              const typename Triangulation<dim>::CellStatus,
+              const boost::iterator_range<std::vector<char>::const_iterator>
+                &data) {
+            unpack_cell(cell->active_cell_index(),
+                        &*data.begin(),
+                        &*data.begin() + data.size(),
+                        moved,
+                        unpack);
           });
+        finish_vertex_moves(moved);
+      }
+    else
+      {
+        (void)handle;
+        (void)unpack;
+      }
+  }
+
+
+
+  template <int dim>
+  void
+  BackgroundGrid<dim>::save(
+    const std::string                                          &filename,
+    const std::function<std::vector<char>(const unsigned int)> &pack) const
+  {
+    if constexpr (dim == 1)
+      {
+        // A serial mesh: one record (length, bytes) per cell, in the order
+        // of the active cell index, which the same parameters reproduce.
+        std::ofstream out(filename, std::ios::binary);
+        for (unsigned int c = 0; c < n_cells(); ++c)
+          {
+            const std::vector<char> bytes  = pack_cell(c, pack);
+            const std::uint64_t     length = bytes.size();
+            out.write(reinterpret_cast<const char *>(&length), sizeof(length));
+            out.write(bytes.data(), bytes.size());
+          }
+        out.close();
+        DCMPM_CHECK_INPUT(!out.fail(), "Cannot write <" << filename << ">.");
+      }
+    else
+      {
+        auto &tria = dynamic_cast<parallel::distributed::Triangulation<dim> &>(
+          *deal->triangulation);
+        using cell_iterator = typename Triangulation<dim>::cell_iterator;
+        tria.register_data_attach(
+          [&](const cell_iterator &cell,
+              const typename Triangulation<dim>::CellStatus) {
+            return pack_cell(cell->active_cell_index(), pack);
+          },
+          /*returns_variable_size_data=*/true);
+        tria.save(filename);
+      }
+  }
+
+
+
+  template <int dim>
+  void
+  BackgroundGrid<dim>::load(
+    const std::string &filename,
+    const std::function<void(const unsigned int, const std::vector<char> &)>
+      &unpack)
+  {
+    if constexpr (dim == 1)
+      {
+        std::ifstream     in(filename, std::ios::binary);
+        std::vector<bool> moved(deal->triangulation->n_vertices(), false);
+        for (unsigned int c = 0; c < n_cells(); ++c)
+          {
+            std::uint64_t length = 0;
+            in.read(reinterpret_cast<char *>(&length), sizeof(length));
+            std::vector<char> bytes(in ? length : 0);
+            in.read(bytes.data(), bytes.size());
+            DCMPM_CHECK_INPUT(in.good() && length >= sizeof(vertices[c]),
+                              "The checkpoint file <"
+                                << filename << "> ends early: it was written "
+                                << "for another mesh.");
+            unpack_cell(c, bytes.data(), bytes.data() + length, moved, unpack);
+          }
+        DCMPM_CHECK_INPUT(in.peek() == std::ifstream::traits_type::eof(),
+                          "The checkpoint file <"
+                            << filename
+                            << "> holds more cells than the mesh: it was "
+                               "written for another mesh.");
+        finish_vertex_moves(moved);
+      }
+    else
+      {
+        auto &tria = dynamic_cast<parallel::distributed::Triangulation<dim> &>(
+          *deal->triangulation);
+        // p4est's load starts from the coarse mesh; nothing may hold on to
+        // the refined one.
+        deal->cache.reset();
+        deal->cells.clear();
+        deal->dof_handler.reset();
+        const types::global_cell_index n_saved_cells =
+          tria.n_global_active_cells();
+        tria.clear();
+        create_coarse_mesh();
+        try
+          {
+            tria.load(filename);
+          }
+        catch (const ExceptionBase &exc)
+          {
+            throw InputError("Cannot load the checkpoint mesh <" + filename +
+                             ">: " + one_line_message(exc));
+          }
+        DCMPM_CHECK_INPUT(tria.n_global_active_cells() == n_saved_cells,
+                          "The checkpoint mesh <"
+                            << filename << "> has "
+                            << tria.n_global_active_cells()
+                            << " cells, the parameters give " << n_saved_cells
+                            << ": it was written for another mesh.");
+        deal->dof_handler = std::make_unique<DoFHandler<dim>>(tria);
+        deal->dof_handler->distribute_dofs(deal->fe);
+        deal->cache =
+          std::make_unique<GridTools::Cache<dim>>(tria, deal->mapping);
+        cache_cell_data();
+        // After load(), the data saved with the mesh is unpacked through a
+        // newly registered attachment (as SolutionTransfer::deserialize does).
+        using cell_iterator       = typename Triangulation<dim>::cell_iterator;
+        const unsigned int handle = tria.register_data_attach(
+          [](const cell_iterator &,
+             const typename Triangulation<dim>::CellStatus) {
+            return std::vector<char>();
+          },
+          /*returns_variable_size_data=*/true);
+        unpack_attached_data(handle, unpack);
       }
   }
 

@@ -6,6 +6,7 @@
 #include <dcmpm/particle_store.h>
 
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <sstream>
 
@@ -141,19 +142,38 @@ namespace dcmpm
 
 
   template <int dim>
-  History<dim>::History(const std::string &filename,
-                        const bool         probe,
-                        const MPI_Comm     communicator)
+  History<dim>::History(const std::string  &filename,
+                        const bool          probe,
+                        const MPI_Comm      communicator,
+                        const std::uint64_t resume_at)
     : active(Utilities::MPI::this_mpi_process(communicator) == 0)
     , probe(probe)
   {
     // Process 0 writes; every process learns whether it could.
-    if (active)
+    std::string message;
+    if (active && resume_at > 0)
+      {
+        // Drop the rows the interrupted run wrote after its checkpoint.
+        std::error_code      error;
+        const std::uintmax_t size = std::filesystem::file_size(filename, error);
+        if (error || size < resume_at)
+          message = "The history file <" + filename +
+                    "> is shorter than when the checkpoint was written: it "
+                    "was changed or replaced since.";
+        else
+          {
+            std::filesystem::resize_file(filename, resume_at, error);
+            out.open(filename, std::ios::app);
+          }
+      }
+    else if (active)
       out.open(filename);
-    DCMPM_CHECK_INPUT(Utilities::MPI::logical_or(active && out.good(),
-                                                 communicator),
-                      "Cannot write the history file <" << filename << ">.");
-    if (!active)
+    if (active && message.empty() && !out.good())
+      message = "Cannot write the history file <" + filename + ">.";
+    message = Utilities::MPI::broadcast(communicator, message, 0);
+    DCMPM_CHECK_INPUT(message.empty(), message);
+    out << std::setprecision(17);
+    if (!active || resume_at > 0)
       return;
     out << "step,time,dt,kinetic_energy,strain_energy,external_work,"
            "total_energy";
@@ -167,7 +187,15 @@ namespace dcmpm
       for (unsigned int d = 0; d < dim; ++d)
         out << ",probe_displacement_" << axes[d];
     out << '\n';
-    out << std::setprecision(12);
+  }
+
+
+
+  template <int dim>
+  std::uint64_t
+  History<dim>::bytes_written()
+  {
+    return active ? static_cast<std::uint64_t>(out.tellp()) : 0;
   }
 
 

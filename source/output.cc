@@ -46,6 +46,9 @@ namespace dcmpm
               (ends_with(".vtu") || ends_with(".pvtu") || ends_with(".csv")));
     }
 
+    std::string
+    check_writable(const std::string &directory);
+
     // Create the output directory, or check that it holds no earlier
     // results (or delete them when overwriting). Returns an error message,
     // empty on success.
@@ -77,16 +80,52 @@ namespace dcmpm
       if (error)
         return "Cannot use the output directory <" + parameters.directory +
                ">: " + error.message() + ".";
-      // Can we write there at all?
-      const fs::path probe = directory / ".dcmpm-write-test";
+      return check_writable(parameters.directory);
+    }
+
+    // Can we write into @p directory at all?
+    std::string
+    check_writable(const std::string &directory)
+    {
+      namespace fs = std::filesystem;
+      std::error_code error;
+      const fs::path  probe = fs::path(directory) / ".dcmpm-write-test";
       {
         std::ofstream out(probe);
         if (!out.good())
-          return "Cannot write into the output directory <" +
-                 parameters.directory + ">.";
+          return "Cannot write into the output directory <" + directory + ">.";
       }
       fs::remove(probe, error);
       return "";
+    }
+
+    // For a resumed run: delete the snapshots that the interrupted run
+    // wrote after its checkpoint (numbers from @p n_written on), so that
+    // the directory holds one consistent series.
+    std::string
+    remove_later_snapshots(const std::string &directory,
+                           const unsigned int n_written)
+    {
+      namespace fs = std::filesystem;
+      std::error_code error;
+      if (!fs::is_directory(directory, error))
+        return "The output directory <" + directory +
+               "> of the resumed run is missing.";
+      for (const auto &entry : fs::directory_iterator(directory, error))
+        {
+          const std::string name = entry.path().filename().string();
+          if (!is_result_file(name) || name.find('-') == std::string::npos)
+            continue;
+          const std::string digits = name.substr(name.find('-') + 1, 5);
+          if (digits.size() == 5 &&
+              digits.find_first_not_of("0123456789") == std::string::npos &&
+              static_cast<unsigned int>(std::stoul(digits)) >= n_written)
+            fs::remove(entry.path(), error);
+        }
+      if (error)
+        return "Cannot clean the output directory <" + directory +
+               ">: " + error.message() + ".";
+      return check_writable(directory);
     }
   } // namespace
 
@@ -113,13 +152,35 @@ namespace dcmpm
 
 
   template <int dim>
+  OutputWriter<dim>::OutputWriter(const OutputParameters &parameters,
+                                  const bool              axisymmetric,
+                                  const MPI_Comm          communicator,
+                                  const OutputSeries     &series)
+    : parameters(parameters)
+    , axisymmetric(axisymmetric)
+    , communicator(communicator)
+    , this_process(Utilities::MPI::this_mpi_process(communicator))
+    , n_processes(Utilities::MPI::n_mpi_processes(communicator))
+    , series(series)
+  {
+    std::string message;
+    if (this_process == 0)
+      message = remove_later_snapshots(parameters.directory, series.n_written);
+    message = Utilities::MPI::broadcast(communicator, message, 0);
+    DCMPM_CHECK_INPUT(message.empty(), message);
+  }
+
+
+
+  template <int dim>
   std::string
   OutputWriter<dim>::piece_name(const std::string &base,
                                 const unsigned int process,
                                 const char        *extension) const
   {
     std::ostringstream name;
-    name << base << '-' << std::setw(5) << std::setfill('0') << n_written;
+    name << base << '-' << std::setw(5) << std::setfill('0')
+         << series.n_written;
     if (n_processes > 1)
       name << '.' << std::setw(4) << std::setfill('0') << process;
     name << extension;
@@ -143,8 +204,8 @@ namespace dcmpm
     if (n_processes == 1)
       return piece_name(base, 0, ".vtu");
     std::ostringstream record;
-    record << base << '-' << std::setw(5) << std::setfill('0') << n_written
-           << ".pvtu";
+    record << base << '-' << std::setw(5) << std::setfill('0')
+           << series.n_written << ".pvtu";
     if (this_process == 0)
       {
         std::vector<std::string> pieces;
@@ -179,12 +240,12 @@ namespace dcmpm
         write_particles(parameters.directory + "/" +
                           piece_name("particles", this_process, ".vtu"),
                         particles);
-        particle_records.emplace_back(time,
-                                      write_piece_record("particles",
-                                                         particle_names(),
-                                                         particle_ranges()));
+        series.particle_records.emplace_back(
+          time,
+          write_piece_record("particles", particle_names(), particle_ranges()));
         if (this_process == 0)
-          write_pvd(parameters.directory + "/particles.pvd", particle_records);
+          write_pvd(parameters.directory + "/particles.pvd",
+                    series.particle_records);
       }
     if (parameters.write_particle_table)
       write_particle_table(parameters.directory + "/" +
@@ -198,12 +259,12 @@ namespace dcmpm
                    grid,
                    nodes,
                    coefficients);
-        grid_records.emplace_back(time,
-                                  write_piece_record("grid", grid_names(), {}));
+        series.grid_records
+          .emplace_back(time, write_piece_record("grid", grid_names(), {}));
         if (this_process == 0)
-          write_pvd(parameters.directory + "/grid.pvd", grid_records);
+          write_pvd(parameters.directory + "/grid.pvd", series.grid_records);
       }
-    ++n_written;
+    ++series.n_written;
   }
 
 
@@ -326,7 +387,7 @@ namespace dcmpm
         out << ",stress_" << axes[a] << axes[b];
     if (axisymmetric)
       out << ",hoop_stress";
-    out << ",strain_energy\n" << std::setprecision(12);
+    out << ",strain_energy\n" << std::setprecision(17);
     for (unsigned int p = 0; p < particles.size(); ++p)
       {
         out << time << ',' << particles.id[p] << ',' << particles.body[p];

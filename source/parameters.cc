@@ -5,6 +5,7 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/patterns.h>
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -476,6 +477,43 @@ namespace dcmpm
     }
     prm.leave_subsection();
 
+    prm.enter_subsection("Checkpoint");
+    {
+      prm.declare_entry(
+        "Interval (steps)",
+        "0",
+        Patterns::Integer(0),
+        "Write a checkpoint every this many steps into "
+        "OUTPUT/checkpoint (the one before is kept as "
+        "OUTPUT/checkpoint-previous until the new one is complete); 0: "
+        "never. Continue a run with `dcmpm --resume OUTPUT`.");
+      prm.declare_entry("Interval (minutes)",
+                        "0",
+                        Patterns::Double(0),
+                        "Write a checkpoint whenever this many minutes of "
+                        "wall-clock time have passed since the start or the "
+                        "last checkpoint; 0: never.");
+      prm.declare_entry("Write on signal",
+                        "true",
+                        Patterns::Bool(),
+                        "On SIGINT (Ctrl-C) or SIGTERM (a batch system's "
+                        "time limit), finish the current step, write a "
+                        "checkpoint and stop with exit code 128 + the "
+                        "signal number. A second signal stops at once "
+                        "(the previous checkpoint stays intact).");
+      prm.declare_entry(
+        "Resume from",
+        "",
+        Patterns::Anything(),
+        "A checkpoint directory (relative to the parameter file) to "
+        "continue instead of creating the bodies; the run then writes into "
+        "the directory holding the checkpoint, appending to its "
+        "history.csv and .pvd series. The rest of the file must describe "
+        "the saved run (`dcmpm --resume DIR` uses the parameters saved in "
+        "the checkpoint). Empty: a new run.");
+    }
+    prm.leave_subsection();
+
     prm.enter_subsection("Stable step finder");
     {
       prm.declare_entry("Lower bound",
@@ -659,6 +697,26 @@ namespace dcmpm
     parallel.particle_weight = prm.get_integer("Particle weight");
     prm.leave_subsection();
 
+    prm.enter_subsection("Checkpoint");
+    checkpoint.interval_steps   = prm.get_integer("Interval (steps)");
+    checkpoint.interval_minutes = prm.get_double("Interval (minutes)");
+    checkpoint.write_on_signal  = prm.get_bool("Write on signal");
+    checkpoint.resume_from      = prm.get("Resume from");
+    prm.leave_subsection();
+    if (!checkpoint.resume_from.empty())
+      {
+        // A resumed run continues in the directory of its checkpoint.
+        checkpoint.resume_from =
+          std::filesystem::absolute(resolve_path(checkpoint.resume_from))
+            .lexically_normal()
+            .string();
+        while (checkpoint.resume_from.size() > 1 &&
+               checkpoint.resume_from.back() == '/')
+          checkpoint.resume_from.pop_back();
+        output.directory =
+          std::filesystem::path(checkpoint.resume_from).parent_path().string();
+      }
+
     prm.enter_subsection("Stable step finder");
     stable_step.lower_bound        = prm.get_double("Lower bound");
     stable_step.upper_bound        = prm.get_double("Upper bound");
@@ -834,6 +892,10 @@ namespace dcmpm
       parameters.input_directory = input_directory;
       parameters.parse(prm);
       parameters.check();
+      // Every entry, for checkpoints: the run can be set up again from it.
+      std::ostringstream all;
+      prm.print_parameters(all, ParameterHandler::ShortPRM);
+      parameters.text = all.str();
       return parameters;
     }
   } // namespace
@@ -841,10 +903,12 @@ namespace dcmpm
 
 
   Parameters
-  Parameters::read_string(const std::string &text,
-                          const std::string &input_directory)
+  Parameters::read_string(const std::string              &text,
+                          const std::string              &input_directory,
+                          const std::vector<std::string> &overrides,
+                          const std::string              &name)
   {
-    return read_text(text, "parameter string", input_directory);
+    return read_text(text, name, input_directory, overrides);
   }
 
 

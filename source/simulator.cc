@@ -1,4 +1,5 @@
 #include <dcmpm/bodies.h>
+#include <dcmpm/checkpoint.h>
 #include <dcmpm/exceptions.h>
 #include <dcmpm/expressions.h>
 #include <dcmpm/output.h>
@@ -90,14 +91,9 @@ namespace dcmpm
                                      << parameters.simulation.dimension);
     if (parameters.simulation.geometry == Geometry::axisymmetric)
       check_half_plane(grid);
-    timer = std::make_unique<TimerOutput>(std::cout,
+    timer      = std::make_unique<TimerOutput>(std::cout,
                                           TimerOutput::never,
                                           TimerOutput::wall_times);
-    create_particles(parameters, grid, particles);
-    // p4est's first partition balances cells; balance particles at once.
-    if (n_processes > 1 && parameters.parallel.load_balancing_interval > 0)
-      balance_load();
-
     body_force = parse_expression<dim>(parameters.body_force.expression,
                                        parameters.body_force.constants,
                                        dim,
@@ -109,7 +105,31 @@ namespace dcmpm
       for (unsigned int d = 0; d < dim; ++d)
         constant_body_force[d] = body_force->value(Point<dim>(), d);
 
+    if (!parameters.checkpoint.resume_from.empty())
+      {
+        load_checkpoint(parameters.checkpoint.resume_from);
+        nodes.reinit(grid.n_nodes());
+        return;
+      }
+    create_particles(parameters, grid, particles);
+    // p4est's first partition balances cells; balance particles at once.
+    if (n_processes > 1 && parameters.parallel.load_balancing_interval > 0)
+      balance_load();
+    find_probe();
 
+    nodes.reinit(grid.n_nodes());
+    energies.evaluate(particles, 0.0, communicator);
+    monitor.initialize(energies);
+    record.staggered_total_energy = energies.total();
+    update_record();
+  }
+
+
+
+  template <int dim>
+  void
+  Simulator<dim>::find_probe()
+  {
     probe_id = parameters.output.probe_particle;
     if (!parameters.output.probe_point.empty())
       {
@@ -133,13 +153,16 @@ namespace dcmpm
       }
     if (probe_id >= 0)
       {
-        bool found = false;
+        bool           found = false;
+        Tensor<1, dim> origin;
         for (unsigned int p = 0; p < particles.size(); ++p)
           if (particles.id[p] == static_cast<unsigned int>(probe_id))
             {
-              probe_origin = particles.position[p];
-              found        = true;
+              origin = particles.position[p];
+              found  = true;
             }
+        // Every process knows the origin: the probe may migrate.
+        probe_origin = Point<dim>(Utilities::MPI::sum(origin, communicator));
         DCMPM_CHECK_INPUT(Utilities::MPI::logical_or(found, communicator),
                           "Output/Probe particle = "
                             << parameters.output.probe_particle
@@ -148,12 +171,6 @@ namespace dcmpm
                                                    communicator)
                             << " particles.");
       }
-
-    nodes.reinit(grid.n_nodes());
-    energies.evaluate(particles, 0.0, communicator);
-    monitor.initialize(energies);
-    record.staggered_total_energy = energies.total();
-    update_record();
   }
 
 
@@ -529,7 +546,15 @@ namespace dcmpm
       });
     particles = std::move(moved);
     particles.sort_by_cell(grid.n_cells());
-    // Everything built on the old numbering.
+    rebuild_node_structures();
+  }
+
+
+
+  template <int dim>
+  void
+  Simulator<dim>::rebuild_node_structures()
+  {
     boundary_conditions = BoundaryConditions<dim>(grid, parameters.boundary);
     mass_solver.reinit(grid,
                        boundary_conditions.constrained_components(
@@ -562,6 +587,14 @@ namespace dcmpm
   void
   Simulator<dim>::advance()
   {
+    // Repartition before the step, not after the one that made it due:
+    // the node fields and coefficients that output and checkpoints read
+    // after a step stay in the numbering they were computed in.
+    if (balance_due)
+      {
+        balance_load();
+        balance_due = false;
+      }
     const double dt = compute_time_step();
     last_time_step  = dt;
 
@@ -576,8 +609,7 @@ namespace dcmpm
     time += dt;
     ++step;
     const unsigned int interval = parameters.parallel.load_balancing_interval;
-    if (n_processes > 1 && interval > 0 && step % interval == 0)
-      balance_load();
+    balance_due = (n_processes > 1 && interval > 0 && step % interval == 0);
     update_record();
     monitor_stability(dt);
   }
@@ -610,19 +642,73 @@ namespace dcmpm
 
 
   template <int dim>
+  void
+  Simulator<dim>::checkpoint_if_due(const OutputWriter<dim> &writer,
+                                    History<dim>            &history,
+                                    const double             wall_time,
+                                    double                  &last_checkpoint)
+  {
+    const CheckpointParameters &c = parameters.checkpoint;
+    // A signal may reach only some processes, and only process 0's clock
+    // counts: all decide together.
+    int flags[2] = {checkpoint::SignalHandlers::received(),
+                    (Utilities::MPI::this_mpi_process(communicator) == 0 &&
+                     c.interval_minutes > 0 &&
+                     wall_time - last_checkpoint >= 60 * c.interval_minutes) ?
+                      1 :
+                      0};
+    if (n_processes > 1)
+      Utilities::MPI::max(ArrayView<const int>(flags, 2),
+                          communicator,
+                          ArrayView<int>(flags, 2));
+    const int  signal = flags[0];
+    const bool due    = signal != 0 || flags[1] != 0 ||
+                     (c.interval_steps > 0 && step % c.interval_steps == 0);
+    // A run that has just finished needs no checkpoint, signal or not.
+    if (!due || finished())
+      return;
+    write_checkpoint(writer, history, wall_time);
+    last_checkpoint = wall_time;
+    if (signal != 0)
+      {
+        std::ostringstream message;
+        message << "stopped by " << checkpoint::signal_name(signal)
+                << " after step " << step << " (t = " << time
+                << "); the checkpoint is in <"
+                << checkpoint::latest_directory(parameters.output.directory)
+                << ">, continue with: dcmpm --resume "
+                << parameters.output.directory;
+        throw InterruptedError(message.str(), signal);
+      }
+  }
+
+
+
+  template <int dim>
   RunSummary
   Simulator<dim>::run()
   {
     const bool root = (Utilities::MPI::this_mpi_process(communicator) == 0);
     ConditionalOStream pcout(std::cout, root && parameters.output.progress);
-    OutputWriter<dim>  writer(parameters.output,
-                             parameters.simulation.geometry ==
-                               Geometry::axisymmetric,
-                             communicator);
-    History<dim>       history(parameters.output.directory + "/history.csv",
+    const bool         axisymmetric =
+      parameters.simulation.geometry == Geometry::axisymmetric;
+    const std::unique_ptr<OutputWriter<dim>> writer =
+      resumed ? std::make_unique<OutputWriter<dim>>(parameters.output,
+                                                    axisymmetric,
+                                                    communicator,
+                                                    progress.series) :
+                std::make_unique<OutputWriter<dim>>(parameters.output,
+                                                    axisymmetric,
+                                                    communicator);
+    History<dim> history(parameters.output.directory + "/history.csv",
                          probe_id >= 0,
-                         communicator);
-    Timer              wall_timer;
+                         communicator,
+                         resumed ? progress.history_bytes : 0);
+    std::unique_ptr<checkpoint::SignalHandlers> signal_handlers;
+    if (parameters.checkpoint.write_on_signal)
+      signal_handlers = std::make_unique<checkpoint::SignalHandlers>();
+    Timer  wall_timer;
+    double last_checkpoint = 0;
     if (parameters.output.progress)
       timer->enable_output();
 
@@ -660,38 +746,43 @@ namespace dcmpm
       pcout << s.time_step << " (fixed)\n";
     else
       pcout << "from CFL number " << s.cfl_number << '\n';
-    pcout << "Output in <" << writer.directory() << ">\n";
+    pcout << "Output in <" << writer->directory() << ">\n";
 
-    // Node fields of the initial state, for the first snapshot.
-    map_particles_to_grid();
-    apply_distribution_coefficients();
-    compute_node_velocities();
-    nodes.lagrangian_velocity = nodes.velocity;
-    update_record();
-    writer.write(0, 0.0, grid, particles, nodes, coefficients);
-    history.write(0, 0.0, 0.0, energies, record);
+    if (resumed)
+      pcout << "Resumed from <" << parameters.checkpoint.resume_from
+            << "> at step " << step << ", t = " << time << '\n';
+    else
+      {
+        // Node fields of the initial state, for the first snapshot.
+        map_particles_to_grid();
+        apply_distribution_coefficients();
+        compute_node_velocities();
+        nodes.lagrangian_velocity = nodes.velocity;
+        update_record();
+        writer->write(0, 0.0, grid, particles, nodes, coefficients);
+        history.write(0, 0.0, 0.0, energies, record);
+        progress.initial_total = energies.total();
+        progress.next_output   = parameters.output.output_interval;
+        progress.next_progress = 0.1 * s.end_time;
+        progress.written_last  = true;
+      }
 
-    const double initial_total  = energies.total();
-    double       particle_steps = 0;
-    double       next_output    = parameters.output.output_interval;
-    double       next_progress  = 0.1 * s.end_time;
-    bool         written_last   = true;
     while (!finished())
       {
-        particle_steps += record.n_particles;
+        progress.particle_steps += record.n_particles;
         advance();
-        written_last = false;
+        progress.written_last = false;
         if (step % parameters.output.history_interval == 0 || finished())
           history.write(step, time, last_time_step, energies, record);
         if (parameters.output.output_interval > 0 &&
-            time >= next_output * (1 - 1e-12))
+            time >= progress.next_output * (1 - 1e-12))
           {
-            writer.write(step, time, grid, particles, nodes, coefficients);
-            written_last = true;
-            while (next_output <= time * (1 + 1e-12))
-              next_output += parameters.output.output_interval;
+            writer->write(step, time, grid, particles, nodes, coefficients);
+            progress.written_last = true;
+            while (progress.next_output <= time * (1 + 1e-12))
+              progress.next_output += parameters.output.output_interval;
           }
-        if (time >= next_progress * (1 - 1e-12) || finished())
+        if (time >= progress.next_progress * (1 - 1e-12) || finished())
           {
             pcout << "step " << std::setw(8) << step
                   << "  t = " << std::setw(11) << std::setprecision(4)
@@ -701,25 +792,30 @@ namespace dcmpm
                   << "  small nodes = " << coefficients.n_small_nodes()
                   << std::defaultfloat << "  wall " << std::setprecision(3)
                   << wall_timer.wall_time() << " s\n";
-            while (next_progress <= time * (1 + 1e-12))
-              next_progress += 0.1 * s.end_time;
+            while (progress.next_progress <= time * (1 + 1e-12))
+              progress.next_progress += 0.1 * s.end_time;
           }
+        checkpoint_if_due(*writer,
+                          history,
+                          wall_timer.wall_time(),
+                          last_checkpoint);
       }
-    if (!written_last)
-      writer.write(step, time, grid, particles, nodes, coefficients);
+    if (!progress.written_last)
+      writer->write(step, time, grid, particles, nodes, coefficients);
 
     RunSummary summary;
-    summary.n_steps               = step;
-    summary.final_time            = time;
-    summary.wall_time             = wall_timer.wall_time();
-    summary.particle_steps        = particle_steps;
-    summary.n_removed_particles   = n_removed;
-    const double scale            = std::max(std::abs(initial_total), 1e-300);
-    summary.relative_energy_drift = (energies.total() - initial_total) / scale;
+    summary.n_steps             = step;
+    summary.final_time          = time;
+    summary.wall_time           = progress.wall_time + wall_timer.wall_time();
+    summary.particle_steps      = progress.particle_steps;
+    summary.n_removed_particles = n_removed;
+    const double scale = std::max(std::abs(progress.initial_total), 1e-300);
+    summary.relative_energy_drift =
+      (energies.total() - progress.initial_total) / scale;
 
     pcout << "Finished " << step << " steps to t = " << time << " in "
           << summary.wall_time << " s: " << std::setprecision(3)
-          << particle_steps / std::max(summary.wall_time, 1e-9)
+          << summary.particle_steps / std::max(summary.wall_time, 1e-9)
           << " particle-steps/s; relative change of K+U-W: "
           << summary.relative_energy_drift;
     if (n_removed > 0)

@@ -165,6 +165,29 @@ namespace dcmpm
       const std::function<void(const unsigned int, const std::vector<char> &)>
         &unpack);
 
+    /**
+     * Write the mesh and, for every locally owned cell c, its vertices and
+     * the bytes @p pack(c) returns (its particles) to @p filename: with
+     * p4est's save (files @p filename, .info and _variable.data) in 2D and
+     * 3D, as one record per cell in 1D. Collective.
+     */
+    void
+    save(
+      const std::string                                          &filename,
+      const std::function<std::vector<char>(const unsigned int)> &pack) const;
+
+    /**
+     * Replace the mesh by the one save() wrote, which may come from another
+     * number of processes (p4est then balances the cell counts), restore the
+     * vertices and call @p unpack(c, bytes) for every new locally owned cell
+     * c with what pack(c) returned for it. The mesh parameters must be
+     * those of the saved run. Collective.
+     */
+    void
+    load(const std::string                                    &filename,
+         const std::function<void(const unsigned int,
+                                  const std::vector<char> &)> &unpack);
+
     /// Copy the owners' values of every node to its ghost copies.
     void
     update_ghosts(double *data, const unsigned int n_components) const;
@@ -268,6 +291,8 @@ namespace dcmpm
   private:
     struct DealIIObjects;
     std::unique_ptr<DealIIObjects> deal;
+    const MeshParameters           mesh_parameters;
+    const std::string              input_directory;
 
     unsigned int                         this_process = 0;
     unsigned int                         n_processes  = 1;
@@ -288,6 +313,39 @@ namespace dcmpm
 
     void
     cache_cell_data();
+
+    /// Build the coarse mesh of the parameters (a box or a Gmsh file).
+    void
+    create_coarse_mesh();
+
+    /// The vertices of cell @p c followed by @p pack(c).
+    std::vector<char>
+    pack_cell(
+      const unsigned int                                          c,
+      const std::function<std::vector<char>(const unsigned int)> &pack) const;
+
+    /// Undo pack_cell() for cell @p c: set its vertices (flagging them in
+    /// @p moved) and give the rest to @p unpack.
+    void
+    unpack_cell(const unsigned int                                    c,
+                const char                                           *begin,
+                const char                                           *end,
+                std::vector<bool>                                    &moved,
+                const std::function<void(const unsigned int,
+                                         const std::vector<char> &)> &unpack);
+
+    /// notify_ready_to_unpack() with unpack_cell(), then
+    /// finish_vertex_moves().
+    void
+    unpack_attached_data(
+      const unsigned int handle,
+      const std::function<void(const unsigned int, const std::vector<char> &)>
+        &unpack);
+
+    /// Send the restored vertices to the ghost copies and refresh the
+    /// cached geometry.
+    void
+    finish_vertex_moves(std::vector<bool> &moved);
 
     // The exchange of sum_over_processes() and update_ghosts().
     void

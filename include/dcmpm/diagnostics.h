@@ -7,6 +7,7 @@
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
 
+#include <cstdint>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -52,6 +53,14 @@ namespace dcmpm
     evaluate(const ParticleStore<dim> &particles,
              const double              work,
              const MPI_Comm            communicator = MPI_COMM_SELF);
+
+    /// For Boost serialization (checkpoints).
+    template <class Archive>
+    void
+    serialize(Archive &archive, const unsigned int)
+    {
+      archive &kinetic &strain &external_work &momentum &mass;
+    }
   };
 
   /**
@@ -81,6 +90,14 @@ namespace dcmpm
           const BackgroundGrid<dim>      &grid,
           const DistributionCoefficients &coefficients,
           const bool                      dca_enabled);
+
+    /// For Boost serialization (checkpoints).
+    template <class Archive>
+    void
+    serialize(Archive &archive, const unsigned int)
+    {
+      archive &initial_total &largest_scale;
+    }
 
   private:
     double tolerance;
@@ -114,6 +131,16 @@ namespace dcmpm
     double       cg_residual   = 0;
     /// Displacement of the probe particle, if there is one.
     Tensor<1, dim> probe_displacement;
+
+    /// For Boost serialization (checkpoints).
+    template <class Archive>
+    void
+    serialize(Archive &archive, const unsigned int)
+    {
+      archive &smallest_mass_ratio &n_small_nodes &n_particles &dissipation
+        &cumulative_dissipation &staggered_total_energy &cg_iterations
+          &cg_residual &probe_displacement;
+    }
   };
 
   /**
@@ -127,9 +154,16 @@ namespace dcmpm
     /// Open @p filename and write the header; with @p probe the columns
     /// probe_displacement_x, ... follow.
     /// In a parallel run only process 0 of @p communicator writes.
-    History(const std::string &filename,
-            const bool         probe,
-            const MPI_Comm     communicator = MPI_COMM_SELF);
+    /// With @p resume_at > 0 (a resumed run), the file is cut to that many
+    /// bytes (what bytes_written() said at the checkpoint) and continued.
+    History(const std::string  &filename,
+            const bool          probe,
+            const MPI_Comm      communicator = MPI_COMM_SELF,
+            const std::uint64_t resume_at    = 0);
+
+    /// The size of the file so far (on process 0; 0 elsewhere).
+    std::uint64_t
+    bytes_written();
 
     /// One row.
     void

@@ -35,6 +35,9 @@ namespace dcmpm
     constexpr int particle_left_mesh = 5;
     /// A consistent-mass CG solve did not converge.
     constexpr int solver_failure = 6;
+    /// Stopped by signal N (SIGINT, SIGTERM) after writing a checkpoint:
+    /// 128 + N, the shell's convention for a process ended by a signal.
+    constexpr int interrupted_base = 128;
   } // namespace ExitCode
 
   /**
@@ -81,6 +84,30 @@ namespace dcmpm
     explicit ParticleLeftMeshError(const std::string &message)
       : std::runtime_error(message)
     {}
+  };
+
+  /**
+   * The run stopped on SIGINT or SIGTERM after writing a checkpoint. The
+   * message says where the checkpoint is and how to continue; the
+   * executable exits with ExitCode::interrupted_base + signal().
+   */
+  class InterruptedError : public std::runtime_error
+  {
+  public:
+    InterruptedError(const std::string &message, const int signal_number)
+      : std::runtime_error(message)
+      , signal_number(signal_number)
+    {}
+
+    /// The signal that stopped the run.
+    int
+    signal() const
+    {
+      return signal_number;
+    }
+
+  private:
+    int signal_number;
   };
 
 /**

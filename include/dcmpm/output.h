@@ -14,6 +14,8 @@
 
 namespace dcmpm
 {
+  using namespace dealii;
+
   template <int dim>
   class BackgroundGrid;
   template <int dim>
@@ -21,6 +23,26 @@ namespace dcmpm
   template <int dim>
   struct NodeFields;
   class DistributionCoefficients;
+
+  /**
+   * What an OutputWriter has written so far: the number of snapshots and
+   * the (time, file) records of the .pvd series. A checkpoint keeps it so
+   * that a resumed run continues the series.
+   */
+  struct OutputSeries
+  {
+    unsigned int                                n_written = 0;
+    std::vector<std::pair<double, std::string>> particle_records;
+    std::vector<std::pair<double, std::string>> grid_records;
+
+    /// For Boost serialization (checkpoints).
+    template <class Archive>
+    void
+    serialize(Archive &archive, const unsigned int)
+    {
+      archive &n_written &particle_records &grid_records;
+    }
+  };
 
   /**
    * VTU snapshots that ParaView opens: particles-NNNNN.vtu (points with
@@ -43,6 +65,23 @@ namespace dcmpm
     explicit OutputWriter(const OutputParameters &parameters,
                           const bool              axisymmetric = false,
                           const MPI_Comm          communicator = MPI_COMM_SELF);
+
+    /**
+     * Continue the series @p series of a run resumed from a checkpoint:
+     * the directory's earlier results stay (snapshot files numbered from
+     * series.n_written on, left by the interrupted run, are deleted).
+     */
+    OutputWriter(const OutputParameters &parameters,
+                 const bool              axisymmetric,
+                 const MPI_Comm          communicator,
+                 const OutputSeries     &series);
+
+    /// What has been written so far.
+    const OutputSeries &
+    get_series() const
+    {
+      return series;
+    }
 
     /// Write one snapshot (as the parameters ask) and update the .pvd files.
     void
@@ -67,14 +106,12 @@ namespace dcmpm
                  std::string,
                  DataComponentInterpretation::DataComponentInterpretation>>;
 
-    OutputParameters                            parameters;
-    bool                                        axisymmetric;
-    MPI_Comm                                    communicator;
-    unsigned int                                this_process;
-    unsigned int                                n_processes;
-    unsigned int                                n_written = 0;
-    std::vector<std::pair<double, std::string>> particle_records;
-    std::vector<std::pair<double, std::string>> grid_records;
+    OutputParameters parameters;
+    bool             axisymmetric;
+    MPI_Comm         communicator;
+    unsigned int     this_process;
+    unsigned int     n_processes;
+    OutputSeries     series;
 
     /// NAME-NNNNN(.RRRR)EXT of this snapshot for process @p process.
     std::string

@@ -231,6 +231,19 @@ namespace dcmpm
     unsigned int particle_weight = 10000;
   };
 
+  /// Subsection "Checkpoint".
+  struct CheckpointParameters
+  {
+    /// Steps between checkpoints; 0: none.
+    unsigned int interval_steps = 0;
+    /// Wall-clock minutes between checkpoints; 0: none.
+    double interval_minutes = 0;
+    /// Checkpoint and stop on SIGINT and SIGTERM.
+    bool write_on_signal = true;
+    /// Absolute path of the checkpoint to continue; empty: a new run.
+    std::string resume_from;
+  };
+
   /// Subsection "Stable step finder" (used by `dcmpm --find-stable-step`).
   struct StableStepParameters
   {
@@ -262,6 +275,7 @@ namespace dcmpm
     StabilityParameters         stability;
     StableStepParameters        stable_step;
     ParallelParameters          parallel;
+    CheckpointParameters        checkpoint;
 
     /// Directory of the parameter file; relative file names start here.
     std::string input_directory = ".";
@@ -294,10 +308,16 @@ namespace dcmpm
     read_file(const std::string              &filename,
               const std::vector<std::string> &overrides);
 
-    /// Same as read_file() but from a string; for tests.
+    /// Same as read_file() but from a string (named @p name in messages).
     static Parameters
-    read_string(const std::string &text,
-                const std::string &input_directory = ".");
+    read_string(const std::string              &text,
+                const std::string              &input_directory = ".",
+                const std::vector<std::string> &overrides       = {},
+                const std::string              &name = "parameter string");
+
+    /// Every entry with its value in the .prm format (ParameterHandler's
+    /// ShortPRM), as read: checkpoints keep it to set the run up again.
+    std::string text;
 
     /**
      * Check what the patterns cannot: list lengths against the dimension,

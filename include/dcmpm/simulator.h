@@ -8,6 +8,7 @@
 #include <dcmpm/mass_solver.h>
 #include <dcmpm/material.h>
 #include <dcmpm/node_fields.h>
+#include <dcmpm/output.h>
 #include <dcmpm/parameters.h>
 #include <dcmpm/particle_store.h>
 #include <dcmpm/transfer.h>
@@ -50,8 +51,12 @@ namespace dcmpm
    *  7. relocate_particles():          new cells, the leaving policy
    *  8. monitor_stability():           energies, blow-up detection
    *
-   * In parallel runs, balance_load() repartitions the mesh every
-   * 'Parallel/Load balancing interval' steps.
+   * In parallel runs, balance_load() repartitions the mesh before the
+   * step after every 'Parallel/Load balancing interval' steps. run() writes
+   * checkpoints (write_checkpoint(), in checkpoint.cc) at the intervals of
+   * subsection 'Checkpoint' and on SIGINT/SIGTERM; with 'Checkpoint/Resume
+   * from' the constructor continues a saved run (load_checkpoint()) instead of
+   * creating the bodies.
    *
    * Steps 2 and 3 only need the node masses of step 1, so the order between
    * them is free; the DCA comes first because the consistent mass matrix's
@@ -63,7 +68,9 @@ namespace dcmpm
   public:
     /**
      * Build the mesh, the particles of every body, the materials and the
-     * boundary conditions. Throws InputError for inconsistent input.
+     * boundary conditions, or, with 'Checkpoint/Resume from', load the
+     * mesh, the particles and the time loop's state from that checkpoint.
+     * Throws InputError for inconsistent input or a damaged checkpoint.
      */
     Simulator(const Parameters &parameters,
               const MPI_Comm    communicator = MPI_COMM_WORLD);
@@ -176,7 +183,41 @@ namespace dcmpm
       return n_removed;
     }
 
+    /// Whether the run continues from a checkpoint.
+    bool
+    is_resumed() const
+    {
+      return resumed;
+    }
+
   private:
+    /**
+     * The bookkeeping of run() that a checkpoint keeps besides the
+     * simulator's state: where the output and progress series stand.
+     */
+    struct RunProgress
+    {
+      /// K + U - W at the start of the run.
+      double initial_total  = 0;
+      double particle_steps = 0;
+      double next_output    = 0;
+      double next_progress  = 0;
+      bool   written_last   = true;
+      /// Wall time of the sessions before this one.
+      double       wall_time = 0;
+      OutputSeries series;
+      /// Size of history.csv at the checkpoint.
+      std::uint64_t history_bytes = 0;
+
+      template <class Archive>
+      void
+      serialize(Archive &archive, const unsigned int)
+      {
+        archive &initial_total &particle_steps &next_output &next_progress
+          &written_last &wall_time &series &history_bytes;
+      }
+    };
+
     const Parameters                parameters;
     const MPI_Comm                  communicator;
     const unsigned int              n_processes;
@@ -208,6 +249,10 @@ namespace dcmpm
     double       last_time_step = 0;
     double       external_work  = 0;
     unsigned int n_removed      = 0;
+    bool         resumed        = false;
+    /// Repartition at the start of the next step.
+    bool        balance_due = false;
+    RunProgress progress;
 
     double
     compute_time_step() const;
@@ -249,6 +294,38 @@ namespace dcmpm
     /// Fill the statistics of @p record that describe the current state.
     void
     update_record();
+
+    /// The probe particle of 'Output/Probe particle' or 'Probe point'.
+    void
+    find_probe();
+
+    /// Rebuild what depends on the node numbering (boundary conditions,
+    /// mass matrix, node fields) after the partition changed.
+    void
+    rebuild_node_structures();
+
+    /// Write a checkpoint if one is due or a signal came; after a signal,
+    /// throw InterruptedError.
+    void
+    checkpoint_if_due(const OutputWriter<dim> &writer,
+                      History<dim>            &history,
+                      const double             wall_time,
+                      double                  &last_checkpoint);
+
+    /// Write a checkpoint (see checkpoint.h) of the state after this step.
+    void
+    write_checkpoint(const OutputWriter<dim> &writer,
+                     History<dim>            &history,
+                     const double             wall_time);
+
+    /// The constructor's part for 'Checkpoint/Resume from'.
+    void
+    load_checkpoint(const std::string &directory);
+
+    /// Save or load (as @p Archive says) the state of the time loop.
+    template <class Archive>
+    void
+    serialize_state(Archive &archive, RunProgress &run_progress);
   };
 } // namespace dcmpm
 

@@ -3,7 +3,8 @@
 // p4est's partition by cells (bands of rows) gives it to one process, and
 // moves up to the other end. With
 // 'Load balancing interval = 20' the mesh is repartitioned with cell
-// weights from the particle counts: afterwards the per-process particle
+// weights from the particle counts before every 21st step (the run ends
+// one step after the last repartition): then the per-process particle
 // counts differ by less than 20 %, where without balancing one process
 // holds most of them; the physics is unchanged (the history and the final
 // particles equal the serial run's).
@@ -22,7 +23,7 @@ main(int argc, char **argv)
   const std::string text      = R"(
 set Dimension = 2
 subsection Simulation
-  set End time = 2.0
+  set End time = 2.01
   set Time step = 1e-2
 end
 subsection Mesh

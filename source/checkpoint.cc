@@ -1,0 +1,477 @@
+#include <dcmpm/checkpoint.h>
+#include <dcmpm/exceptions.h>
+#include <dcmpm/output.h>
+#include <dcmpm/simulator.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/timer.h>
+
+#include <algorithm>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <set>
+#include <sstream>
+
+#include <boost/archive/binary_iarchive.hpp>
+#include <boost/archive/binary_oarchive.hpp>
+#include <boost/crc.hpp>
+#include <boost/serialization/string.hpp>
+#include <boost/serialization/utility.hpp>
+#include <boost/serialization/vector.hpp>
+#include <fcntl.h>
+#include <unistd.h>
+
+namespace dcmpm
+{
+  namespace checkpoint
+  {
+    namespace
+    {
+      namespace fs = std::filesystem;
+
+      const char *manifest_name = "manifest.txt";
+      const char *format_line   = "dcmpm checkpoint 1";
+
+      // CRC-32 of a whole file, read in blocks.
+      std::uint32_t
+      file_crc(const fs::path &file)
+      {
+        boost::crc_32_type crc;
+        std::ifstream      in(file, std::ios::binary);
+        std::vector<char>  block(1 << 20);
+        while (in)
+          {
+            in.read(block.data(), block.size());
+            crc.process_bytes(block.data(), in.gcount());
+          }
+        return crc.checksum();
+      }
+
+      // Push a file's data to the disk before the rename that publishes it.
+      bool
+      flush_to_disk(const fs::path &file)
+      {
+        const int descriptor = ::open(file.c_str(), O_RDONLY);
+        if (descriptor < 0)
+          return false;
+        const bool ok = (::fsync(descriptor) == 0);
+        ::close(descriptor);
+        return ok;
+      }
+
+      struct ManifestFile
+      {
+        std::string    name;
+        std::uintmax_t size;
+        std::uint32_t  crc;
+      };
+
+      // The manifest: its key-value lines and its file lines. Returns an
+      // error message, empty if the manifest is complete.
+      std::string
+      parse_manifest(const fs::path                     &directory,
+                     std::map<std::string, std::string> &entries,
+                     std::vector<ManifestFile>          &files)
+      {
+        std::ifstream in(directory / manifest_name);
+        if (!in)
+          return "has no " + std::string(manifest_name) +
+                 " (it is not a checkpoint, or its writing was cut short)";
+        std::string line;
+        std::getline(in, line);
+        if (line != format_line)
+          return "has a " + std::string(manifest_name) +
+                 " that does not start with '" + format_line + "'";
+        bool complete = false;
+        while (std::getline(in, line))
+          {
+            if (line == "end")
+              {
+                complete = true;
+                break;
+              }
+            const std::size_t space = line.find(' ');
+            const std::string key   = line.substr(0, space);
+            const std::string value =
+              (space == std::string::npos ? "" : line.substr(space + 1));
+            if (key == "file")
+              {
+                std::istringstream fields(value);
+                ManifestFile       file;
+                fields >> file.name >> file.size >> std::hex >> file.crc;
+                if (!fields)
+                  return "has a damaged line in " + std::string(manifest_name) +
+                         ": '" + line + "'";
+                files.push_back(file);
+              }
+            else
+              entries[key] = value;
+          }
+        if (!complete)
+          return "has a truncated " + std::string(manifest_name);
+        return "";
+      }
+
+      // What is wrong with the checkpoint in @p directory; empty if
+      // nothing.
+      std::string
+      damage(const fs::path &directory)
+      {
+        std::map<std::string, std::string> entries;
+        std::vector<ManifestFile>          files;
+        const std::string message = parse_manifest(directory, entries, files);
+        if (!message.empty())
+          return message;
+        std::set<std::string> names;
+        for (const ManifestFile &file : files)
+          {
+            names.insert(file.name);
+            const fs::path       path = directory / file.name;
+            std::error_code      error;
+            const std::uintmax_t size = fs::file_size(path, error);
+            if (error)
+              return "lacks its file " + file.name;
+            if (size != file.size)
+              return "is damaged: " + file.name + " has " +
+                     std::to_string(size) + " bytes, the manifest says " +
+                     std::to_string(file.size);
+            if (file_crc(path) != file.crc)
+              return "is damaged: the CRC-32 of " + file.name +
+                     " differs from the manifest's";
+          }
+        for (const char *required : {"mesh", "state.bin", "parameters.prm"})
+          if (names.count(required) == 0)
+            return "has no " + std::string(required) + " in its manifest";
+        return "";
+      }
+
+      volatile std::sig_atomic_t received_signal = 0;
+      struct sigaction           previous_interrupt, previous_terminate;
+
+      extern "C" void
+      handle_signal(const int signal_number)
+      {
+        if (received_signal != 0)
+          {
+            // The second signal: stop now, as without a handler.
+            std::signal(signal_number, SIG_DFL);
+            std::raise(signal_number);
+            return;
+          }
+        received_signal = signal_number;
+      }
+    } // namespace
+
+
+
+    std::string
+    latest_directory(const std::string &output_directory)
+    {
+      return output_directory + "/checkpoint";
+    }
+
+
+
+    std::string
+    previous_directory(const std::string &output_directory)
+    {
+      return output_directory + "/checkpoint-previous";
+    }
+
+
+
+    std::string
+    new_directory(const std::string &output_directory)
+    {
+      return output_directory + "/checkpoint-new";
+    }
+
+
+
+    std::string
+    locate(const std::string &argument)
+    {
+      fs::path path = fs::absolute(argument).lexically_normal();
+      if (path.filename().empty())
+        path = path.parent_path();
+      if (fs::exists(path / manifest_name) ||
+          !fs::is_directory(path / "checkpoint"))
+        return path.string();
+      return (path / "checkpoint").string();
+    }
+
+
+
+    std::string
+    verify(const std::string &directory)
+    {
+      const fs::path    path(directory);
+      const std::string problem = damage(path);
+      if (problem.empty())
+        return "";
+      std::string    message  = "The checkpoint <" + directory + "> " + problem;
+      const fs::path previous = previous_directory(path.parent_path().string());
+      if (path.filename() == "checkpoint" && damage(previous).empty())
+        message +=
+          "; the previous one is intact: dcmpm --resume " + previous.string();
+      return message + ".";
+    }
+
+
+
+    std::map<std::string, std::string>
+    read_manifest(const std::string &directory)
+    {
+      std::map<std::string, std::string> entries;
+      std::vector<ManifestFile>          files;
+      const std::string message = parse_manifest(directory, entries, files);
+      DCMPM_CHECK_INPUT(message.empty(),
+                        "The checkpoint <" << directory << "> " << message
+                                           << ".");
+      return entries;
+    }
+
+
+
+    std::string
+    commit(const std::string                        &output_directory,
+           const std::map<std::string, std::string> &info)
+    {
+      const fs::path  directory = new_directory(output_directory);
+      std::error_code error;
+      {
+        std::ofstream manifest(directory / manifest_name);
+        manifest << format_line << '\n';
+        for (const auto &[key, value] : info)
+          manifest << key << ' ' << value << '\n';
+        std::vector<fs::path> files;
+        for (const auto &entry : fs::directory_iterator(directory, error))
+          if (entry.path().filename() != manifest_name)
+            files.push_back(entry.path());
+        std::sort(files.begin(), files.end());
+        for (const fs::path &file : files)
+          {
+            if (!flush_to_disk(file))
+              return "Cannot write the checkpoint file <" + file.string() +
+                     "> to disk.";
+            manifest << "file " << file.filename().string() << ' '
+                     << fs::file_size(file, error) << ' ' << std::hex
+                     << file_crc(file) << std::dec << '\n';
+          }
+        manifest << "end\n";
+        manifest.close();
+        if (!manifest || error)
+          return "Cannot write the checkpoint manifest in <" +
+                 directory.string() + ">.";
+      }
+      flush_to_disk(directory / manifest_name);
+
+      // Publish: at every moment one complete checkpoint exists.
+      const fs::path latest   = latest_directory(output_directory);
+      const fs::path previous = previous_directory(output_directory);
+      fs::remove_all(previous, error);
+      if (fs::exists(latest))
+        fs::rename(latest, previous, error);
+      if (!error)
+        fs::rename(directory, latest, error);
+      if (error)
+        return "Cannot move the new checkpoint into <" + latest.string() +
+               ">: " + error.message() + ".";
+      return "";
+    }
+
+
+
+    SignalHandlers::SignalHandlers()
+    {
+      received_signal = 0;
+      struct sigaction action;
+      action.sa_handler = handle_signal;
+      sigemptyset(&action.sa_mask);
+      action.sa_flags = SA_RESTART;
+      sigaction(SIGINT, &action, &previous_interrupt);
+      sigaction(SIGTERM, &action, &previous_terminate);
+    }
+
+
+
+    SignalHandlers::~SignalHandlers()
+    {
+      sigaction(SIGINT, &previous_interrupt, nullptr);
+      sigaction(SIGTERM, &previous_terminate, nullptr);
+    }
+
+
+
+    int
+    SignalHandlers::received()
+    {
+      return received_signal;
+    }
+
+
+
+    std::string
+    signal_name(const int signal_number)
+    {
+      if (signal_number == SIGINT)
+        return "SIGINT";
+      if (signal_number == SIGTERM)
+        return "SIGTERM";
+      return "signal " + std::to_string(signal_number);
+    }
+  } // namespace checkpoint
+
+
+
+  template <int dim>
+  template <class Archive>
+  void
+  Simulator<dim>::serialize_state(Archive &archive, RunProgress &run_progress)
+  {
+    archive &time &step &last_time_step &external_work &n_removed &probe_id
+      &probe_origin &balance_due &record &energies &monitor &run_progress;
+  }
+
+
+
+  template <int dim>
+  void
+  Simulator<dim>::write_checkpoint(const OutputWriter<dim> &writer,
+                                   History<dim>            &history,
+                                   const double             wall_time)
+  {
+    TimerOutput::Scope t(*timer, "9 checkpoint");
+    namespace fs    = std::filesystem;
+    const bool root = (Utilities::MPI::this_mpi_process(communicator) == 0);
+    const std::string output    = parameters.output.directory;
+    const std::string directory = checkpoint::new_directory(output);
+
+    std::string message;
+    if (root)
+      {
+        std::error_code error;
+        fs::remove_all(directory, error);
+        fs::create_directories(directory, error);
+        if (error)
+          message = "Cannot create the checkpoint directory <" + directory +
+                    ">: " + error.message() + ".";
+      }
+    message = Utilities::MPI::broadcast(communicator, message, 0);
+    DCMPM_CHECK_INPUT(message.empty(), message);
+
+    grid.save(directory + "/mesh", [this](const unsigned int c) {
+      std::vector<char> bytes;
+      for (unsigned int p = particles.cell_offsets[c];
+           p < particles.cell_offsets[c + 1];
+           ++p)
+        particles.pack(p, bytes);
+      return bytes;
+    });
+
+    if (root)
+      {
+        RunProgress saved   = progress;
+        saved.series        = writer.get_series();
+        saved.history_bytes = history.bytes_written();
+        saved.wall_time += wall_time;
+        {
+          std::ofstream out(directory + "/state.bin", std::ios::binary);
+          boost::archive::binary_oarchive archive(out);
+          serialize_state(archive, saved);
+        }
+        std::ofstream prm(directory + "/parameters.prm");
+        prm << parameters.text;
+        prm.close();
+        if (!prm)
+          message = "Cannot write the checkpoint into <" + directory + ">.";
+        else
+          {
+            std::ostringstream time_text;
+            time_text << std::setprecision(17) << time;
+            message = checkpoint::commit(
+              output,
+              {{"dimension", std::to_string(dim)},
+               {"processes", std::to_string(n_processes)},
+               {"step", std::to_string(step)},
+               {"time", time_text.str()},
+               {"input_directory",
+                fs::absolute(parameters.input_directory).string()}});
+          }
+      }
+    message = Utilities::MPI::broadcast(communicator, message, 0);
+    DCMPM_CHECK_INPUT(message.empty(), message);
+  }
+
+
+
+  template <int dim>
+  void
+  Simulator<dim>::load_checkpoint(const std::string &directory)
+  {
+    const bool  root    = (Utilities::MPI::this_mpi_process(communicator) == 0);
+    std::string message = root ? checkpoint::verify(directory) : "";
+    message             = Utilities::MPI::broadcast(communicator, message, 0);
+    DCMPM_CHECK_INPUT(message.empty(), message);
+    const std::map<std::string, std::string> manifest =
+      checkpoint::read_manifest(directory);
+    DCMPM_CHECK_INPUT(manifest.count("dimension") &&
+                        manifest.at("dimension") == std::to_string(dim),
+                      "The checkpoint <"
+                        << directory
+                        << "> is not of a run with Dimension = " << dim << ".");
+
+    particles.clear();
+    grid.load(directory + "/mesh",
+              [this](const unsigned int c, const std::vector<char> &bytes) {
+                std::size_t position = 0;
+                while (position < bytes.size())
+                  particles.unpack(bytes, position, c);
+              });
+    particles.sort_by_cell(grid.n_cells());
+    rebuild_node_structures();
+
+    try
+      {
+        std::ifstream in(directory + "/state.bin", std::ios::binary);
+        boost::archive::binary_iarchive archive(in);
+        serialize_state(archive, progress);
+      }
+    catch (const boost::archive::archive_exception &exc)
+      {
+        throw InputError("The checkpoint state <" + directory +
+                         "/state.bin> cannot be read: " + exc.what() + ".");
+      }
+    const unsigned int n_particles =
+      Utilities::MPI::sum(particles.size(), communicator);
+    DCMPM_CHECK_INPUT(n_particles == record.n_particles,
+                      "The checkpoint <" << directory << "> holds "
+                                         << n_particles
+                                         << " particles but its state says "
+                                         << record.n_particles << ".");
+    resumed = true;
+    // On as many processes as before, p4est restores the saved partition
+    // and the run goes on exactly as if never stopped; on another number
+    // it balances cell counts, so balance particles at once.
+    if (n_processes > 1 && parameters.parallel.load_balancing_interval > 0 &&
+        (manifest.count("processes") == 0 ||
+         manifest.at("processes") != std::to_string(n_processes)))
+      balance_due = true;
+  }
+
+
+
+  // Only the members defined here: the class is instantiated in
+  // simulator.cc.
+#define DCMPM_INSTANTIATE(dim)                                              \
+  template void Simulator<dim>::write_checkpoint(const OutputWriter<dim> &, \
+                                                 History<dim> &,            \
+                                                 const double);             \
+  template void Simulator<dim>::load_checkpoint(const std::string &);
+  DCMPM_INSTANTIATE(1)
+  DCMPM_INSTANTIATE(2)
+  DCMPM_INSTANTIATE(3)
+#undef DCMPM_INSTANTIATE
+} // namespace dcmpm

@@ -1,0 +1,122 @@
+#!/bin/bash
+# ctest checkpoint/restart: a run stopped by SIGTERM and resumed from its
+# checkpoint ends in the same state as the run that was never stopped.
+# For each pair, compare_runs.py checks history.csv (every row, every
+# column) and the last snapshot's particle table (positions, velocities,
+# stresses, ... of every particle, by id) to 1e-12 of each column's size.
+#  1. serial: SIGTERM a quarter of the way in -> exit 143, one message
+#     naming the checkpoint; `dcmpm --resume DIR` -> the uninterrupted run;
+#  2. 2 processes: SIGTERM to mpirun; resumed on 2 and, from a copy, on 3
+#     processes -> the uninterrupted 2-process run;
+#  3. the newest checkpoint truncated on disk: --resume refuses it (exit 2,
+#     one line that names the damaged file and the intact previous one);
+#     resuming from checkpoint-previous -> the uninterrupted run;
+#  4. 1D (own mesh format): resumed through 'Checkpoint/Resume from' in
+#     the parameter file from checkpoint-previous -> the uninterrupted run.
+#   restart.sh DCMPM PYTHON SOURCE_DIR
+set -u
+dcmpm=$1
+python=$2
+source_dir=$3
+here=$source_dir/tests/checkpoint
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+cp "$here/rotating_disk.prm" .
+failures=0
+
+verdict() { # text status
+  if [ "$2" = 0 ]; then echo "$1: yes"; else
+    echo "$1: no"; failures=$((failures + 1)); fi
+}
+
+compare() { # label reference run
+  local status=0
+  echo -n "$1: "
+  "$python" "$here/compare_runs.py" "$2" "$3" || status=$?
+  verdict "$1 equals the uninterrupted run (1e-12)" $status
+}
+
+# interrupt DIR ROWS COMMAND...: run COMMAND rotating_disk.prm into DIR in
+# the background and send it SIGTERM once history.csv has ROWS rows; sets
+# $stopped to its exit status.
+interrupt() {
+  local dir=$1 rows=$2
+  shift 2
+  "$@" rotating_disk.prm --set "Output/Directory=$dir" > "$dir.out" 2> "$dir.err" &
+  local pid=$!
+  while kill -0 $pid 2> /dev/null; do
+    if [ -f "$dir/history.csv" ] && [ "$(wc -l < "$dir/history.csv")" -gt "$rows" ]; then
+      kill -TERM $pid
+      break
+    fi
+    sleep 0.05
+  done
+  stopped=0
+  wait $pid || stopped=$?
+}
+
+checkpoint_step() { # DIR
+  sed -n 's/^step //p' "$1/checkpoint/manifest.txt" 2> /dev/null
+}
+
+stopped_halfway() { # DIR: the checkpoint lies between the start and the end
+  local step
+  step=$(checkpoint_step "$1")
+  echo "$1 stopped after step ${step:-none} of 1500"
+  [ -n "$step" ] && [ "$step" -gt 0 ] && [ "$step" -lt 1500 ] \
+    && grep -q "stopped by SIGTERM after step $step .*dcmpm --resume $1" "$1.err"
+}
+
+# 1. Serial.
+"$dcmpm" rotating_disk.prm --set Output/Directory=serial > serial.out 2>&1
+verdict "serial reference run" $?
+interrupt stopped 375 "$dcmpm"
+verdict "serial run stopped by SIGTERM with exit 143" $([ "$stopped" = 143 ]; echo $?)
+stopped_halfway stopped
+verdict "it wrote a checkpoint half way and said how to continue" $?
+cp -r stopped damaged
+"$dcmpm" --resume stopped > resumed.out 2>&1
+verdict "dcmpm --resume stopped" $?
+compare "serial, resumed" serial stopped
+
+# 2. Two processes, resumed on two and on three.
+mpirun -np 2 "$dcmpm" rotating_disk.prm --set Output/Directory=parallel > parallel.out 2>&1
+verdict "2-process reference run" $?
+interrupt stopped2 375 mpirun -np 2 "$dcmpm"
+stopped_halfway stopped2
+verdict "2-process run stopped by SIGTERM half way with a checkpoint" $?
+cp -r stopped2 stopped3
+mpirun -np 2 "$dcmpm" --resume stopped2 > resumed2.out 2>&1
+verdict "resumed on 2 processes" $?
+compare "2 -> 2 processes" parallel stopped2
+mpirun -np 3 "$dcmpm" --resume stopped3 > resumed3.out 2>&1
+verdict "resumed on 3 processes" $?
+compare "2 -> 3 processes" parallel stopped3
+
+# 3. A truncated checkpoint.
+file=damaged/checkpoint/mesh_variable.data
+truncate -s $(($(stat -c %s $file) / 2)) $file
+status=0
+"$dcmpm" --resume damaged > damaged.out 2> damaged.err || status=$?
+cat damaged.err
+verdict "truncated checkpoint refused with exit 2 and one line naming it" \
+  $([ "$status" = 2 ] && [ "$(wc -l < damaged.err)" = 1 ] \
+    && grep -q "is damaged: mesh_variable.data has" damaged.err \
+    && grep -q "the previous one is intact: dcmpm --resume .*damaged/checkpoint-previous" damaged.err; echo $?)
+"$dcmpm" --resume damaged/checkpoint-previous > previous.out 2>&1
+verdict "resumed from checkpoint-previous" $?
+compare "resumed from the previous checkpoint" serial damaged
+
+# 4. 1D, through the parameter file.
+bar="$source_dir/prm/vibrating_bar_1d.prm"
+settings=(--set "Checkpoint/Interval (steps)=200" --set "Output/Write particle table=true"
+  --set "Output/Progress=false")
+"$dcmpm" "$bar" "${settings[@]}" --set "Output/Directory=$work/bar" > bar.out 2>&1
+verdict "1D reference run" $?
+cp -r bar bar_resumed
+"$dcmpm" "$bar" "${settings[@]}" --set "Checkpoint/Resume from=$work/bar_resumed/checkpoint-previous" > bar_resumed.out 2>&1
+verdict "1D run resumed through 'Checkpoint/Resume from' (step $(sed -n 's/^step //p' bar/checkpoint-previous/manifest.txt))" $?
+compare "1D, resumed" bar bar_resumed
+
+exit $failures
