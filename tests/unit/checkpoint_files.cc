@@ -1,0 +1,198 @@
+// Checkpoints in process: a 2D run of 40 steps with 'Interval (steps) = 10'
+// leaves OUTPUT/checkpoint (step 30: none is written at the end) and
+// OUTPUT/checkpoint-previous (step 20), no checkpoint-new, each with the
+// files of checkpoint.h in its manifest and intact. A simulator built with
+// 'Resume from' the previous one starts at step 20 and, run to the end,
+// gives exactly the particles and energies of the uninterrupted run (the
+// same arithmetic serially). Then the newest checkpoint is damaged four
+// ways (one byte changed, a file cut short, a file removed, the manifest
+// cut short); checkpoint::verify() names each damage and the intact
+// previous checkpoint, and a simulator refuses it with InputError.
+
+#include <dcmpm/checkpoint.h>
+#include <dcmpm/exceptions.h>
+#include <dcmpm/simulator.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "../tests.h"
+
+using namespace dcmpm;
+namespace fs = std::filesystem;
+
+namespace
+{
+  const std::string text = R"(
+set Dimension = 2
+subsection Simulation
+  set End time = 0.4
+  set Time step = 1e-2
+end
+subsection Mesh
+  set Box lower corner = 0, 0
+  set Box upper corner = 1, 1
+  set Subdivisions = 8
+end
+subsection Body 0
+  set Region = sphere
+  set Center = 0.52, 0.49
+  set Radius = 0.25
+  set Density = 1000
+  set Young's modulus = 1000
+  set Poisson's ratio = 0.3
+  set Initial velocity = 0.1 - 2 * (y - 0.49); 2 * (x - 0.52)
+end
+subsection Output
+  set Directory = results-checkpoint
+  set Overwrite = true
+  set Progress = false
+end
+subsection Checkpoint
+  set Interval (steps) = 10
+end
+)";
+
+  std::string
+  step_of(const std::string &directory)
+  {
+    return checkpoint::read_manifest(directory).at("step");
+  }
+
+  // The largest difference of positions, velocities and stresses.
+  double
+  difference(const ParticleStore<2> &a, const ParticleStore<2> &b)
+  {
+    if (a.size() != b.size())
+      return 1e300;
+    double largest = 0;
+    for (unsigned int p = 0; p < a.size(); ++p)
+      largest = std::max({largest,
+                          a.position[p].distance(b.position[p]),
+                          (a.velocity[p] - b.velocity[p]).norm(),
+                          (a.stress[p] - b.stress[p]).norm()});
+    return largest;
+  }
+
+  // Apply @p damage to a copy of the newest checkpoint, check what
+  // verify() says and that a simulator refuses it.
+  template <typename Damage>
+  void
+  check_damage(const std::string &label,
+               const std::string &expected,
+               const Damage      &damage)
+  {
+    const std::string copy = "results-checkpoint/checkpoint";
+    fs::remove_all("damaged");
+    fs::create_directory("damaged");
+    fs::copy(copy, "damaged/checkpoint");
+    fs::copy("results-checkpoint/checkpoint-previous",
+             "damaged/checkpoint-previous");
+    damage("damaged/checkpoint");
+    const std::string message = checkpoint::verify(
+      fs::absolute("damaged/checkpoint").lexically_normal().string());
+    std::cout << label << ": " << message << std::endl;
+    bool refused = false;
+    try
+      {
+        Simulator<2> simulator(Parameters::read_string(
+          text + "subsection Checkpoint\n  set Resume from = "
+                 "damaged/checkpoint\nend\n"));
+      }
+    catch (const InputError &)
+      {
+        refused = true;
+      }
+    deallog << label << ": named (" << expected
+            << "): " << yes_no(message.find(expected) != std::string::npos)
+            << ", previous one offered: "
+            << yes_no(message.find("the previous one is intact") !=
+                      std::string::npos)
+            << ", refused: " << yes_no(refused) << std::endl;
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  initlog();
+
+  Simulator<2> uninterrupted(Parameters::read_string(text));
+  uninterrupted.run();
+  const std::string latest   = "results-checkpoint/checkpoint";
+  const std::string previous = "results-checkpoint/checkpoint-previous";
+  deallog << "checkpoint at step 30: " << yes_no(step_of(latest) == "30")
+          << ", previous at step 20: " << yes_no(step_of(previous) == "20")
+          << ", no checkpoint-new left: "
+          << yes_no(!fs::exists("results-checkpoint/checkpoint-new"))
+          << std::endl;
+  bool all_files = true;
+  for (const char *file : {"mesh",
+                           "mesh.info",
+                           "mesh_variable.data",
+                           "state.bin",
+                           "parameters.prm",
+                           "manifest.txt"})
+    all_files = all_files && fs::exists(latest + "/" + file);
+  deallog << "files present: " << yes_no(all_files) << ", both intact: "
+          << yes_no(checkpoint::verify(latest).empty() &&
+                    checkpoint::verify(previous).empty())
+          << std::endl;
+  deallog << "--resume of the output directory means its checkpoint: "
+          << yes_no(checkpoint::locate("results-checkpoint/") ==
+                    fs::absolute(latest).lexically_normal().string())
+          << std::endl;
+
+  // Resume from step 20 (in a copy, since the resumed run writes there).
+  fs::remove_all("results-resumed");
+  fs::copy("results-checkpoint",
+           "results-resumed",
+           fs::copy_options::recursive);
+  {
+    Simulator<2> resumed(Parameters::read_string(
+      text + "subsection Checkpoint\n  set Resume from = "
+             "results-resumed/checkpoint-previous\nend\n"));
+    deallog << "resumed at step 20: "
+            << yes_no(resumed.is_resumed() && resumed.get_step() == 20)
+            << std::endl;
+    resumed.run();
+    const double state =
+      difference(uninterrupted.get_particles(), resumed.get_particles());
+    const double energy = std::abs(uninterrupted.get_energies().total() -
+                                   resumed.get_energies().total());
+    std::cout << "resumed: particle difference " << state
+              << ", energy difference " << energy << std::endl;
+    deallog << "resumed run ends in the same state (exactly): "
+            << yes_no(resumed.get_step() == 40 && state == 0 && energy == 0)
+            << std::endl;
+  }
+
+  check_damage("one byte changed",
+               "CRC-32 of state.bin",
+               [](const fs::path &d) {
+                 std::fstream file(d / "state.bin",
+                                   std::ios::in | std::ios::out |
+                                     std::ios::binary);
+                 file.seekg(20);
+                 const char c = file.get();
+                 file.seekp(20);
+                 file.put(static_cast<char>(c ^ 1));
+               });
+  check_damage("file cut short",
+               "mesh_variable.data has",
+               [](const fs::path &d) {
+                 fs::resize_file(d / "mesh_variable.data",
+                                 fs::file_size(d / "mesh_variable.data") / 2);
+               });
+  check_damage("file removed",
+               "lacks its file mesh.info",
+               [](const fs::path &d) { fs::remove(d / "mesh.info"); });
+  check_damage("manifest cut short",
+               "truncated manifest.txt",
+               [](const fs::path &d) {
+                 fs::resize_file(d / "manifest.txt",
+                                 fs::file_size(d / "manifest.txt") - 4);
+               });
+}
