@@ -74,6 +74,12 @@ namespace dcmpm
                    "'Output/Overwrite = true' (dcmpm --overwrite).";
           for (const fs::path &file : earlier)
             fs::remove(file, error);
+          // An earlier run's checkpoints would otherwise outlive it as
+          // checkpoint-previous next to the new run's results.
+          if (!earlier.empty())
+            for (const char *name :
+                 {"checkpoint", "checkpoint-previous", "checkpoint-new"})
+              fs::remove_all(directory / name, error);
         }
       else
         fs::create_directories(directory, error);

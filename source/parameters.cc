@@ -393,8 +393,8 @@ namespace dcmpm
                         "results (history.csv or a .pvd file) stops with a "
                         "message unless this is true (or the command line "
                         "has --overwrite); then the earlier run's files "
-                        "(history.csv, *.pvd, particles-*, grid-*) are "
-                        "deleted first.");
+                        "(history.csv, *.pvd, particles-*, grid-*, its "
+                        "checkpoints) are deleted first.");
       prm.declare_entry("Output interval",
                         "0",
                         Patterns::Double(0),
