@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -362,8 +363,20 @@ namespace dcmpm
     message = Utilities::MPI::broadcast(communicator, message, 0);
     DCMPM_CHECK_INPUT(message.empty(), message);
 
-    grid.save(directory + "/mesh", [this](const unsigned int c) {
+    // Per cell: with consistent mass the CG starting values at its nodes
+    // (so that the resumed run iterates exactly as the stopped one would
+    // have), then its particles.
+    const bool consistent = mass_solver.is_consistent();
+    grid.save(directory + "/mesh", [this, consistent](const unsigned int c) {
       std::vector<char> bytes;
+      if (consistent)
+        for (const unsigned int i : grid.cell_nodes(c))
+          {
+            const std::array<Tensor<1, dim>, 2> values =
+              mass_solver.warm_start(i);
+            const char *begin = reinterpret_cast<const char *>(values.data());
+            bytes.insert(bytes.end(), begin, begin + sizeof(values));
+          }
       for (unsigned int p = particles.cell_offsets[c];
            p < particles.cell_offsets[c + 1];
            ++p)
@@ -424,14 +437,40 @@ namespace dcmpm
                         << "> is not of a run with Dimension = " << dim << ".");
 
     particles.clear();
+    const bool                  consistent = mass_solver.is_consistent();
+    std::vector<Tensor<1, dim>> velocity_guess, increment_guess;
     grid.load(directory + "/mesh",
-              [this](const unsigned int c, const std::vector<char> &bytes) {
+              [&](const unsigned int c, const std::vector<char> &bytes) {
                 std::size_t position = 0;
+                if (consistent)
+                  {
+                    velocity_guess.resize(grid.n_nodes());
+                    increment_guess.resize(grid.n_nodes());
+                    for (const unsigned int i : grid.cell_nodes(c))
+                      {
+                        std::array<Tensor<1, dim>, 2> values;
+                        DCMPM_CHECK_INPUT(position + sizeof(values) <=
+                                            bytes.size(),
+                                          "The checkpoint <"
+                                            << directory
+                                            << "> was not written by a "
+                                               "consistent-mass run.");
+                        std::memcpy(values.data(),
+                                    bytes.data() + position,
+                                    sizeof(values));
+                        position += sizeof(values);
+                        velocity_guess[i]  = values[0];
+                        increment_guess[i] = values[1];
+                      }
+                  }
                 while (position < bytes.size())
                   particles.unpack(bytes, position, c);
               });
     particles.sort_by_cell(grid.n_cells());
     rebuild_node_structures();
+    if (consistent)
+      mass_solver.set_warm_start(std::move(velocity_guess),
+                                 std::move(increment_guess));
 
     try
       {

@@ -6,6 +6,7 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <array>
 #include <memory>
 #include <stdexcept>
 #include <vector>
@@ -125,6 +126,30 @@ namespace dcmpm
     last_residual() const
     {
       return residual;
+    }
+
+    /**
+     * The CG starting values at local node @p i (the previous step's
+     * solutions for the velocity and for the increment), zero where there
+     * are none; a checkpoint keeps them so that a resumed run repeats the
+     * same iterations.
+     */
+    std::array<Tensor<1, dim>, 2>
+    warm_start(const unsigned int i) const
+    {
+      return {
+        {i < previous_velocity.size() ? previous_velocity[i] : Tensor<1, dim>(),
+         i < previous_increment.size() ? previous_increment[i] :
+                                         Tensor<1, dim>()}};
+    }
+
+    /// Set the starting values of warm_start() for every local node.
+    void
+    set_warm_start(std::vector<Tensor<1, dim>> velocity,
+                   std::vector<Tensor<1, dim>> increment)
+    {
+      previous_velocity  = std::move(velocity);
+      previous_increment = std::move(increment);
     }
 
   private:

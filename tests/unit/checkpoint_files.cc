@@ -7,7 +7,9 @@
 // same arithmetic serially). Then the newest checkpoint is damaged four
 // ways (one byte changed, a file cut short, a file removed, the manifest
 // cut short); checkpoint::verify() names each damage and the intact
-// previous checkpoint, and a simulator refuses it with InputError.
+// previous checkpoint, and a simulator refuses it with InputError. The
+// same exact resume with consistent mass (the CG starting values are in the
+// checkpoint too).
 
 #include <dcmpm/checkpoint.h>
 #include <dcmpm/exceptions.h>
@@ -73,6 +75,37 @@ end
                           (a.velocity[p] - b.velocity[p]).norm(),
                           (a.stress[p] - b.stress[p]).norm()});
     return largest;
+  }
+
+  // Resume from step 20 of results-checkpoint@p suffix (in a copy, since
+  // the resumed run writes there) and compare the end with @p reference.
+  void
+  check_resume(const std::string  &label,
+               const Simulator<2> &reference,
+               const std::string  &settings,
+               const std::string  &suffix = "")
+  {
+    fs::remove_all("results-resumed");
+    fs::copy("results-checkpoint" + suffix,
+             "results-resumed",
+             fs::copy_options::recursive);
+    Simulator<2> resumed(
+      Parameters::read_string(text + settings +
+                              "subsection Checkpoint\n  set Resume from = "
+                              "results-resumed/checkpoint-previous\nend\n"));
+    deallog << label << ": resumed at step 20: "
+            << yes_no(resumed.is_resumed() && resumed.get_step() == 20)
+            << std::endl;
+    resumed.run();
+    const double state =
+      difference(reference.get_particles(), resumed.get_particles());
+    const double energy = std::abs(reference.get_energies().total() -
+                                   resumed.get_energies().total());
+    std::cout << label << ": particle difference " << state
+              << ", energy difference " << energy << std::endl;
+    deallog << label << ": resumed run ends in the same state (exactly): "
+            << yes_no(resumed.get_step() == 40 && state == 0 && energy == 0)
+            << std::endl;
   }
 
   // Apply @p damage to a copy of the newest checkpoint, check what
@@ -145,28 +178,17 @@ main(int argc, char **argv)
                     fs::absolute(latest).lexically_normal().string())
           << std::endl;
 
-  // Resume from step 20 (in a copy, since the resumed run writes there).
-  fs::remove_all("results-resumed");
-  fs::copy("results-checkpoint",
-           "results-resumed",
-           fs::copy_options::recursive);
+  check_resume("lumped mass", uninterrupted, "");
   {
-    Simulator<2> resumed(Parameters::read_string(
-      text + "subsection Checkpoint\n  set Resume from = "
-             "results-resumed/checkpoint-previous\nend\n"));
-    deallog << "resumed at step 20: "
-            << yes_no(resumed.is_resumed() && resumed.get_step() == 20)
-            << std::endl;
-    resumed.run();
-    const double state =
-      difference(uninterrupted.get_particles(), resumed.get_particles());
-    const double energy = std::abs(uninterrupted.get_energies().total() -
-                                   resumed.get_energies().total());
-    std::cout << "resumed: particle difference " << state
-              << ", energy difference " << energy << std::endl;
-    deallog << "resumed run ends in the same state (exactly): "
-            << yes_no(resumed.get_step() == 40 && state == 0 && energy == 0)
-            << std::endl;
+    // The CG starting values travel in the checkpoint too.
+    const std::string consistent =
+      "subsection Algorithm\n  set Mass matrix = consistent\nend\n"
+      "subsection Output\n  set Directory = results-consistent\nend\n";
+    Simulator<2> reference(Parameters::read_string(text + consistent));
+    reference.run();
+    fs::remove_all("results-checkpoint-consistent");
+    fs::rename("results-consistent", "results-checkpoint-consistent");
+    check_resume("consistent mass", reference, consistent, "-consistent");
   }
 
   check_damage("one byte changed",
