@@ -61,7 +61,8 @@ namespace dcmpm
       const std::string directory = checkpoint::locate(argument);
       std::string       message;
       if (Utilities::MPI::this_mpi_process(communicator) == 0)
-        message = checkpoint::verify(directory);
+        // The Simulator checks the other files before it reads them.
+        message = checkpoint::verify(directory, "parameters.prm");
       message = Utilities::MPI::broadcast(communicator, message, 0);
       DCMPM_CHECK_INPUT(message.empty(), message);
       const auto         manifest = checkpoint::read_manifest(directory);

@@ -118,7 +118,7 @@ namespace dcmpm
       // What is wrong with the checkpoint in @p directory; empty if
       // nothing.
       std::string
-      damage(const fs::path &directory)
+      damage(const fs::path &directory, const std::string &only = "")
       {
         std::map<std::string, std::string> entries;
         std::vector<ManifestFile>          files;
@@ -129,6 +129,8 @@ namespace dcmpm
         for (const ManifestFile &file : files)
           {
             names.insert(file.name);
+            if (!only.empty() && file.name != only)
+              continue;
             const fs::path       path = directory / file.name;
             std::error_code      error;
             const std::uintmax_t size = fs::file_size(path, error);
@@ -206,10 +208,10 @@ namespace dcmpm
 
 
     std::string
-    verify(const std::string &directory)
+    verify(const std::string &directory, const std::string &only)
     {
       const fs::path    path(directory);
-      const std::string problem = damage(path);
+      const std::string problem = damage(path, only);
       if (problem.empty())
         return "";
       std::string    message  = "The checkpoint <" + directory + "> " + problem;

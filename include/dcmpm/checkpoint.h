@@ -55,10 +55,12 @@ namespace dcmpm
      * Check @p directory against its manifest: every file there, with the
      * recorded size and CRC-32. Returns an empty string for an intact
      * checkpoint, else a one-line message that names the damage and, if
-     * there is one, the previous checkpoint to resume from instead.
+     * there is one, the previous checkpoint to resume from instead. With
+     * @p only, the CRC and size of that file alone are checked (the
+     * manifest still has to be complete and list every file).
      */
     std::string
-    verify(const std::string &directory);
+    verify(const std::string &directory, const std::string &only = "");
 
     /// The key-value lines of the manifest of @p directory (not the files).
     std::map<std::string, std::string>

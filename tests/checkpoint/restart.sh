@@ -63,15 +63,15 @@ checkpoint_step() { # DIR
 stopped_halfway() { # DIR: the checkpoint lies between the start and the end
   local step
   step=$(checkpoint_step "$1")
-  echo "$1 stopped after step ${step:-none} of 1500"
-  [ -n "$step" ] && [ "$step" -gt 0 ] && [ "$step" -lt 1500 ] \
+  echo "$1 stopped after step ${step:-none} of 1000"
+  [ -n "$step" ] && [ "$step" -gt 0 ] && [ "$step" -lt 1000 ] \
     && grep -q "stopped by SIGTERM after step $step .*dcmpm --resume $1" "$1.err"
 }
 
 # 1. Serial.
 "$dcmpm" rotating_disk.prm --set Output/Directory=serial > serial.out 2>&1
 verdict "serial reference run" $?
-interrupt stopped 375 "$dcmpm"
+interrupt stopped 250 "$dcmpm"
 verdict "serial run stopped by SIGTERM with exit 143" $([ "$stopped" = 143 ]; echo $?)
 stopped_halfway stopped
 verdict "it wrote a checkpoint half way and said how to continue" $?
@@ -83,7 +83,7 @@ compare "serial, resumed" serial stopped
 # 2. Two processes, resumed on two and on three.
 mpirun -np 2 "$dcmpm" rotating_disk.prm --set Output/Directory=parallel > parallel.out 2>&1
 verdict "2-process reference run" $?
-interrupt stopped2 375 mpirun -np 2 "$dcmpm"
+interrupt stopped2 250 mpirun -np 2 "$dcmpm"
 stopped_halfway stopped2
 verdict "2-process run stopped by SIGTERM half way with a checkpoint" $?
 cp -r stopped2 stopped3
