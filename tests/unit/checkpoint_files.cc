@@ -9,7 +9,7 @@
 // cut short); checkpoint::verify() names each damage and the intact
 // previous checkpoint, and a simulator refuses it with InputError. The
 // same exact resume with consistent mass (the CG starting values are in the
-// checkpoint too).
+// checkpoint too), and in 3D (20 steps, resumed from step 10).
 
 #include <dcmpm/checkpoint.h>
 #include <dcmpm/exceptions.h>
@@ -63,8 +63,9 @@ end
   }
 
   // The largest difference of positions, velocities and stresses.
+  template <int dim>
   double
-  difference(const ParticleStore<2> &a, const ParticleStore<2> &b)
+  difference(const ParticleStore<dim> &a, const ParticleStore<dim> &b)
   {
     if (a.size() != b.size())
       return 1e300;
@@ -189,6 +190,56 @@ main(int argc, char **argv)
     fs::remove_all("results-checkpoint-consistent");
     fs::rename("results-consistent", "results-checkpoint-consistent");
     check_resume("consistent mass", reference, consistent, "-consistent");
+  }
+
+  {
+    // 3D: p4est's 3D forest (p8est) and 8 vertices per cell.
+    const std::string text_3d = R"(
+set Dimension = 3
+subsection Simulation
+  set End time = 0.2
+  set Time step = 1e-2
+end
+subsection Mesh
+  set Box lower corner = 0, 0, 0
+  set Box upper corner = 1, 1, 1
+  set Subdivisions = 4
+  set Global refinements = 1
+end
+subsection Body 0
+  set Region = sphere
+  set Center = 0.52, 0.49, 0.51
+  set Radius = 0.25
+  set Density = 1000
+  set Young's modulus = 1000
+  set Poisson's ratio = 0.3
+  set Initial velocity = -2 * (y - 0.49); 2 * (x - 0.52); 0.1
+end
+subsection Output
+  set Directory = results-3d
+  set Overwrite = true
+  set Progress = false
+end
+subsection Checkpoint
+  set Interval (steps) = 5
+end
+)";
+    Simulator<3>      reference(Parameters::read_string(text_3d));
+    reference.run();
+    fs::remove_all("results-3d-resumed");
+    fs::copy("results-3d", "results-3d-resumed", fs::copy_options::recursive);
+    Simulator<3>       resumed(Parameters::read_string(
+      text_3d + "subsection Checkpoint\n  set Resume from = "
+                      "results-3d-resumed/checkpoint-previous\nend\n"));
+    const unsigned int start = resumed.get_step();
+    resumed.run();
+    const double state =
+      difference(reference.get_particles(), resumed.get_particles());
+    std::cout << "3D: resumed at step " << start << ", particle difference "
+              << state << std::endl;
+    deallog << "3D: resumed at step 10 ends in the same state (exactly): "
+            << yes_no(start == 10 && resumed.get_step() == 20 && state == 0)
+            << std::endl;
   }
 
   check_damage("one byte changed",
