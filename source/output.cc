@@ -8,6 +8,8 @@
 #include <deal.II/base/data_out_base.h>
 
 #include <deal.II/dofs/dof_handler.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/lac/la_parallel_vector.h>
 #include <deal.II/lac/vector.h>
 #include <deal.II/numerics/data_out.h>
 
@@ -421,12 +423,20 @@ namespace dcmpm
     const NodeFields<dim>          &nodes,
     const DistributionCoefficients &coefficients) const
   {
-    // Vectors over the global node numbers; this process fills its
-    // locally relevant nodes, which are all DataOut reads on its cells.
-    const unsigned int          n = grid.n_global_nodes();
-    Vector<double>              mass(n), small(n), ratio(n);
-    std::vector<Vector<double>> velocity(dim, Vector<double>(n));
-    for (unsigned int i = 0; i < grid.n_nodes(); ++i)
+    // Distributed vectors: each process stores its locally owned nodes,
+    // fills them, and receives the values of its ghost nodes from their
+    // owners, which are all DataOut reads on its cells. (Global-size
+    // vectors would cost every process memory for every node.)
+    using VectorType = LinearAlgebra::distributed::Vector<double>;
+    const DoFHandler<dim> &dof_handler = grid.get_dof_handler();
+    IndexSet               relevant;
+    DoFTools::extract_locally_relevant_dofs(dof_handler, relevant);
+    const VectorType        model(dof_handler.locally_owned_dofs(),
+                           relevant,
+                           grid.get_communicator());
+    VectorType              mass(model), small(model), ratio(model);
+    std::vector<VectorType> velocity(dim, model);
+    for (unsigned int i = 0; i < grid.n_owned_nodes(); ++i)
       {
         const auto g = grid.global_node(i);
         mass[g]      = nodes.mass[i];
@@ -435,6 +445,10 @@ namespace dcmpm
         for (unsigned int d = 0; d < dim; ++d)
           velocity[d][g] = nodes.lagrangian_velocity[i][d];
       }
+    for (VectorType *v : {&mass, &small, &ratio})
+      v->update_ghost_values();
+    for (VectorType &v : velocity)
+      v.update_ghost_values();
     DataOut<dim> data_out;
     data_out.attach_dof_handler(grid.get_dof_handler());
     data_out.add_data_vector(mass, "node_mass");
