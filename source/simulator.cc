@@ -629,11 +629,20 @@ namespace dcmpm
     record.cg_residual   = mass_solver.last_residual();
     if (probe_id >= 0)
       {
-        // The probe lives on one process; the others add zero.
+        // The probe lives on one process; the others add zero. Particles
+        // are reordered only when they change cells, so the last index is
+        // usually still right; search only when it is not.
+        const unsigned int id = probe_id;
+        if (probe_index >= particles.size() || particles.id[probe_index] != id)
+          {
+            probe_index = numbers::invalid_unsigned_int;
+            for (unsigned int p = 0; p < particles.size(); ++p)
+              if (particles.id[p] == id)
+                probe_index = p;
+          }
         Tensor<1, dim> displacement;
-        for (unsigned int p = 0; p < particles.size(); ++p)
-          if (particles.id[p] == static_cast<unsigned int>(probe_id))
-            displacement = particles.position[p] - probe_origin;
+        if (probe_index != numbers::invalid_unsigned_int)
+          displacement = particles.position[probe_index] - probe_origin;
         record.probe_displacement =
           Utilities::MPI::sum(displacement, communicator);
       }

@@ -232,7 +232,9 @@ namespace dcmpm
     /// Initial position of the probe particle.
     Point<dim> probe_origin;
     /// Id of the probe particle; -1: none.
-    int                   probe_id = -1;
+    int probe_id = -1;
+    /// Where the probe particle was found last (a hint; see update_record()).
+    unsigned int          probe_index = numbers::invalid_unsigned_int;
     Transfer<dim>         transfer;
     EnergyBalance<dim>    energies;
     StabilityMonitor<dim> monitor;
