@@ -32,8 +32,9 @@ add_test(NAME output/vtk_readback
           ${CMAKE_CURRENT_SOURCE_DIR}/output/vtk_readback.py
           $<TARGET_FILE:dcmpm>)
 
-# Checkpoint and restart: runs stopped by SIGTERM and resumed (serially, on
-# 2 -> 2 and 2 -> 3 processes, in 1D) equal the uninterrupted runs; a
+# Checkpoint and restart: runs stopped by SIGTERM or SIGINT and resumed
+# (serially, on 2 -> 2, 2 -> 3 and 2 -> 1 processes, in 1D) equal the
+# uninterrupted runs; a
 # truncated checkpoint is refused and the previous one still works.
 add_test(NAME checkpoint/restart
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint/restart.sh

@@ -6,8 +6,9 @@
 # stresses, ... of every particle, by id) to 1e-12 of each column's size.
 #  1. serial: SIGTERM a quarter of the way in -> exit 143, one message
 #     naming the checkpoint; `dcmpm --resume DIR` -> the uninterrupted run;
-#  2. 2 processes: SIGTERM to mpirun; resumed on 2 and, from a copy, on 3
-#     processes -> the uninterrupted 2-process run;
+#     the same with SIGINT (Ctrl-C) -> exit 130;
+#  2. 2 processes: SIGTERM to mpirun; resumed on 2 and, from copies, on 3
+#     and on 1 process -> the uninterrupted 2-process run;
 #  3. the newest checkpoint truncated on disk: --resume refuses it (exit 2,
 #     one line that names the damaged file and the intact previous one);
 #     resuming from checkpoint-previous -> the uninterrupted run;
@@ -38,8 +39,9 @@ compare() { # label reference run
 }
 
 # interrupt DIR ROWS COMMAND...: run COMMAND rotating_disk.prm into DIR in
-# the background and send it SIGTERM once history.csv has ROWS rows; sets
-# $stopped to its exit status.
+# the background and send it $signal (SIGTERM unless set) once history.csv
+# has ROWS rows; sets $stopped to its exit status.
+signal=TERM
 interrupt() {
   local dir=$1 rows=$2
   shift 2
@@ -47,7 +49,7 @@ interrupt() {
   local pid=$!
   while kill -0 $pid 2> /dev/null; do
     if [ -f "$dir/history.csv" ] && [ "$(wc -l < "$dir/history.csv")" -gt "$rows" ]; then
-      kill -TERM $pid
+      kill -$signal $pid
       break
     fi
     sleep 0.05
@@ -65,7 +67,7 @@ stopped_halfway() { # DIR: the checkpoint lies between the start and the end
   step=$(checkpoint_step "$1")
   echo "$1 stopped after step ${step:-none} of 1000"
   [ -n "$step" ] && [ "$step" -gt 0 ] && [ "$step" -lt 1000 ] \
-    && grep -q "stopped by SIGTERM after step $step .*dcmpm --resume $1" "$1.err"
+    && grep -q "stopped by SIG$signal after step $step .*dcmpm --resume $1" "$1.err"
 }
 
 # 1. Serial.
@@ -80,19 +82,33 @@ cp -r stopped damaged
 verdict "dcmpm --resume stopped" $?
 compare "serial, resumed" serial stopped
 
-# 2. Two processes, resumed on two and on three.
+signal=INT
+interrupt interrupted 250 "$dcmpm"
+verdict "serial run stopped by SIGINT with exit 130" $([ "$stopped" = 130 ]; echo $?)
+stopped_halfway interrupted
+verdict "it wrote a checkpoint half way and said how to continue" $?
+"$dcmpm" --resume interrupted > interrupted_resumed.out 2>&1
+verdict "dcmpm --resume interrupted" $?
+compare "serial, stopped by SIGINT, resumed" serial interrupted
+signal=TERM
+
+# 2. Two processes, resumed on two, three and one.
 mpirun -np 2 "$dcmpm" rotating_disk.prm --set Output/Directory=parallel > parallel.out 2>&1
 verdict "2-process reference run" $?
 interrupt stopped2 250 mpirun -np 2 "$dcmpm"
 stopped_halfway stopped2
 verdict "2-process run stopped by SIGTERM half way with a checkpoint" $?
 cp -r stopped2 stopped3
+cp -r stopped2 stopped1
 mpirun -np 2 "$dcmpm" --resume stopped2 > resumed2.out 2>&1
 verdict "resumed on 2 processes" $?
 compare "2 -> 2 processes" parallel stopped2
 mpirun -np 3 "$dcmpm" --resume stopped3 > resumed3.out 2>&1
 verdict "resumed on 3 processes" $?
 compare "2 -> 3 processes" parallel stopped3
+"$dcmpm" --resume stopped1 > resumed1.out 2>&1
+verdict "resumed on 1 process" $?
+compare "2 -> 1 process" parallel stopped1
 
 # 3. A truncated checkpoint.
 file=damaged/checkpoint/mesh_variable.data
