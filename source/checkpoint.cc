@@ -5,6 +5,7 @@
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/timer.h>
+#include <deal.II/base/utilities.h>
 
 #include <algorithm>
 #include <csignal>
@@ -148,6 +149,27 @@ namespace dcmpm
           if (names.count(required) == 0)
             return "has no " + std::string(required) + " in its manifest";
         return "";
+      }
+
+      // The lines of subsection @p name (not nested) in the ShortPRM
+      // text @p prm.
+      std::vector<std::string>
+      subsection_lines(const std::string &prm, const std::string &name)
+      {
+        std::istringstream       in(prm);
+        std::vector<std::string> lines;
+        std::string              line;
+        bool                     inside = false;
+        while (std::getline(in, line))
+          {
+            if (!inside)
+              inside = (line == "subsection " + name);
+            else if (line == "end")
+              break;
+            else
+              lines.push_back(line);
+          }
+        return lines;
       }
 
       volatile std::sig_atomic_t received_signal = 0;
@@ -437,6 +459,28 @@ namespace dcmpm
                       "The checkpoint <"
                         << directory
                         << "> is not of a run with Dimension = " << dim << ".");
+
+    // The mesh is built from the parameters and then takes the saved
+    // refinement and vertices: its parameters must be the saved ones.
+    {
+      std::ifstream      in(directory + "/parameters.prm");
+      std::ostringstream saved;
+      saved << in.rdbuf();
+      const std::vector<std::string> before =
+        checkpoint::subsection_lines(saved.str(), "Mesh");
+      const std::vector<std::string> now =
+        checkpoint::subsection_lines(parameters.text, "Mesh");
+      for (unsigned int k = 0; k < std::max(before.size(), now.size()); ++k)
+        DCMPM_CHECK_INPUT(
+          k < before.size() && k < now.size() && before[k] == now[k],
+          "The parameters change subsection Mesh of the run "
+          "saved in <"
+            << directory << "> ('"
+            << Utilities::trim(k < now.size() ? now[k] : "") << "' instead of '"
+            << Utilities::trim(k < before.size() ? before[k] : "")
+            << "'): a run resumes on the mesh it was saved "
+               "with.");
+    }
 
     particles.clear();
     const bool                  consistent = mass_solver.is_consistent();

@@ -9,7 +9,8 @@
 // cut short); checkpoint::verify() names each damage and the intact
 // previous checkpoint, and a simulator refuses it with InputError. The
 // same exact resume with consistent mass (the CG starting values are in the
-// checkpoint too), and in 3D (20 steps, resumed from step 10).
+// checkpoint too), and in 3D (20 steps, resumed from step 10). Resuming
+// with other Mesh parameters is refused.
 
 #include <dcmpm/checkpoint.h>
 #include <dcmpm/exceptions.h>
@@ -180,6 +181,26 @@ main(int argc, char **argv)
           << std::endl;
 
   check_resume("lumped mass", uninterrupted, "");
+  {
+    // Another mesh is refused before p4est is asked to load the saved one.
+    std::string message;
+    try
+      {
+        Simulator<2> simulator(Parameters::read_string(
+          text + "subsection Mesh\n  set Subdivisions = 9\nend\n"
+                 "subsection Checkpoint\n  set Resume from = "
+                 "results-checkpoint/checkpoint\nend\n"));
+      }
+    catch (const InputError &e)
+      {
+        message = e.what();
+      }
+    std::cout << "other mesh: " << message << std::endl;
+    deallog << "resuming with another mesh refused: "
+            << yes_no(message.find("change subsection Mesh") !=
+                      std::string::npos)
+            << std::endl;
+  }
   {
     // The CG starting values travel in the checkpoint too.
     const std::string consistent =
