@@ -369,6 +369,7 @@ namespace dcmpm
                                    const double             wall_time)
   {
     TimerOutput::Scope t(*timer, "9 checkpoint");
+    Timer              clock;
     namespace fs    = std::filesystem;
     const bool root = (Utilities::MPI::this_mpi_process(communicator) == 0);
     const std::string output    = parameters.output.directory;
@@ -440,6 +441,14 @@ namespace dcmpm
       }
     message = Utilities::MPI::broadcast(communicator, message, 0);
     DCMPM_CHECK_INPUT(message.empty(), message);
+    if (root && parameters.output.progress)
+      {
+        std::ostringstream line;
+        line << "Checkpoint of step " << step << " (t = " << time << ") in <"
+             << checkpoint::latest_directory(output) << "> ("
+             << std::setprecision(3) << clock.wall_time() << " s)\n";
+        std::cout << line.str() << std::flush;
+      }
   }
 
 

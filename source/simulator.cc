@@ -755,7 +755,23 @@ namespace dcmpm
       pcout << s.time_step << " (fixed)\n";
     else
       pcout << "from CFL number " << s.cfl_number << '\n';
-    pcout << "Output in <" << writer->directory() << ">\n";
+    pcout << "Output in <" << writer->directory() << ">";
+    const CheckpointParameters &c = parameters.checkpoint;
+    if (c.interval_steps > 0 || c.interval_minutes > 0)
+      {
+        pcout << ", checkpoints every ";
+        if (c.interval_steps > 0)
+          pcout << c.interval_steps << " steps"
+                << (c.interval_minutes > 0 ? " or " : "");
+        if (c.interval_minutes > 0)
+          pcout << c.interval_minutes << " minutes";
+      }
+    if (c.write_on_signal)
+      pcout << (c.interval_steps > 0 || c.interval_minutes > 0 ?
+                  " and" :
+                  ", a checkpoint")
+            << " on SIGINT/SIGTERM";
+    pcout << '\n';
 
     if (resumed)
       pcout << "Resumed from <" << parameters.checkpoint.resume_from
