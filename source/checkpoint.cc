@@ -402,10 +402,7 @@ namespace dcmpm
             const char *begin = reinterpret_cast<const char *>(values.data());
             bytes.insert(bytes.end(), begin, begin + sizeof(values));
           }
-      for (unsigned int p = particles.cell_offsets[c];
-           p < particles.cell_offsets[c + 1];
-           ++p)
-        particles.pack(p, bytes);
+      particles.pack_cell(c, bytes);
       return bytes;
     });
 
@@ -518,8 +515,7 @@ namespace dcmpm
                         increment_guess[i] = values[1];
                       }
                   }
-                while (position < bytes.size())
-                  particles.unpack(bytes, position, c);
+                particles.unpack_cell(bytes, position, c);
               });
     particles.sort_by_cell(grid.n_cells());
     rebuild_node_structures();

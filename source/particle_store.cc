@@ -199,6 +199,29 @@ namespace dcmpm
 
   template <int dim>
   void
+  ParticleStore<dim>::pack_cell(const unsigned int c,
+                                std::vector<char> &buffer) const
+  {
+    for (unsigned int p = cell_offsets[c]; p < cell_offsets[c + 1]; ++p)
+      pack(p, buffer);
+  }
+
+
+
+  template <int dim>
+  void
+  ParticleStore<dim>::unpack_cell(const std::vector<char> &buffer,
+                                  std::size_t              position,
+                                  const unsigned int       cell_index)
+  {
+    while (position < buffer.size())
+      unpack(buffer, position, cell_index);
+  }
+
+
+
+  template <int dim>
+  void
   ParticleStore<dim>::clear()
   {
     gather({});

@@ -534,15 +534,11 @@ namespace dcmpm
       },
       [&](const unsigned int c) {
         std::vector<char> buffer;
-        for (unsigned int p = old.cell_offsets[c]; p < old.cell_offsets[c + 1];
-             ++p)
-          old.pack(p, buffer);
+        old.pack_cell(c, buffer);
         return buffer;
       },
       [&](const unsigned int c, const std::vector<char> &buffer) {
-        std::size_t position = 0;
-        while (position < buffer.size())
-          moved.unpack(buffer, position, c);
+        moved.unpack_cell(buffer, 0, c);
       });
     particles = std::move(moved);
     particles.sort_by_cell(grid.n_cells());

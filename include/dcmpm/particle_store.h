@@ -110,6 +110,18 @@ namespace dcmpm
            std::size_t             &position,
            const unsigned int       cell_index);
 
+    /// Append the particles of cell @p c (pack() each) to @p buffer: what
+    /// travels with a cell when the mesh is repartitioned or saved.
+    void
+    pack_cell(const unsigned int c, std::vector<char> &buffer) const;
+
+    /// Add every particle packed in @p buffer from @p position on to cell
+    /// @p cell_index (the opposite of pack_cell()).
+    void
+    unpack_cell(const std::vector<char> &buffer,
+                std::size_t              position,
+                const unsigned int       cell_index);
+
     /// Remove every particle.
     void
     clear();

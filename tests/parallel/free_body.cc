@@ -1,6 +1,7 @@
 // A free 2D disk that spins and translates (DCA on, small-mass nodes along
-// its edge) and a 3D sphere moving diagonally, each run serially and on all
-// processes of the test (1, 2 and 3): the histories of total mass,
+// its edge), one crossing a curved, refined mesh that is repartitioned
+// every 10 steps, and a 3D sphere moving diagonally, each run serially and on
+// all processes of the test (1, 2 and 3): the histories of total mass,
 // momentum, kinetic, strain and staggered energy, dissipation and the
 // numbers of small nodes and particles agree to 1e-10 of their largest
 // values at every step, the particle count is the same at every step, and
@@ -61,6 +62,38 @@ subsection Body 0
   set Young's modulus = 1000
   set Poisson's ratio = 0.3
   set Initial velocity = 0.1 - 2 * (y - 0.494); 0.05 + 2 * (x - 0.513)
+end
+subsection Parallel
+  set Load balancing interval = 10
+end
+)");
+
+  // Repartitioning a refined, curved mesh while the disk crosses it: the
+  // cells a process receives must keep the vertices of the transformed
+  // mesh (they travel with the cells), not midpoints of the transformed
+  // coarse cells (without that the strain energy differs from the serial
+  // run's by 7e-5 of the kinetic energy here).
+  check<2>("2D disk on a curved refined mesh", R"(
+set Dimension = 2
+subsection Simulation
+  set End time = 1.2
+  set Time step = 1e-2
+end
+subsection Mesh
+  set Box lower corner = 0, 0
+  set Box upper corner = 2, 1
+  set Subdivisions = 10, 5
+  set Global refinements = 2
+  set Transformation = x + 0.1 * sin(pi * x / 2) * sin(pi * y); y
+end
+subsection Body 0
+  set Region = sphere
+  set Center = 0.4, 0.5
+  set Radius = 0.25
+  set Density = 1000
+  set Young's modulus = 1000
+  set Poisson's ratio = 0.3
+  set Initial velocity = 1.0 - 2 * (y - 0.5); 2 * (x - 0.4)
 end
 subsection Parallel
   set Load balancing interval = 10
