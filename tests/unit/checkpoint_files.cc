@@ -10,7 +10,8 @@
 // previous checkpoint, and a simulator refuses it with InputError. The
 // same exact resume with consistent mass (the CG starting values are in the
 // checkpoint too), and in 3D (20 steps, resumed from step 10). Resuming
-// with other Mesh parameters is refused.
+// with other Mesh parameters is refused. A tiny wall-clock interval writes
+// a checkpoint after every step.
 
 #include <dcmpm/checkpoint.h>
 #include <dcmpm/exceptions.h>
@@ -179,6 +180,20 @@ main(int argc, char **argv)
           << yes_no(checkpoint::locate("results-checkpoint/") ==
                     fs::absolute(latest).lexically_normal().string())
           << std::endl;
+
+  {
+    // A wall-clock interval of 6e-5 s: a checkpoint after every step but
+    // the last.
+    Simulator<2> timed(Parameters::read_string(
+      text + "subsection Output\n  set Directory = results-timed\nend\n"
+             "subsection Checkpoint\n  set Interval (steps) = 0\n"
+             "  set Interval (minutes) = 1e-6\nend\n"));
+    timed.run();
+    deallog << "wall-clock interval: checkpoints of steps 39 and 38: "
+            << yes_no(step_of("results-timed/checkpoint") == "39" &&
+                      step_of("results-timed/checkpoint-previous") == "38")
+            << std::endl;
+  }
 
   check_resume("lumped mass", uninterrupted, "");
   {
