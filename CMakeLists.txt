@@ -21,7 +21,7 @@ if(DCMPM_SANITIZE)
 endif()
 
 # The library: everything but main.cc, so that tests and benchmarks link it.
-file(GLOB DCMPM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/*.cc)
+file(GLOB_RECURSE DCMPM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/*.cc)
 list(REMOVE_ITEM DCMPM_SOURCES ${CMAKE_SOURCE_DIR}/source/main.cc)
 add_library(dcmpm_lib SHARED ${DCMPM_SOURCES})
 target_include_directories(dcmpm_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)

@@ -109,12 +109,14 @@ namespace
         << "  set Box upper corner = 0.75, 0.75, 0.75\n"
         << "  set Particles per cell per direction = 2\n"
         << "  set Density = " << density
-        << "\n  set Young's modulus = " << youngs_modulus
-        << "\n  set Poisson's ratio = " << poisson_ratio
-        << "\n  set Initial velocity = 0.1 * sin(3.14 * x); 0; 0\nend\n"
+        << "\n  set Initial velocity = 0.1 * sin(3.14 * x); 0; 0"
+        << "\n  set Material = linear elastic"
+        << "\n  subsection Linear elastic"
+        << "\n    set Young's modulus = " << youngs_modulus
+        << "\n    set Poisson's ratio = " << poisson_ratio << "\n  end\nend\n"
         << "subsection Output\n  set Progress = false\nend\n";
     dcmpm::Simulator<dim> simulator(dcmpm::Parameters::read_string(prm.str()));
-    bytes_per_particle = dcmpm::ParticleStore<dim>::bytes_per_particle();
+    bytes_per_particle = simulator.get_particles().bytes_per_particle();
     // One untimed step first: it touches every array for the first time.
     simulator.advance();
     Result result;

@@ -253,24 +253,6 @@ namespace dcmpm
 
 
 
-  template <int dim>
-  std::vector<LinearElastic<dim>>
-  create_materials(const Parameters &parameters)
-  {
-    std::vector<LinearElastic<dim>> materials;
-    for (const BodyParameters &body : parameters.bodies)
-      {
-        LinearElastic<dim> m;
-        m.density        = body.density;
-        m.youngs_modulus = body.youngs_modulus;
-        m.poisson_ratio  = body.poisson_ratio;
-        materials.push_back(m);
-      }
-    return materials;
-  }
-
-
-
   template void
   create_particles<1>(const Parameters &,
                       const BackgroundGrid<1> &,
@@ -283,10 +265,4 @@ namespace dcmpm
   create_particles<3>(const Parameters &,
                       const BackgroundGrid<3> &,
                       ParticleStore<3> &);
-  template std::vector<LinearElastic<1>>
-  create_materials<1>(const Parameters &);
-  template std::vector<LinearElastic<2>>
-  create_materials<2>(const Parameters &);
-  template std::vector<LinearElastic<3>>
-  create_materials<3>(const Parameters &);
 } // namespace dcmpm

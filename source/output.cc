@@ -141,10 +141,8 @@ namespace dcmpm
 
   template <int dim>
   OutputWriter<dim>::OutputWriter(const OutputParameters &parameters,
-                                  const bool              axisymmetric,
                                   const MPI_Comm          communicator)
     : parameters(parameters)
-    , axisymmetric(axisymmetric)
     , communicator(communicator)
     , this_process(Utilities::MPI::this_mpi_process(communicator))
     , n_processes(Utilities::MPI::n_mpi_processes(communicator))
@@ -161,11 +159,9 @@ namespace dcmpm
 
   template <int dim>
   OutputWriter<dim>::OutputWriter(const OutputParameters &parameters,
-                                  const bool              axisymmetric,
                                   const MPI_Comm          communicator,
                                   const OutputSeries     &series)
     : parameters(parameters)
-    , axisymmetric(axisymmetric)
     , communicator(communicator)
     , this_process(Utilities::MPI::this_mpi_process(communicator))
     , n_processes(Utilities::MPI::n_mpi_processes(communicator))
@@ -250,7 +246,9 @@ namespace dcmpm
                         particles);
         series.particle_records.emplace_back(
           time,
-          write_piece_record("particles", particle_names(), particle_ranges()));
+          write_piece_record("particles",
+                             particle_names(particles),
+                             particle_ranges(particles)));
         if (this_process == 0)
           write_pvd(parameters.directory + "/particles.pvd",
                     series.particle_records);
@@ -279,20 +277,17 @@ namespace dcmpm
 
   template <int dim>
   std::vector<std::string>
-  OutputWriter<dim>::particle_names() const
+  OutputWriter<dim>::particle_names(const ParticleStore<dim> &particles) const
   {
-    // Field layout: velocity (dim), stress (dim*dim, as a full tensor so that
-    // ParaView shows it as one), (hoop stress,) mass, volume, body, id.
+    // Every field with the vtu flag, in declaration order (velocity,
+    // stress, (hoop stress,) mass, volume, body, id, then the fields of
+    // the material models); a vector or tensor repeats its name once per
+    // component, as DataOutBase expects.
     std::vector<std::string> names;
-    for (unsigned int d = 0; d < dim; ++d)
-      names.push_back("velocity");
-    for (unsigned int a = 0; a < dim; ++a)
-      for (unsigned int b = 0; b < dim; ++b)
-        names.push_back("stress");
-    if (axisymmetric)
-      names.emplace_back("hoop_stress");
-    for (const char *name : {"mass", "volume", "body", "id"})
-      names.emplace_back(name);
+    for (const auto &field : particles.field_list())
+      if (field->flags & FieldFlags::vtu)
+        for (unsigned int c = 0; c < field->n_components(); ++c)
+          names.push_back(field->name);
     return names;
   }
 
@@ -300,20 +295,30 @@ namespace dcmpm
 
   template <int dim>
   typename OutputWriter<dim>::Ranges
-  OutputWriter<dim>::particle_ranges() const
+  OutputWriter<dim>::particle_ranges(const ParticleStore<dim> &particles) const
   {
-    Ranges vector_ranges;
-    vector_ranges.emplace_back(
-      0,
-      dim - 1,
-      "velocity",
-      DataComponentInterpretation::component_is_part_of_vector);
-    vector_ranges.emplace_back(
-      dim,
-      dim + dim * dim - 1,
-      "stress",
-      DataComponentInterpretation::component_is_part_of_tensor);
-    return vector_ranges;
+    Ranges       ranges;
+    unsigned int first = 0;
+    for (const auto &field : particles.field_list())
+      if (field->flags & FieldFlags::vtu)
+        {
+          const unsigned int n = field->n_components();
+          if (field->kind == FieldKind::vector)
+            ranges.emplace_back(
+              first,
+              first + n - 1,
+              field->name,
+              DataComponentInterpretation::component_is_part_of_vector);
+          else if (field->kind == FieldKind::tensor ||
+                   field->kind == FieldKind::symmetric_tensor)
+            ranges.emplace_back(
+              first,
+              first + n - 1,
+              field->name,
+              DataComponentInterpretation::component_is_part_of_tensor);
+          first += n;
+        }
+    return ranges;
   }
 
 
@@ -339,8 +344,12 @@ namespace dcmpm
   OutputWriter<dim>::write_particles(const std::string        &filename,
                                      const ParticleStore<dim> &particles) const
   {
-    const std::vector<std::string> names         = particle_names();
-    const auto                     vector_ranges = particle_ranges();
+    const std::vector<std::string> names         = particle_names(particles);
+    const auto                     vector_ranges = particle_ranges(particles);
+    std::vector<const ParticleFieldBase *> fields;
+    for (const auto &field : particles.field_list())
+      if (field->flags & FieldFlags::vtu)
+        fields.push_back(field.get());
 
     std::vector<DataOutBase::Patch<0, dim>> patches(particles.size());
     for (unsigned int p = 0; p < particles.size(); ++p)
@@ -350,17 +359,9 @@ namespace dcmpm
         patch.patch_index                 = p;
         patch.data.reinit(names.size(), 1);
         unsigned int k = 0;
-        for (unsigned int d = 0; d < dim; ++d)
-          patch.data(k++, 0) = particles.velocity[p][d];
-        for (unsigned int a = 0; a < dim; ++a)
-          for (unsigned int b = 0; b < dim; ++b)
-            patch.data(k++, 0) = particles.stress[p][a][b];
-        if (axisymmetric)
-          patch.data(k++, 0) = particles.hoop_stress[p];
-        patch.data(k++, 0) = particles.mass[p];
-        patch.data(k++, 0) = particles.volume[p];
-        patch.data(k++, 0) = particles.body[p];
-        patch.data(k++, 0) = particles.id[p];
+        for (const ParticleFieldBase *field : fields)
+          for (unsigned int c = 0; c < field->n_components(); ++c)
+            patch.data(k++, 0) = field->component(p, c);
       }
     std::ofstream out(filename);
     DCMPM_CHECK_INPUT(!Utilities::MPI::logical_or(!out.good(), communicator),
@@ -384,32 +385,53 @@ namespace dcmpm
     std::ofstream out(filename);
     DCMPM_CHECK_INPUT(!Utilities::MPI::logical_or(!out.good(), communicator),
                       "Cannot write <" << filename << ">.");
-    out << "time,id,body";
+    // time, the position, then every field with the table flag in
+    // declaration order; a symmetric tensor gives its upper triangle.
+    std::vector<std::pair<const ParticleFieldBase *, unsigned int>> columns;
+    out << "time";
     for (unsigned int d = 0; d < dim; ++d)
       out << ',' << axes[d];
-    for (unsigned int d = 0; d < dim; ++d)
-      out << ",velocity_" << axes[d];
-    out << ",mass,volume";
-    for (unsigned int a = 0; a < dim; ++a)
-      for (unsigned int b = a; b < dim; ++b)
-        out << ",stress_" << axes[a] << axes[b];
-    if (axisymmetric)
-      out << ",hoop_stress";
-    out << ",strain_energy\n" << std::setprecision(17);
+    for (const auto &field : particles.field_list())
+      if (field->flags & FieldFlags::table)
+        switch (field->kind)
+          {
+            case FieldKind::vector:
+              for (unsigned int d = 0; d < dim; ++d)
+                {
+                  out << ',' << field->name << '_' << axes[d];
+                  columns.emplace_back(field.get(), d);
+                }
+              break;
+            case FieldKind::symmetric_tensor:
+            case FieldKind::tensor:
+              for (unsigned int a = 0; a < dim; ++a)
+                for (unsigned int b =
+                       (field->kind == FieldKind::tensor ? 0 : a);
+                     b < dim;
+                     ++b)
+                  {
+                    out << ',' << field->name << '_' << axes[a] << axes[b];
+                    columns.emplace_back(field.get(), a * dim + b);
+                  }
+              break;
+            default:
+              out << ',' << field->name;
+              columns.emplace_back(field.get(), 0);
+          }
+    out << '\n' << std::setprecision(17);
     for (unsigned int p = 0; p < particles.size(); ++p)
       {
-        out << time << ',' << particles.id[p] << ',' << particles.body[p];
+        out << time;
         for (unsigned int d = 0; d < dim; ++d)
           out << ',' << particles.position[p][d];
-        for (unsigned int d = 0; d < dim; ++d)
-          out << ',' << particles.velocity[p][d];
-        out << ',' << particles.mass[p] << ',' << particles.volume[p];
-        for (unsigned int a = 0; a < dim; ++a)
-          for (unsigned int b = a; b < dim; ++b)
-            out << ',' << particles.stress[p][a][b];
-        if (axisymmetric)
-          out << ',' << particles.hoop_stress[p];
-        out << ',' << particles.strain_energy[p] << '\n';
+        for (const auto &[field, c] : columns)
+          {
+            if (field->kind == FieldKind::index)
+              out << ',' << static_cast<unsigned long>(field->component(p, c));
+            else
+              out << ',' << field->component(p, c);
+          }
+        out << '\n';
       }
   }
 

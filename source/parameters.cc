@@ -1,4 +1,5 @@
 #include <dcmpm/exceptions.h>
+#include <dcmpm/material/interface.h>
 #include <dcmpm/parameters.h>
 
 #include <deal.II/base/exceptions.h>
@@ -93,16 +94,6 @@ namespace dcmpm
         "Fraction theta of the region volume occupied by the material (the "
         "paper's theta). The particle's material volume is theta times its "
         "region volume; the rest is void.");
-      prm.declare_entry("Young's modulus",
-                        "1",
-                        Patterns::Double(),
-                        "Young's modulus E of the linear elastic material. "
-                        "In 1D the stress is E times the strain.");
-      prm.declare_entry("Poisson's ratio",
-                        "0",
-                        Patterns::Double(),
-                        "Poisson's ratio nu, in [0, 0.5). 2D is plane "
-                        "strain. Not used in 1D.");
       prm.declare_entry("Initial velocity",
                         "0; 0; 0",
                         Patterns::Anything(),
@@ -114,6 +105,7 @@ namespace dcmpm
                         Patterns::Anything(),
                         "Constants for the expressions of this body, as "
                         "'name=value, name=value'.");
+      Material::declare_parameters(prm);
     }
 
     std::vector<double>
@@ -139,6 +131,24 @@ namespace dcmpm
                                       << ": give one value per direction.");
     }
 
+    // Entries that earlier versions declared and that moved: a file that
+    // still uses one is told where it went.
+    std::string
+    moved_entry_hint(const ExceptionBase &exc)
+    {
+      std::ostringstream text;
+      exc.print_info(text);
+      for (const char *entry : {"Young's modulus", "Poisson's ratio"})
+        if (text.str().find("No entry with name <" + std::string(entry) +
+                            ">") != std::string::npos)
+          return std::string(" '") + entry +
+                 "' of a body moved into its material's subsection: write "
+                 "'set Material = linear elastic' and 'subsection Linear "
+                 "elastic / set " +
+                 entry + " = ... / end' inside 'subsection Body n'.";
+      return "";
+    }
+
     // ParameterHandler::parse_input() with deal.II's multi-line errors folded
     // into our one-line InputError.
     void
@@ -154,7 +164,7 @@ namespace dcmpm
         }
       catch (const ExceptionBase &exc)
         {
-          throw InputError(one_line_message(exc));
+          throw InputError(one_line_message(exc) + moved_entry_hint(exc));
         }
     }
   } // namespace
@@ -664,8 +674,7 @@ namespace dcmpm
           prm.get_integer("Particles per cell per direction");
         body.density          = prm.get_double("Density");
         body.volume_fraction  = prm.get_double("Volume fraction");
-        body.youngs_modulus   = prm.get_double("Young's modulus");
-        body.poisson_ratio    = prm.get_double("Poisson's ratio");
+        body.material         = prm.get("Material");
         body.initial_velocity = prm.get("Initial velocity");
         body.constants        = prm.get("Constants");
         prm.leave_subsection();
@@ -783,12 +792,6 @@ namespace dcmpm
         DCMPM_CHECK_INPUT(body.volume_fraction > 0 && body.volume_fraction <= 1,
                           name << "/Volume fraction must lie in (0, 1], not "
                                << body.volume_fraction << ".");
-        DCMPM_CHECK_INPUT(body.youngs_modulus > 0,
-                          name << "/Young's modulus must be positive, not "
-                               << body.youngs_modulus << ".");
-        DCMPM_CHECK_INPUT(body.poisson_ratio >= 0 && body.poisson_ratio < 0.5,
-                          name << "/Poisson's ratio must lie in [0, 0.5), not "
-                               << body.poisson_ratio << ".");
         switch (body.region)
           {
             case RegionType::box:
@@ -883,18 +886,20 @@ namespace dcmpm
         n_bodies = prm.get_integer("Number of bodies");
         prm.leave_subsection();
       }
-      ParameterHandler prm;
-      Parameters::declare(prm, n_bodies);
-      parse_text(prm, text, filename, false);
+      const auto prm = std::make_shared<ParameterHandler>();
+      Parameters::declare(*prm, n_bodies);
+      parse_text(*prm, text, filename, false);
       for (const std::string &assignment : overrides)
-        apply_override(prm, assignment);
+        apply_override(*prm, assignment);
       Parameters parameters;
       parameters.input_directory = input_directory;
-      parameters.parse(prm);
+      parameters.parse(*prm);
+      parameters.handler = prm;
       parameters.check();
+      Material::check_models(parameters);
       // Every entry, for checkpoints: the run can be set up again from it.
       std::ostringstream all;
-      prm.print_parameters(all, ParameterHandler::ShortPRM);
+      prm->print_parameters(all, ParameterHandler::ShortPRM);
       parameters.text = all.str();
       return parameters;
     }

@@ -4,10 +4,277 @@
 #include <deal.II/base/numbers.h>
 
 #include <algorithm>
-#include <cstring>
 
 namespace dcmpm
 {
+  namespace
+  {
+    // The number of numbers in one value of each type a field may hold.
+    template <typename T>
+    struct Components;
+
+    template <>
+    struct Components<double>
+    {
+      static constexpr unsigned int n = 1;
+      static double
+      get(const double value, const unsigned int)
+      {
+        return value;
+      }
+    };
+
+    template <>
+    struct Components<unsigned int>
+    {
+      static constexpr unsigned int n = 1;
+      static double
+      get(const unsigned int value, const unsigned int)
+      {
+        return value;
+      }
+    };
+
+    template <int dim>
+    struct Components<Point<dim>>
+    {
+      static constexpr unsigned int n = dim;
+      static double
+      get(const Point<dim> &value, const unsigned int c)
+      {
+        return value[c];
+      }
+    };
+
+    template <int dim>
+    struct Components<Tensor<1, dim>>
+    {
+      static constexpr unsigned int n = dim;
+      static double
+      get(const Tensor<1, dim> &value, const unsigned int c)
+      {
+        return value[c];
+      }
+    };
+
+    template <int dim>
+    struct Components<Tensor<2, dim>>
+    {
+      static constexpr unsigned int n = dim * dim;
+      static double
+      get(const Tensor<2, dim> &value, const unsigned int c)
+      {
+        return value[c / dim][c % dim];
+      }
+    };
+
+    template <int dim>
+    struct Components<SymmetricTensor<2, dim>>
+    {
+      static constexpr unsigned int n = dim * dim;
+      static double
+      get(const SymmetricTensor<2, dim> &value, const unsigned int c)
+      {
+        return value[c / dim][c % dim];
+      }
+    };
+
+    // The core fields in their order (see the references in the header).
+    template <int dim>
+    std::vector<std::unique_ptr<ParticleFieldBase>>
+    core_fields()
+    {
+      using namespace FieldFlags;
+      std::vector<std::unique_ptr<ParticleFieldBase>> fields;
+      const auto add = [&fields](auto *type,
+                                 const char        *name,
+                                 const FieldKind    kind,
+                                 const unsigned int flags,
+                                 const auto        &initial) {
+        using T = std::remove_pointer_t<decltype(type)>;
+        fields.push_back(
+          std::make_unique<ParticleField<T>>(name, kind, flags, T(initial)));
+      };
+      add((Point<dim> *)nullptr,
+          "position",
+          FieldKind::vector,
+          persistent,
+          Point<dim>());
+      add((Point<dim> *)nullptr,
+          "reference_position",
+          FieldKind::vector,
+          persistent,
+          Point<dim>());
+      add((Tensor<1, dim> *)nullptr,
+          "velocity",
+          FieldKind::vector,
+          persistent | output,
+          Tensor<1, dim>());
+      add((SymmetricTensor<2, dim> *)nullptr,
+          "stress",
+          FieldKind::symmetric_tensor,
+          persistent | output,
+          SymmetricTensor<2, dim>());
+      add((double *)nullptr, "hoop_stress", FieldKind::scalar, persistent, 0.0);
+      add((double *)nullptr, "mass", FieldKind::scalar, persistent | output, 0.0);
+      add((double *)nullptr,
+          "volume",
+          FieldKind::scalar,
+          persistent | output,
+          0.0);
+      add((unsigned int *)nullptr,
+          "body",
+          FieldKind::index,
+          persistent | output,
+          0u);
+      add((unsigned int *)nullptr,
+          "id",
+          FieldKind::index,
+          persistent | output,
+          0u);
+      add((Tensor<2, dim> *)nullptr,
+          "deformation_gradient",
+          FieldKind::tensor,
+          persistent,
+          Tensor<2, dim>(unit_symmetric_tensor<dim>()));
+      add((double *)nullptr,
+          "strain_energy",
+          FieldKind::scalar,
+          persistent | table,
+          0.0);
+      add((unsigned int *)nullptr, "cell", FieldKind::index, none, 0u);
+      return fields;
+    }
+
+    template <typename T>
+    std::vector<T> &
+    values(const std::vector<std::unique_ptr<ParticleFieldBase>> &fields,
+           const unsigned int                                     index)
+    {
+      return dynamic_cast<ParticleField<T> &>(*fields[index]).values;
+    }
+
+    std::vector<std::unique_ptr<ParticleFieldBase>>
+    clone_fields(const std::vector<std::unique_ptr<ParticleFieldBase>> &fields,
+                 const bool with_values)
+    {
+      std::vector<std::unique_ptr<ParticleFieldBase>> copy;
+      for (const auto &field : fields)
+        copy.push_back(with_values ? field->clone() : field->clone_empty());
+      return copy;
+    }
+  } // namespace
+
+
+
+  template <typename T>
+  unsigned int
+  ParticleField<T>::n_components() const
+  {
+    return Components<T>::n;
+  }
+
+
+
+  template <typename T>
+  double
+  ParticleField<T>::component(const unsigned int p, const unsigned int c) const
+  {
+    return Components<T>::get(values[p], c);
+  }
+
+
+
+  template <int dim>
+  ParticleStore<dim>::ParticleStore(
+    std::vector<std::unique_ptr<ParticleFieldBase>> &&field_list)
+    : fields(std::move(field_list))
+    , position(values<Point<dim>>(fields, 0))
+    , reference_position(values<Point<dim>>(fields, 1))
+    , velocity(values<Tensor<1, dim>>(fields, 2))
+    , stress(values<SymmetricTensor<2, dim>>(fields, 3))
+    , hoop_stress(values<double>(fields, 4))
+    , mass(values<double>(fields, 5))
+    , volume(values<double>(fields, 6))
+    , body(values<unsigned int>(fields, 7))
+    , id(values<unsigned int>(fields, 8))
+    , deformation_gradient(values<Tensor<2, dim>>(fields, 9))
+    , strain_energy(values<double>(fields, 10))
+    , cell(values<unsigned int>(fields, 11))
+  {}
+
+
+
+  template <int dim>
+  ParticleStore<dim>::ParticleStore()
+    : ParticleStore(core_fields<dim>())
+  {}
+
+
+
+  template <int dim>
+  ParticleStore<dim>::ParticleStore(const ParticleStore<dim> &other)
+    : ParticleStore(clone_fields(other.fields, true))
+  {
+    cell_offsets = other.cell_offsets;
+  }
+
+
+
+  template <int dim>
+  ParticleStore<dim>
+  ParticleStore<dim>::empty_copy() const
+  {
+    return ParticleStore<dim>(clone_fields(fields, false));
+  }
+
+
+
+  template <int dim>
+  ParticleStore<dim> &
+  ParticleStore<dim>::operator=(ParticleStore<dim> &&other)
+  {
+    AssertThrow(other.fields.size() == fields.size(),
+                ExcMessage("Particle stores with different fields."));
+    for (unsigned int f = 0; f < fields.size(); ++f)
+      {
+        AssertThrow(other.fields[f]->name == fields[f]->name,
+                    ExcMessage("Particle stores with different fields."));
+        fields[f]->swap(*other.fields[f]);
+      }
+    cell_offsets.swap(other.cell_offsets);
+    return *this;
+  }
+
+
+
+  template <int dim>
+  unsigned int
+  ParticleStore<dim>::field_index(const std::string &name) const
+  {
+    for (unsigned int f = 0; f < fields.size(); ++f)
+      if (fields[f]->name == name)
+        return f;
+    return numbers::invalid_unsigned_int;
+  }
+
+
+
+  template <int dim>
+  void
+  ParticleStore<dim>::set_output(const std::string &name, const bool output)
+  {
+    const unsigned int f = field_index(name);
+    AssertThrow(f != numbers::invalid_unsigned_int,
+                ExcMessage("No particle field named '" + name + "'."));
+    if (output)
+      fields[f]->flags |= FieldFlags::output;
+    else
+      fields[f]->flags &= ~FieldFlags::output;
+  }
+
+
+
   template <int dim>
   void
   ParticleStore<dim>::add(const Point<dim>     &x,
@@ -18,32 +285,17 @@ namespace dcmpm
                           const double          v,
                           const unsigned int    body_index)
   {
-    position.push_back(x);
-    reference_position.push_back(xi);
-    velocity.push_back(u);
-    mass.push_back(m);
-    volume.push_back(v);
-    stress.emplace_back();
-    hoop_stress.push_back(0.0);
-    deformation_gradient.push_back(unit_symmetric_tensor<dim>());
-    strain_energy.push_back(0.0);
-    cell.push_back(cell_index);
-    body.push_back(body_index);
-    id.push_back(id.size());
-  }
-
-
-
-  template <int dim>
-  template <typename T>
-  void
-  ParticleStore<dim>::permute(std::vector<T>                  &array,
-                              const std::vector<unsigned int> &new_to_old)
-  {
-    std::vector<T> sorted(new_to_old.size());
-    for (unsigned int k = 0; k < new_to_old.size(); ++k)
-      sorted[k] = array[new_to_old[k]];
-    array.swap(sorted);
+    const unsigned int index = size();
+    for (const auto &field : fields)
+      field->push_initial();
+    position.back()           = x;
+    reference_position.back() = xi;
+    velocity.back()           = u;
+    mass.back()               = m;
+    volume.back()             = v;
+    cell.back()               = cell_index;
+    body.back()               = body_index;
+    id.back()                 = index;
   }
 
 
@@ -52,18 +304,8 @@ namespace dcmpm
   void
   ParticleStore<dim>::gather(const std::vector<unsigned int> &new_to_old)
   {
-    permute(position, new_to_old);
-    permute(reference_position, new_to_old);
-    permute(velocity, new_to_old);
-    permute(mass, new_to_old);
-    permute(volume, new_to_old);
-    permute(stress, new_to_old);
-    permute(hoop_stress, new_to_old);
-    permute(deformation_gradient, new_to_old);
-    permute(strain_energy, new_to_old);
-    permute(cell, new_to_old);
-    permute(body, new_to_old);
-    permute(id, new_to_old);
+    for (const auto &field : fields)
+      field->gather(new_to_old);
   }
 
 
@@ -128,49 +370,14 @@ namespace dcmpm
 
 
 
-  namespace
-  {
-    // Raw bytes of trivially copyable values (points, tensors, numbers).
-    template <typename T>
-    void
-    append(std::vector<char> &buffer, const T &value)
-    {
-      const char *bytes = reinterpret_cast<const char *>(&value);
-      buffer.insert(buffer.end(), bytes, bytes + sizeof(T));
-    }
-
-    template <typename T>
-    T
-    extract(const std::vector<char> &buffer, std::size_t &position)
-    {
-      Assert(position + sizeof(T) <= buffer.size(), ExcInternalError());
-      T value;
-      std::memcpy(reinterpret_cast<char *>(&value),
-                  buffer.data() + position,
-                  sizeof(T));
-      position += sizeof(T);
-      return value;
-    }
-  } // namespace
-
-
-
   template <int dim>
   void
   ParticleStore<dim>::pack(const unsigned int p,
                            std::vector<char> &buffer) const
   {
-    append(buffer, position[p]);
-    append(buffer, reference_position[p]);
-    append(buffer, velocity[p]);
-    append(buffer, mass[p]);
-    append(buffer, volume[p]);
-    append(buffer, stress[p]);
-    append(buffer, hoop_stress[p]);
-    append(buffer, deformation_gradient[p]);
-    append(buffer, strain_energy[p]);
-    append(buffer, body[p]);
-    append(buffer, id[p]);
+    for (const auto &field : fields)
+      if (field->flags & FieldFlags::persistent)
+        field->pack(p, buffer);
   }
 
 
@@ -181,18 +388,12 @@ namespace dcmpm
                              std::size_t             &offset,
                              const unsigned int       cell_index)
   {
-    position.push_back(extract<Point<dim>>(buffer, offset));
-    reference_position.push_back(extract<Point<dim>>(buffer, offset));
-    velocity.push_back(extract<Tensor<1, dim>>(buffer, offset));
-    mass.push_back(extract<double>(buffer, offset));
-    volume.push_back(extract<double>(buffer, offset));
-    stress.push_back(extract<SymmetricTensor<2, dim>>(buffer, offset));
-    hoop_stress.push_back(extract<double>(buffer, offset));
-    deformation_gradient.push_back(extract<Tensor<2, dim>>(buffer, offset));
-    strain_energy.push_back(extract<double>(buffer, offset));
-    body.push_back(extract<unsigned int>(buffer, offset));
-    id.push_back(extract<unsigned int>(buffer, offset));
-    cell.push_back(cell_index);
+    for (const auto &field : fields)
+      if (field->flags & FieldFlags::persistent)
+        field->unpack(buffer, offset);
+      else
+        field->push_initial();
+    cell.back() = cell_index;
   }
 
 
@@ -230,6 +431,31 @@ namespace dcmpm
 
 
   template <int dim>
+  std::size_t
+  ParticleStore<dim>::bytes_per_particle() const
+  {
+    std::size_t bytes = 0;
+    for (const auto &field : fields)
+      bytes += field->value_size();
+    return bytes;
+  }
+
+
+
+  template <int dim>
+  std::size_t
+  ParticleStore<dim>::packed_bytes_per_particle() const
+  {
+    std::size_t bytes = 0;
+    for (const auto &field : fields)
+      if (field->flags & FieldFlags::persistent)
+        bytes += field->value_size();
+    return bytes;
+  }
+
+
+
+  template <int dim>
   void
   ParticleStore<dim>::remove(const std::vector<unsigned int> &indices)
   {
@@ -252,7 +478,16 @@ namespace dcmpm
 
 
 
-  template class ParticleStore<1>;
-  template class ParticleStore<2>;
-  template class ParticleStore<3>;
+  template class ParticleField<double>;
+  template class ParticleField<unsigned int>;
+#define DCMPM_INSTANTIATE(dim)                                  \
+  template class ParticleField<Point<dim>>;                     \
+  template class ParticleField<Tensor<1, dim>>;                 \
+  template class ParticleField<Tensor<2, dim>>;                 \
+  template class ParticleField<SymmetricTensor<2, dim>>;        \
+  template class ParticleStore<dim>;
+  DCMPM_INSTANTIATE(1)
+  DCMPM_INSTANTIATE(2)
+  DCMPM_INSTANTIATE(3)
+#undef DCMPM_INSTANTIATE
 } // namespace dcmpm

@@ -2,6 +2,7 @@
 #include <dcmpm/checkpoint.h>
 #include <dcmpm/exceptions.h>
 #include <dcmpm/expressions.h>
+#include <dcmpm/material/stress_update.h>
 #include <dcmpm/output.h>
 #include <dcmpm/simulator.h>
 
@@ -76,7 +77,7 @@ namespace dcmpm
     , communicator(communicator)
     , n_processes(Utilities::MPI::n_mpi_processes(communicator))
     , grid(parameters.mesh, parameters.input_directory, communicator)
-    , materials(create_materials<dim>(parameters))
+    , materials(Material::create_models<dim>(parameters))
     , boundary_conditions(grid, parameters.boundary)
     , mass_solver(grid,
                   parameters.algorithm.mass_matrix,
@@ -91,6 +92,13 @@ namespace dcmpm
                                      << parameters.simulation.dimension);
     if (parameters.simulation.geometry == Geometry::axisymmetric)
       check_half_plane(grid);
+    // The particle fields: the hoop stress is written only where it means
+    // something; the models add their state before any particle exists.
+    particles.set_output("hoop_stress",
+                         parameters.simulation.geometry ==
+                           Geometry::axisymmetric);
+    for (const auto &model : materials)
+      model->declare_particle_fields(particles);
     timer      = std::make_unique<TimerOutput>(std::cout,
                                           TimerOutput::never,
                                           TimerOutput::wall_times);
@@ -202,10 +210,8 @@ namespace dcmpm
   Simulator<dim>::cfl_limit() const
   {
     double fastest = 0;
-    for (unsigned int p = 0; p < particles.size(); ++p)
-      fastest = std::max(fastest,
-                         materials[particles.body[p]].wave_speed() +
-                           particles.velocity[p].norm());
+    for (unsigned int b = 0; b < materials.size(); ++b)
+      fastest = std::max(fastest, materials[b]->max_signal_speed(particles, b));
     return grid.minimum_cell_size() /
            Utilities::MPI::max(fastest, communicator);
   }
@@ -402,7 +408,14 @@ namespace dcmpm
     // The owners weighted their nodes; the ghost copies follow.
     if (n_processes > 1)
       grid.update_ghosts(&nodes.weighted_velocity[0][0], dim);
-    transfer.update_stresses(grid, nodes, materials, dt, particles);
+    const Material::StressUpdateData<dim> data{grid,
+                                               transfer,
+                                               nodes,
+                                               dt,
+                                               transfer.is_axisymmetric(),
+                                               materials.size() == 1};
+    for (unsigned int b = 0; b < materials.size(); ++b)
+      materials[b]->update_stresses(data, b, particles);
   }
 
 
@@ -526,7 +539,7 @@ namespace dcmpm
     // Cell weights: p4est's 1000 per cell plus the particles' share.
     const unsigned int  particle_weight = parameters.parallel.particle_weight;
     ParticleStore<dim> &old             = particles;
-    ParticleStore<dim>  moved;
+    ParticleStore<dim>  moved           = particles.empty_copy();
     grid.repartition(
       [&](const unsigned int c) {
         return particle_weight *
@@ -695,15 +708,11 @@ namespace dcmpm
   {
     const bool root = (Utilities::MPI::this_mpi_process(communicator) == 0);
     ConditionalOStream pcout(std::cout, root && parameters.output.progress);
-    const bool         axisymmetric =
-      parameters.simulation.geometry == Geometry::axisymmetric;
     const std::unique_ptr<OutputWriter<dim>> writer =
       resumed ? std::make_unique<OutputWriter<dim>>(parameters.output,
-                                                    axisymmetric,
                                                     communicator,
                                                     progress.series) :
                 std::make_unique<OutputWriter<dim>>(parameters.output,
-                                                    axisymmetric,
                                                     communicator);
     History<dim> history(parameters.output.directory + "/history.csv",
                          probe_id >= 0,

@@ -28,9 +28,9 @@ namespace dcmpm
                                       &gradients[p * nodes_per_cell]);
     if (axisymmetric)
       {
-        radius.resize(n);
+        radius_.resize(n);
         for (unsigned int p = 0; p < n; ++p)
-          radius[p] = particles.position[p][0];
+          radius_[p] = particles.position[p][0];
       }
   }
 
@@ -48,7 +48,7 @@ namespace dcmpm
         const double         *N          = &values[p * nodes_per_cell];
         const Tensor<1, dim> *dN         = &gradients[p * nodes_per_cell];
         const double          m          = particles.mass[p];
-        const Tensor<1, dim>  mu         = m * particles.velocity[p];
+        const Tensor<1, dim>  momentum   = m * particles.velocity[p];
         // -v_p sigma_p, so that the force is (v sigma) applied to grad S.
         const Tensor<2, dim> vs =
           -particles.volume[p] * Tensor<2, dim>(particles.stress[p]);
@@ -56,14 +56,14 @@ namespace dcmpm
         // axis, f_i,r -= v_p sigma_thetatheta S_i(x_p) / r_p.
         const double hoop_force =
           axisymmetric ?
-            -particles.volume[p] * particles.hoop_stress[p] / radius[p] :
+            -particles.volume[p] * particles.hoop_stress[p] / radius_[p] :
             0.0;
         for (unsigned int v = 0; v < nodes_per_cell; ++v)
           {
             const unsigned int i = cell_nodes[v];
             nodes.mass[i] += m * N[v];
             nodes.touched[i] = 1;
-            nodes.momentum[i] += N[v] * mu;
+            nodes.momentum[i] += N[v] * momentum;
             nodes.internal_force[i] += vs * dN[v];
             if (axisymmetric)
               nodes.internal_force[i][0] += hoop_force * N[v];
@@ -102,58 +102,6 @@ namespace dcmpm
         particles.position[p] += (0.5 * dt) * u_mean;
       }
     return sums;
-  }
-
-
-
-  template <int dim>
-  double
-  Transfer<dim>::update_stresses(
-    const BackgroundGrid<dim>             &grid,
-    const NodeFields<dim>                 &nodes,
-    const std::vector<LinearElastic<dim>> &materials,
-    const double                           dt,
-    ParticleStore<dim>                    &particles) const
-  {
-    double added_energy = 0;
-    for (unsigned int p = 0; p < particles.size(); ++p)
-      {
-        const auto           &cell_nodes = grid.cell_nodes(particles.cell[p]);
-        const Tensor<1, dim> *dN         = &gradients[p * nodes_per_cell];
-        Tensor<2, dim>        L;
-        for (unsigned int v = 0; v < nodes_per_cell; ++v)
-          L += outer_product(nodes.weighted_velocity[cell_nodes[v]], dN[v]);
-
-        // The hoop strain rate u_r / r_p of an axisymmetric run, from the
-        // same weighted velocities as L.
-        double hoop_rate = 0;
-        if (axisymmetric)
-          {
-            const double *N        = &values[p * nodes_per_cell];
-            double        u_radial = 0;
-            for (unsigned int v = 0; v < nodes_per_cell; ++v)
-              u_radial += N[v] * nodes.weighted_velocity[cell_nodes[v]][0];
-            hoop_rate = u_radial / radius[p];
-          }
-        const double energy_density =
-          materials[particles.body[p]].update_stress(
-            particles.stress[p],
-            L,
-            dt,
-            axisymmetric ? &particles.hoop_stress[p] : nullptr,
-            hoop_rate);
-        const double energy = particles.volume[p] * energy_density;
-        particles.strain_energy[p] += energy;
-        added_energy += energy;
-
-        const Tensor<2, dim> increment = unit_symmetric_tensor<dim>() + dt * L;
-        const double         volume_ratio =
-          determinant(increment) * (1 + dt * hoop_rate);
-        particles.volume[p] *= volume_ratio;
-        particles.deformation_gradient[p] =
-          increment * particles.deformation_gradient[p];
-      }
-    return added_energy;
   }
 
 

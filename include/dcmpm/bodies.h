@@ -1,7 +1,6 @@
 #ifndef dcmpm_bodies_h
 #define dcmpm_bodies_h
 
-#include <dcmpm/material.h>
 #include <dcmpm/parameters.h>
 
 #include <vector>
@@ -29,10 +28,6 @@ namespace dcmpm
                    const BackgroundGrid<dim> &grid,
                    ParticleStore<dim>        &particles);
 
-  /// The material of each body, indexed by body id.
-  template <int dim>
-  std::vector<LinearElastic<dim>>
-  create_materials(const Parameters &parameters);
 } // namespace dcmpm
 
 #endif

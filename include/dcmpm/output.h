@@ -57,13 +57,12 @@ namespace dcmpm
   {
   public:
     /**
-     * With @p axisymmetric the particle files carry the hoop stress too. In
-     * a parallel run (more than one process in @p communicator) every
+     * The particle files carry the fields of the ParticleStore flagged for
+     * output (FieldFlags::vtu, FieldFlags::table). In a parallel run (more than one process in @p communicator) every
      * process writes its own NAME-NNNNN.RRRR.vtu and process 0 the
      * NAME-NNNNN.pvtu record and the .pvd series.
      */
     explicit OutputWriter(const OutputParameters &parameters,
-                          const bool              axisymmetric = false,
                           const MPI_Comm          communicator = MPI_COMM_SELF);
 
     /**
@@ -72,7 +71,6 @@ namespace dcmpm
      * series.n_written on, left by the interrupted run, are deleted).
      */
     OutputWriter(const OutputParameters &parameters,
-                 const bool              axisymmetric,
                  const MPI_Comm          communicator,
                  const OutputSeries     &series);
 
@@ -107,7 +105,6 @@ namespace dcmpm
                  DataComponentInterpretation::DataComponentInterpretation>>;
 
     OutputParameters parameters;
-    bool             axisymmetric;
     MPI_Comm         communicator;
     unsigned int     this_process;
     unsigned int     n_processes;
@@ -127,10 +124,10 @@ namespace dcmpm
                        const Ranges                   &ranges) const;
 
     std::vector<std::string>
-    particle_names() const;
+    particle_names(const ParticleStore<dim> &particles) const;
 
     Ranges
-    particle_ranges() const;
+    particle_ranges(const ParticleStore<dim> &particles) const;
 
     std::vector<std::string>
     grid_names() const;

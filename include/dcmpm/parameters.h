@@ -2,6 +2,7 @@
 #define dcmpm_parameters_h
 
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -186,8 +187,9 @@ namespace dcmpm
     unsigned int particles_per_direction = 2;
     double       density                 = 1.0;
     double       volume_fraction         = 1.0;
-    double       youngs_modulus          = 1.0;
-    double       poisson_ratio           = 0.0;
+    /// The name of the body's material model (see Material::Interface);
+    /// its entries are read by the model from Parameters::handler.
+    std::string material = "linear elastic";
     /// dim components separated by ';', in x, y, z.
     std::string initial_velocity = "0; 0; 0";
     std::string constants;
@@ -276,6 +278,14 @@ namespace dcmpm
     StableStepParameters        stable_step;
     ParallelParameters          parallel;
     CheckpointParameters        checkpoint;
+
+    /**
+     * The handler the values were read from. Plugins (the material models)
+     * read their own subsections from it when the simulator creates them;
+     * null for parameters filled in by a program (the plugins then take
+     * their defaults).
+     */
+    std::shared_ptr<dealii::ParameterHandler> handler;
 
     /// Directory of the parameter file; relative file names start here.
     std::string input_directory = ".";

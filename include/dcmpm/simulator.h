@@ -6,7 +6,7 @@
 #include <dcmpm/diagnostics.h>
 #include <dcmpm/distribution_coefficients.h>
 #include <dcmpm/mass_solver.h>
-#include <dcmpm/material.h>
+#include <dcmpm/material/interface.h>
 #include <dcmpm/node_fields.h>
 #include <dcmpm/output.h>
 #include <dcmpm/parameters.h>
@@ -223,7 +223,8 @@ namespace dcmpm
     const unsigned int              n_processes;
     BackgroundGrid<dim>             grid;
     ParticleStore<dim>              particles;
-    std::vector<LinearElastic<dim>> materials;
+    /// The material model of each body (entry b: `Body b`).
+    std::vector<std::unique_ptr<Material::Interface<dim>>> materials;
     BoundaryConditions<dim>         boundary_conditions;
     NodeFields<dim>                 nodes;
     DistributionCoefficients        coefficients;

@@ -1,7 +1,6 @@
 #ifndef dcmpm_transfer_h
 #define dcmpm_transfer_h
 
-#include <dcmpm/material.h>
 #include <dcmpm/node_fields.h>
 #include <dcmpm/shape_functions.h>
 
@@ -69,26 +68,32 @@ namespace dcmpm
                       const double               dt,
                       ParticleStore<dim>        &particles) const;
 
-    /**
-     * Stress update after the Lagrangian step (section 4.2, end): the
-     * velocity gradient L_p = sum_l u_hat_l (x) grad S_l(x_p^n) from the
-     * DC-weighted velocities u_hat = nodes.weighted_velocity (eqs. 28-29
-     * with u^n replaced by u^L), then the material's stress rate, the
-     * volume v_p *= det(I + dt L_p), F_p = (I + dt L_p) F_p and the strain
-     * energy. Returns the strain energy added in this step.
-     */
-    double
-    update_stresses(const BackgroundGrid<dim>             &grid,
-                    const NodeFields<dim>                 &nodes,
-                    const std::vector<LinearElastic<dim>> &materials,
-                    const double                           dt,
-                    ParticleStore<dim>                    &particles) const;
-
     /// S_i(x_p) for particle @p p (nodes_per_cell values).
     const double *
     shape_values(const unsigned int p) const
     {
       return &values[p * nodes_per_cell];
+    }
+
+    /// grad S_i(x_p) for particle @p p (nodes_per_cell values).
+    const Tensor<1, dim> *
+    shape_gradients(const unsigned int p) const
+    {
+      return &gradients[p * nodes_per_cell];
+    }
+
+    /// r_p^n of particle @p p (axisymmetric runs only).
+    double
+    radius(const unsigned int p) const
+    {
+      return radius_[p];
+    }
+
+    /// Whether the (r, z) equations are used.
+    bool
+    is_axisymmetric() const
+    {
+      return axisymmetric;
     }
 
   private:
@@ -98,7 +103,7 @@ namespace dcmpm
     /// r_p^n = x_p[0] at the start of the step (axisymmetric runs only):
     /// the hoop terms of P2G and of the stress update must use the same
     /// radius for the stress power to balance the work of the hoop force.
-    std::vector<double> radius;
+    std::vector<double> radius_;
   };
 } // namespace dcmpm
 

@@ -38,9 +38,11 @@ subsection Body 0
   set Center = 0.513, 0.494
   set Radius = 0.2
   set Density = 1000
-  set Young's modulus = 1000
-  set Poisson's ratio = 0.3
   set Initial velocity = 0.1 - 2 * (y - 0.494); 0.05 + 2 * (x - 0.513)
+  subsection Linear elastic
+    set Young's modulus = 1000
+    set Poisson's ratio = 0.3
+  end
 end
 subsection Output
   set Directory = results

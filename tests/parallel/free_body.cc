@@ -59,9 +59,11 @@ subsection Body 0
   set Center = 0.513, 0.494
   set Radius = 0.2
   set Density = 1000
-  set Young's modulus = 1000
-  set Poisson's ratio = 0.3
   set Initial velocity = 0.1 - 2 * (y - 0.494); 0.05 + 2 * (x - 0.513)
+  subsection Linear elastic
+    set Young's modulus = 1000
+    set Poisson's ratio = 0.3
+  end
 end
 subsection Parallel
   set Load balancing interval = 10
@@ -91,9 +93,11 @@ subsection Body 0
   set Center = 0.4, 0.5
   set Radius = 0.25
   set Density = 1000
-  set Young's modulus = 1000
-  set Poisson's ratio = 0.3
   set Initial velocity = 1.0 - 2 * (y - 0.5); 2 * (x - 0.4)
+  subsection Linear elastic
+    set Young's modulus = 1000
+    set Poisson's ratio = 0.3
+  end
 end
 subsection Parallel
   set Load balancing interval = 10
@@ -116,9 +120,11 @@ subsection Body 0
   set Center = 0.45, 0.5, 0.52
   set Radius = 0.25
   set Density = 1000
-  set Young's modulus = 1000
-  set Poisson's ratio = 0.3
   set Initial velocity = 0.2; 0.1 - (z - 0.52); 0.05 + (y - 0.5)
+  subsection Linear elastic
+    set Young's modulus = 1000
+    set Poisson's ratio = 0.3
+  end
 end
 )");
 }

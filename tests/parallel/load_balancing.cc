@@ -36,9 +36,11 @@ subsection Body 0
   set Box lower corner = 0.2, 0.05
   set Box upper corner = 0.8, 1.45
   set Density = 1
-  set Young's modulus = 10
-  set Poisson's ratio = 0.25
   set Initial velocity = 0; 1.2
+  subsection Linear elastic
+    set Young's modulus = 10
+    set Poisson's ratio = 0.25
+  end
 end
 )";
   const auto        imbalance = [](const Run &r) {

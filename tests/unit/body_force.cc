@@ -39,9 +39,11 @@ subsection Body 0
   set Box lower corner = 0.33, 0.55
   set Box upper corner = 0.61, 0.87
   set Density = 1000
-  set Young's modulus = 1e5
-  set Poisson's ratio = 0.25
   set Initial velocity = 0.5; 1.0
+  subsection Linear elastic
+    set Young's modulus = 1e5
+    set Poisson's ratio = 0.25
+  end
 end
 )");
   Simulator<2>          simulator(parameters);

@@ -44,9 +44,11 @@ subsection Body 0
   set Center = 0.52, 0.49
   set Radius = 0.25
   set Density = 1000
-  set Young's modulus = 1000
-  set Poisson's ratio = 0.3
   set Initial velocity = 0.1 - 2 * (y - 0.49); 2 * (x - 0.52)
+  subsection Linear elastic
+    set Young's modulus = 1000
+    set Poisson's ratio = 0.3
+  end
 end
 subsection Output
   set Directory = results-checkpoint
@@ -247,9 +249,11 @@ subsection Body 0
   set Center = 0.52, 0.49, 0.51
   set Radius = 0.25
   set Density = 1000
-  set Young's modulus = 1000
-  set Poisson's ratio = 0.3
   set Initial velocity = -2 * (y - 0.49); 2 * (x - 0.52); 0.1
+  subsection Linear elastic
+    set Young's modulus = 1000
+    set Poisson's ratio = 0.3
+  end
 end
 subsection Output
   set Directory = results-3d

@@ -66,9 +66,11 @@ subsection Body 0
   set Box lower corner = 0.3, 0.27
   set Box upper corner = 0.71, 0.66
   set Density = 1000
-  set Young's modulus = 1000
-  set Poisson's ratio = 0.3
   set Initial velocity = 0.1 - 2 * (y - 0.494) + 0.3 * x * x; 0.05 + 2 * (x - 0.513)
+  subsection Linear elastic
+    set Young's modulus = 1000
+    set Poisson's ratio = 0.3
+  end
 end
 )"));
         const auto  &particles      = simulator.get_particles();

@@ -58,9 +58,11 @@ subsection Body 0
   set Radius = 0.3
   set Inner radius = 0.15
   set Density = 10
-  set Young's modulus = 100
-  set Poisson's ratio = 0.2
   set Initial velocity = 0.1 * (x - 0.5); 0.1 * (y - 0.5)
+  subsection Linear elastic
+    set Young's modulus = 100
+    set Poisson's ratio = 0.2
+  end
 end
 subsection Output
   set Directory = results-output-test

@@ -18,6 +18,8 @@
 
 #include <dcmpm/background_grid.h>
 #include <dcmpm/bodies.h>
+#include <dcmpm/material/linear_elastic.h>
+#include <dcmpm/material/stress_update.h>
 #include <dcmpm/node_fields.h>
 #include <dcmpm/parameters.h>
 #include <dcmpm/particle_store.h>
@@ -55,15 +57,19 @@ subsection Body 0
   set Box lower corner = 1, 0.5
   set Box upper corner = 2, 1.5
   set Density = 2
-  set Young's modulus = 1000
-  set Poisson's ratio = 0.25
+  subsection Linear elastic
+    set Young's modulus = 1000
+    set Poisson's ratio = 0.25
+  end
 end
 )");
   BackgroundGrid<2> grid(parameters.mesh, ".", MPI_COMM_WORLD);
   ParticleStore<2>  particles;
   create_particles(parameters, grid, particles);
-  const std::vector<LinearElastic<2>> materials =
-    create_materials<2>(parameters);
+  const std::vector<std::unique_ptr<Material::Interface<2>>> materials =
+    Material::create_models<2>(parameters);
+  const auto &elastic =
+    dynamic_cast<const Material::LinearElastic<2> &>(*materials[0]);
 
   // Ring volumes and masses.
   double volume = 0, mass = 0;
@@ -132,8 +138,10 @@ end
   for (unsigned int i = 0; i < grid.n_nodes(); ++i)
     nodes.weighted_velocity[i][0] = rate * grid.node_position(i)[0];
   const std::vector<double> old_volume = particles.volume;
-  transfer.update_stresses(grid, nodes, materials, dt, particles);
-  const double lambda = materials[0].lambda(), mu = materials[0].mu();
+  elastic.update_stresses({grid, transfer, nodes, dt, true, true},
+                          0,
+                          particles);
+  const double lambda = elastic.lambda(), mu = elastic.shear_modulus();
   const double expected_radial = dt * rate * (2 * lambda + 2 * mu);
   const double expected_axial  = dt * rate * 2 * lambda;
   double       stress_error = 0, volume_error = 0;

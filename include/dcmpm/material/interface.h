@@ -1,0 +1,166 @@
+#ifndef dcmpm_material_interface_h
+#define dcmpm_material_interface_h
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace dealii
+{
+  class ParameterHandler;
+}
+
+namespace dcmpm
+{
+  struct Parameters;
+  template <int dim>
+  class ParticleStore;
+
+  /**
+   * Material models: the constitutive law of a body, chosen by name with
+   * `set Material = <name>` in its subsection `Body n`, with the model's own
+   * entries in the subsection of that name (first letter upper case) inside
+   * `Body n`. doc/architecture.md walks through adding a model.
+   */
+  namespace Material
+  {
+    template <int dim>
+    struct StressUpdateData;
+
+    /**
+     * What the time loop asks of a material model. One object per body;
+     * every call covers all particles of that body, so the virtual call is
+     * paid once per body and step and the particle loop is compiled inside
+     * the model's own file (see stress_update.h).
+     */
+    template <int dim>
+    class Interface
+    {
+    public:
+      virtual ~Interface() = default;
+
+      /**
+       * Read the model's entries. @p prm has entered the model's subsection
+       * of `Body n`; @p reference_density is the body's rho^0 (its
+       * `Density`). Throws InputError for a value out of range, naming
+       * @p section (e.g. "Body 0/Linear elastic").
+       */
+      virtual void
+      parse_parameters(dealii::ParameterHandler &prm,
+                       const double              reference_density,
+                       const std::string        &section) = 0;
+
+      /**
+       * Register the per-particle state this model keeps (plastic strain,
+       * temperature, ...) with ParticleStore::declare_field(): the store
+       * then carries it through sorting, migration, load balancing,
+       * checkpoints and output. Called once, before particles are created;
+       * several bodies of one model share the fields. The default keeps no
+       * state beyond the stress.
+       */
+      virtual void
+      declare_particle_fields(ParticleStore<dim> &particles) const;
+
+      /**
+       * The largest signal speed max_p (c_p + |u_p|) over the particles of
+       * @p body (0 if it has none), c_p the particle's current dilatational
+       * wave speed: it sets the CFL step h_min / max (c_p + |u_p|).
+       */
+      virtual double
+      max_signal_speed(const ParticleStore<dim> &particles,
+                       const unsigned int        body) const = 0;
+
+      /**
+       * Advance the stress of every particle of @p body over the step from
+       * the DC-weighted velocity gradient (the paper's eqs. 28-29), together
+       * with the kinematic updates every model shares (volume, F): see
+       * for_each_particle() in stress_update.h. Returns the stress work
+       * sum_p v_p sigma_mid : D dt done in the step: it is added to each
+       * particle's strain_energy and so to the history's strain energy U
+       * (the stored and the dissipated part together).
+       */
+      virtual double
+      update_stresses(const StressUpdateData<dim> &data,
+                      const unsigned int           body,
+                      ParticleStore<dim>          &particles) const = 0;
+    };
+
+
+    /// One registered model.
+    struct ModelInfo
+    {
+      /// The name of `set Material = ...`.
+      std::string name;
+      /// One or two sentences for --print-parameters.
+      std::string description;
+      /// Declare the model's entries (prm has entered its subsection).
+      void (*declare_parameters)(dealii::ParameterHandler &prm);
+      std::unique_ptr<Interface<1>> (*create_1d)();
+      std::unique_ptr<Interface<2>> (*create_2d)();
+      std::unique_ptr<Interface<3>> (*create_3d)();
+    };
+
+    /**
+     * Add a model to the registry (use DCMPM_REGISTER_MATERIAL_MODEL).
+     * Returns true, so that the macro can keep the result in a static.
+     */
+    bool
+    register_model(const ModelInfo &info);
+
+    /// The registered models, sorted by name.
+    const std::vector<ModelInfo> &
+    registered_models();
+
+    /// The subsection of model @p name inside `Body n`: the name with its
+    /// first letter in upper case ("linear elastic" -> "Linear elastic").
+    std::string
+    subsection_name(const std::string &name);
+
+    /**
+     * Declare `Material` and every registered model's subsection; @p prm
+     * has entered a `Body n` subsection.
+     */
+    void
+    declare_parameters(dealii::ParameterHandler &prm);
+
+    /**
+     * The model of every body, created by name and parsed from
+     * Parameters::handler: entry b is the model of `Body b`. Throws
+     * InputError for a bad value of a model's entry.
+     */
+    template <int dim>
+    std::vector<std::unique_ptr<Interface<dim>>>
+    create_models(const Parameters &parameters);
+
+    /// create_models() for the dimension of the parameters, for the input
+    /// check of Parameters::read_file(); the models are discarded.
+    void
+    check_models(const Parameters &parameters);
+  } // namespace Material
+} // namespace dcmpm
+
+/**
+ * Register material model @p classname (a class template over dim derived
+ * from Material::Interface<dim> with a static
+ * `declare_parameters(ParameterHandler &)`) under @p name, in one .cc file.
+ */
+#define DCMPM_REGISTER_MATERIAL_MODEL(classname, name, description)        \
+  namespace                                                                \
+  {                                                                        \
+    const bool dcmpm_material_registered_##classname =                     \
+      ::dcmpm::Material::register_model(                                   \
+        {name,                                                             \
+         description,                                                      \
+         &classname<2>::declare_parameters,                                \
+         []() -> std::unique_ptr<::dcmpm::Material::Interface<1>> {        \
+           return std::make_unique<classname<1>>();                        \
+         },                                                                \
+         []() -> std::unique_ptr<::dcmpm::Material::Interface<2>> {        \
+           return std::make_unique<classname<2>>();                        \
+         },                                                                \
+         []() -> std::unique_ptr<::dcmpm::Material::Interface<3>> {        \
+           return std::make_unique<classname<3>>();                        \
+         }});                                                              \
+  }
+
+#endif

@@ -1,0 +1,96 @@
+#ifndef dcmpm_material_stress_update_h
+#define dcmpm_material_stress_update_h
+
+#include <dcmpm/background_grid.h>
+#include <dcmpm/node_fields.h>
+#include <dcmpm/particle_store.h>
+#include <dcmpm/transfer.h>
+
+#include <deal.II/base/symmetric_tensor.h>
+#include <deal.II/base/tensor.h>
+
+namespace dcmpm
+{
+  namespace Material
+  {
+    /// What a stress update reads: the step's grid state and size.
+    template <int dim>
+    struct StressUpdateData
+    {
+      const BackgroundGrid<dim> &grid;
+      /// The shape functions at x_p^n cached for this step (and r_p^n).
+      const Transfer<dim> &transfer;
+      /// nodes.weighted_velocity: sum_i C_li u_i^L (eq. 29).
+      const NodeFields<dim> &nodes;
+      double                 dt;
+      /// The (r, z) equations: the hoop strain rate u_r / r_p enters.
+      bool axisymmetric;
+      /// Every particle belongs to body 0: no test of the body per particle.
+      bool single_body;
+    };
+
+    /**
+     * The particle loop of every material model's update_stresses(),
+     * compiled into the model's file with its update inlined (the loop runs
+     * once per particle per step, a virtual call per particle would cost
+     * more than the update itself).
+     *
+     * For each particle p of @p body: the velocity gradient
+     * L_p = sum_l u_hat_l (x) grad S_l(x_p^n) from the DC-weighted
+     * Lagrangian velocities (section 4.2, eqs. 28-29 with u^n replaced by
+     * u^L) and, axisymmetric, the hoop rate u_hat_r / r_p^n; then
+     * `update(p, L, hoop_rate)`, which advances the particle's stress and
+     * returns the stress power density times dt; then the shared kinematics:
+     * the strain energy (eq. 31), v_p *= det(I + dt L_p) (1 + dt u_r / r_p)
+     * and F_p = (I + dt L_p) F_p. Returns the stress work added.
+     */
+    template <int dim, typename ParticleUpdate>
+    inline double
+    for_each_particle(const StressUpdateData<dim> &data,
+                      const unsigned int           body,
+                      ParticleStore<dim>          &particles,
+                      const ParticleUpdate        &update)
+    {
+      constexpr unsigned int nodes_per_cell = Q1<dim>::n_nodes;
+      const std::vector<Tensor<1, dim>> &u_hat = data.nodes.weighted_velocity;
+      const double                       dt    = data.dt;
+      double                             added_energy = 0;
+      for (unsigned int p = 0; p < particles.size(); ++p)
+        {
+          if (!data.single_body && particles.body[p] != body)
+            continue;
+          const auto &cell_nodes = data.grid.cell_nodes(particles.cell[p]);
+          const Tensor<1, dim> *dN = data.transfer.shape_gradients(p);
+          Tensor<2, dim>        L;
+          for (unsigned int v = 0; v < nodes_per_cell; ++v)
+            L += outer_product(u_hat[cell_nodes[v]], dN[v]);
+
+          // The hoop strain rate u_r / r_p of an axisymmetric run, from the
+          // same weighted velocities as L.
+          double hoop_rate = 0;
+          if (data.axisymmetric)
+            {
+              const double *N        = data.transfer.shape_values(p);
+              double        u_radial = 0;
+              for (unsigned int v = 0; v < nodes_per_cell; ++v)
+                u_radial += N[v] * u_hat[cell_nodes[v]][0];
+              hoop_rate = u_radial / data.transfer.radius(p);
+            }
+          const double energy = particles.volume[p] * update(p, L, hoop_rate);
+          particles.strain_energy[p] += energy;
+          added_energy += energy;
+
+          const Tensor<2, dim> increment =
+            unit_symmetric_tensor<dim>() + dt * L;
+          const double volume_ratio =
+            determinant(increment) * (1 + dt * hoop_rate);
+          particles.volume[p] *= volume_ratio;
+          particles.deformation_gradient[p] =
+            increment * particles.deformation_gradient[p];
+        }
+      return added_energy;
+    }
+  } // namespace Material
+} // namespace dcmpm
+
+#endif

@@ -1,0 +1,106 @@
+#include <dcmpm/exceptions.h>
+#include <dcmpm/material/linear_elastic.h>
+#include <dcmpm/material/stress_update.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+namespace dcmpm
+{
+  namespace Material
+  {
+    template <int dim>
+    void
+    LinearElastic<dim>::declare_parameters(ParameterHandler &prm)
+    {
+      prm.declare_entry("Young's modulus",
+                        "1",
+                        Patterns::Double(),
+                        "Young's modulus E (> 0). With 'Density' it sets the "
+                        "dilatational wave speed sqrt((lambda + 2 mu) / rho) "
+                        "(sqrt(E / rho) in 1D) and so the CFL step.");
+      prm.declare_entry("Poisson's ratio",
+                        "0",
+                        Patterns::Double(),
+                        "Poisson's ratio nu, in [0, 0.5). 2D is plane "
+                        "strain.");
+    }
+
+
+
+    template <int dim>
+    void
+    LinearElastic<dim>::parse_parameters(ParameterHandler  &prm,
+                                         const double       reference_density,
+                                         const std::string &section)
+    {
+      density        = reference_density;
+      youngs_modulus = prm.get_double("Young's modulus");
+      poisson_ratio  = prm.get_double("Poisson's ratio");
+      DCMPM_CHECK_INPUT(youngs_modulus > 0,
+                        section << "/Young's modulus must be positive, not "
+                                << youngs_modulus << ".");
+      DCMPM_CHECK_INPUT(poisson_ratio >= 0 && poisson_ratio < 0.5,
+                        section << "/Poisson's ratio must lie in [0, 0.5), not "
+                                << poisson_ratio << ".");
+    }
+
+
+
+    template <int dim>
+    double
+    LinearElastic<dim>::max_signal_speed(const ParticleStore<dim> &particles,
+                                         const unsigned int body) const
+    {
+      const double c       = wave_speed();
+      double       fastest = 0;
+      for (unsigned int p = 0; p < particles.size(); ++p)
+        if (particles.body[p] == body)
+          fastest = std::max(fastest, c + particles.velocity[p].norm());
+      return fastest;
+    }
+
+
+
+    template <int dim>
+    double
+    LinearElastic<dim>::update_stresses(const StressUpdateData<dim> &data,
+                                        const unsigned int           body,
+                                        ParticleStore<dim> &particles) const
+    {
+      const double dt = data.dt;
+      if (data.axisymmetric)
+        return for_each_particle(
+          data,
+          body,
+          particles,
+          [&](const unsigned int    p,
+              const Tensor<2, dim> &L,
+              const double          hoop_rate) {
+            return update_stress(particles.stress[p],
+                                 L,
+                                 dt,
+                                 &particles.hoop_stress[p],
+                                 hoop_rate);
+          });
+      return for_each_particle(
+        data,
+        body,
+        particles,
+        [&](const unsigned int p, const Tensor<2, dim> &L, const double) {
+          return update_stress(particles.stress[p], L, dt);
+        });
+    }
+
+
+
+    template class LinearElastic<1>;
+    template class LinearElastic<2>;
+    template class LinearElastic<3>;
+
+    DCMPM_REGISTER_MATERIAL_MODEL(
+      LinearElastic,
+      "linear elastic",
+      "Linear elasticity with the Jaumann stress rate (plane strain in 2D, "
+      "a bar in 1D).")
+  } // namespace Material
+} // namespace dcmpm
