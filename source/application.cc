@@ -1,7 +1,7 @@
 #include <dcmpm/application.h>
 #include <dcmpm/checkpoint.h>
 #include <dcmpm/exceptions.h>
-#include <dcmpm/mass_solver.h>
+#include <dcmpm/mass_matrix/interface.h>
 #include <dcmpm/parameters.h>
 #include <dcmpm/simulator.h>
 #include <dcmpm/stable_step.h>

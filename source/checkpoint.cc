@@ -34,7 +34,10 @@ namespace dcmpm
       namespace fs = std::filesystem;
 
       const char *manifest_name = "manifest.txt";
-      const char *format_line   = "dcmpm checkpoint 1";
+      // Format 2: particle fields packed in the order of the ParticleStore
+      // field list, material entries in their own subsections.
+      const char *format_prefix = "dcmpm checkpoint ";
+      const char *format_line   = "dcmpm checkpoint 2";
 
       // CRC-32 of a whole file, read in blocks.
       std::uint32_t
@@ -83,6 +86,13 @@ namespace dcmpm
                  " (it is not a checkpoint, or its writing was cut short)";
         std::string line;
         std::getline(in, line);
+        if (line != format_line && line.rfind(format_prefix, 0) == 0)
+          return "is of checkpoint format " +
+                 line.substr(std::strlen(format_prefix)) +
+                 ", written by an earlier dcmpm; this dcmpm reads format " +
+                 std::string(format_line + std::strlen(format_prefix)) +
+                 " only (particle fields and material subsections changed): "
+                 "run the case again from its start";
         if (line != format_line)
           return "has a " + std::string(manifest_name) +
                  " that does not start with '" + format_line + "'";
@@ -391,17 +401,11 @@ namespace dcmpm
     // Per cell: with consistent mass the CG starting values at its nodes
     // (so that the resumed run iterates exactly as the stopped one would
     // have), then its particles.
-    const bool consistent = mass_solver.is_consistent();
-    grid.save(directory + "/mesh", [this, consistent](const unsigned int c) {
+    grid.save(directory + "/mesh", [this](const unsigned int c) {
       std::vector<char> bytes;
-      if (consistent)
+      if (mass_matrix->node_state_size() > 0)
         for (const unsigned int i : grid.cell_nodes(c))
-          {
-            const std::array<Tensor<1, dim>, 2> values =
-              mass_solver.warm_start(i);
-            const char *begin = reinterpret_cast<const char *>(values.data());
-            bytes.insert(bytes.end(), begin, begin + sizeof(values));
-          }
+          mass_matrix->save_node_state(i, bytes);
       particles.pack_cell(c, bytes);
       return bytes;
     });
@@ -489,39 +493,35 @@ namespace dcmpm
     }
 
     particles.clear();
-    const bool                  consistent = mass_solver.is_consistent();
-    std::vector<Tensor<1, dim>> velocity_guess, increment_guess;
+    // Per cell: the mass matrix's state at its nodes, then its particles.
+    const std::size_t state_size = mass_matrix->node_state_size();
+    std::vector<char> node_states;
     grid.load(directory + "/mesh",
               [&](const unsigned int c, const std::vector<char> &bytes) {
                 std::size_t position = 0;
-                if (consistent)
+                if (state_size > 0)
                   {
-                    velocity_guess.resize(grid.n_nodes());
-                    increment_guess.resize(grid.n_nodes());
+                    node_states.resize(grid.n_nodes() * state_size);
                     for (const unsigned int i : grid.cell_nodes(c))
                       {
-                        std::array<Tensor<1, dim>, 2> values;
-                        DCMPM_CHECK_INPUT(position + sizeof(values) <=
+                        DCMPM_CHECK_INPUT(position + state_size <=
                                             bytes.size(),
                                           "The checkpoint <"
                                             << directory
                                             << "> was not written by a "
                                                "consistent-mass run.");
-                        std::memcpy(values.data(),
+                        std::memcpy(node_states.data() + i * state_size,
                                     bytes.data() + position,
-                                    sizeof(values));
-                        position += sizeof(values);
-                        velocity_guess[i]  = values[0];
-                        increment_guess[i] = values[1];
+                                    state_size);
+                        position += state_size;
                       }
                   }
                 particles.unpack_cell(bytes, position, c);
               });
     particles.sort_by_cell(grid.n_cells());
     rebuild_node_structures();
-    if (consistent)
-      mass_solver.set_warm_start(std::move(velocity_guess),
-                                 std::move(increment_guess));
+    if (state_size > 0)
+      mass_matrix->load_node_states(node_states);
 
     try
       {

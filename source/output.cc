@@ -266,7 +266,7 @@ namespace dcmpm
                    nodes,
                    coefficients);
         series.grid_records
-          .emplace_back(time, write_piece_record("grid", grid_names(), {}));
+          .emplace_back(time, write_piece_record("grid", grid_names(nodes), {}));
         if (this_process == 0)
           write_pvd(parameters.directory + "/grid.pvd", series.grid_records);
       }
@@ -325,13 +325,20 @@ namespace dcmpm
 
   template <int dim>
   std::vector<std::string>
-  OutputWriter<dim>::grid_names() const
+  OutputWriter<dim>::grid_names(const NodeFields<dim> &nodes) const
   {
-    std::vector<std::string> names = {"node_mass",
-                                      "small_node",
-                                      "node_mass_ratio"};
-    for (unsigned int d = 0; d < dim; ++d)
-      names.push_back(std::string("node_velocity_") + axes[d]);
+    // The node fields flagged for output (a vector as one scalar per
+    // component), the DCA's small-node flag and mass ratio, the partition.
+    std::vector<std::string> names;
+    for (const auto &field : nodes.field_list())
+      if (field->flags & NodeFieldFlags::output)
+        for (unsigned int c = 0; c < field->n_components(); ++c)
+          names.push_back(field->output_name +
+                          (field->n_components() > 1 ?
+                             std::string("_") + axes[c] :
+                             std::string()));
+    names.emplace_back("small_node");
+    names.emplace_back("node_mass_ratio");
     if (n_processes > 1)
       names.emplace_back("subdomain");
     return names;
@@ -456,29 +463,35 @@ namespace dcmpm
     const VectorType        model(dof_handler.locally_owned_dofs(),
                            relevant,
                            grid.get_communicator());
-    VectorType              mass(model), small(model), ratio(model);
-    std::vector<VectorType> velocity(dim, model);
+    // In the order of grid_names(): the node fields, small_node,
+    // node_mass_ratio.
+    const std::vector<std::string> names = grid_names(nodes);
+    std::vector<VectorType>        columns;
+    for (const auto &field : nodes.field_list())
+      if (field->flags & NodeFieldFlags::output)
+        for (unsigned int c = 0; c < field->n_components(); ++c)
+          {
+            columns.push_back(model);
+            for (unsigned int i = 0; i < grid.n_owned_nodes(); ++i)
+              columns.back()[grid.global_node(i)] = field->component(i, c);
+          }
+    columns.push_back(model);
+    columns.push_back(model);
+    VectorType &small = columns[columns.size() - 2];
+    VectorType &ratio = columns.back();
     for (unsigned int i = 0; i < grid.n_owned_nodes(); ++i)
       {
         const auto g = grid.global_node(i);
-        mass[g]      = nodes.mass[i];
         small[g]     = coefficients.is_small(i) ? 1 : 0;
         ratio[g]     = coefficients.mass_ratio(i);
-        for (unsigned int d = 0; d < dim; ++d)
-          velocity[d][g] = nodes.lagrangian_velocity[i][d];
       }
-    for (VectorType *v : {&mass, &small, &ratio})
-      v->update_ghost_values();
-    for (VectorType &v : velocity)
-      v.update_ghost_values();
     DataOut<dim> data_out;
     data_out.attach_dof_handler(grid.get_dof_handler());
-    data_out.add_data_vector(mass, "node_mass");
-    data_out.add_data_vector(small, "small_node");
-    data_out.add_data_vector(ratio, "node_mass_ratio");
-    for (unsigned int d = 0; d < dim; ++d)
-      data_out.add_data_vector(velocity[d],
-                               std::string("node_velocity_") + axes[d]);
+    for (unsigned int k = 0; k < columns.size(); ++k)
+      {
+        columns[k].update_ghost_values();
+        data_out.add_data_vector(columns[k], names[k]);
+      }
     Vector<float> subdomain(grid.get_triangulation().n_active_cells());
     if (n_processes > 1)
       {

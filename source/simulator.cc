@@ -79,11 +79,12 @@ namespace dcmpm
     , grid(parameters.mesh, parameters.input_directory, communicator)
     , materials(Material::create_models<dim>(parameters))
     , boundary_conditions(grid, parameters.boundary)
-    , mass_solver(grid,
-                  parameters.algorithm.mass_matrix,
-                  parameters.consistent_mass,
-                  boundary_conditions.constrained_components(grid.n_nodes()),
-                  communicator)
+    , mass_matrix(MassMatrix::create(
+        grid,
+        parameters.algorithm.mass_matrix,
+        parameters.consistent_mass,
+        boundary_conditions.constrained_components(grid.n_nodes()),
+        communicator))
     , transfer(parameters.simulation.geometry == Geometry::axisymmetric)
     , monitor(parameters.stability)
   {
@@ -241,33 +242,13 @@ namespace dcmpm
     if (n_processes > 1)
       {
         // Nodes on partition boundaries got sums from the particles of
-        // several processes: add them up, in one exchange of
-        // (mass, touched, momentum, force) per node.
-        constexpr unsigned int n_values = 2 + 2 * dim;
-        std::vector<double>    buffer(n_values * grid.n_nodes());
-        for (unsigned int i = 0; i < grid.n_nodes(); ++i)
-          {
-            double *b = &buffer[n_values * i];
-            b[0]      = nodes.mass[i];
-            b[1]      = nodes.touched[i];
-            for (unsigned int d = 0; d < dim; ++d)
-              {
-                b[2 + d]       = nodes.momentum[i][d];
-                b[2 + dim + d] = nodes.internal_force[i][d];
-              }
-          }
-        grid.sum_over_processes(buffer.data(), n_values);
-        for (unsigned int i = 0; i < grid.n_nodes(); ++i)
-          {
-            const double *b  = &buffer[n_values * i];
-            nodes.mass[i]    = b[0];
-            nodes.touched[i] = (b[1] > 0);
-            for (unsigned int d = 0; d < dim; ++d)
-              {
-                nodes.momentum[i][d]       = b[2 + d];
-                nodes.internal_force[i][d] = b[2 + dim + d];
-              }
-          }
+        // several processes: add them up, every particle-sum field in one
+        // exchange.
+        std::vector<double> buffer;
+        nodes.pack_particle_sums(buffer, grid.n_nodes());
+        grid.sum_over_processes(buffer.data(),
+                                nodes.n_particle_sum_components());
+        nodes.unpack_particle_sums(buffer, grid.n_nodes());
       }
   }
 
@@ -278,8 +259,8 @@ namespace dcmpm
   Simulator<dim>::compute_node_velocities()
   {
     TimerOutput::Scope t(*timer, "3 mass solve: node velocities");
-    mass_solver.assemble(grid, particles, transfer, nodes, coefficients);
-    mass_solver.project_velocities(nodes);
+    mass_matrix->assemble(grid, particles, transfer, nodes, coefficients);
+    mass_matrix->project_velocities(nodes);
     boundary_conditions.apply(nodes.velocity);
 
     // External force m_i b(x_i, t): stays at its node (not distributed).
@@ -344,7 +325,7 @@ namespace dcmpm
   Simulator<dim>::update_lagrangian_velocities(const double dt)
   {
     TimerOutput::Scope t(*timer, "4 mass solve: Lagrangian velocities");
-    mass_solver.solve_lagrangian_velocities(nodes, dt);
+    mass_matrix->solve_lagrangian_velocities(nodes, dt);
     boundary_conditions.apply(nodes.lagrangian_velocity);
 
     // Work of the body forces over the step with the mid-step velocity
@@ -391,7 +372,7 @@ namespace dcmpm
       nodes.velocity_change[i] =
         nodes.lagrangian_velocity[i] - nodes.velocity[i];
     record.dissipation =
-      0.5 * (mass_solver.energy_norm(nodes.velocity_change, nodes.mass) -
+      0.5 * (mass_matrix->energy_norm(nodes.velocity_change, nodes.mass) -
              sums.change_squared);
     record.cumulative_dissipation += record.dissipation;
   }
@@ -565,7 +546,7 @@ namespace dcmpm
   Simulator<dim>::rebuild_node_structures()
   {
     boundary_conditions = BoundaryConditions<dim>(grid, parameters.boundary);
-    mass_solver.reinit(grid,
+    mass_matrix->reinit(grid,
                        boundary_conditions.constrained_components(
                          grid.n_nodes()),
                        communicator);
@@ -634,8 +615,8 @@ namespace dcmpm
     record.n_small_nodes =
       Utilities::MPI::sum(coefficients.n_small_nodes(), communicator);
     record.n_particles   = Utilities::MPI::sum(particles.size(), communicator);
-    record.cg_iterations = mass_solver.last_iterations();
-    record.cg_residual   = mass_solver.last_residual();
+    record.cg_iterations = mass_matrix->last_iterations();
+    record.cg_residual   = mass_matrix->last_residual();
     if (probe_id >= 0)
       {
         // The probe lives on one process; the others add zero. Particles
@@ -745,11 +726,7 @@ namespace dcmpm
                                      communicator)
               << " ghost nodes per process), ";
       }
-    pcout << (mass_solver.is_consistent() ?
-                (parameters.consistent_mass.lump_small_nodes ?
-                   "consistent mass (small nodes lumped), " :
-                   "consistent mass, ") :
-                "lumped mass, ");
+    pcout << mass_matrix->description() << ", ";
     if (dca)
       pcout << "distribution coefficients (alpha = "
             << parameters.algorithm.small_mass_threshold << ")";

@@ -130,7 +130,7 @@ namespace dcmpm
     particle_ranges(const ParticleStore<dim> &particles) const;
 
     std::vector<std::string>
-    grid_names() const;
+    grid_names(const NodeFields<dim> &nodes) const;
 
     void
     write_particles(const std::string        &filename,

@@ -310,6 +310,15 @@ namespace dcmpm
       return static_cast<ParticleField<T> &>(*fields[index]).values;
     }
 
+    /// The values of field @p index (from declare_field()) of type @p T.
+    template <typename T>
+    const std::vector<T> &
+    field(const unsigned int index) const
+    {
+      Assert(index < fields.size(), ExcIndexRange(index, 0, fields.size()));
+      return static_cast<const ParticleField<T> &>(*fields[index]).values;
+    }
+
     /// The index of the field named @p name, numbers::invalid_unsigned_int
     /// if there is none.
     unsigned int

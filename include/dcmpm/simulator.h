@@ -5,7 +5,7 @@
 #include <dcmpm/boundary_conditions.h>
 #include <dcmpm/diagnostics.h>
 #include <dcmpm/distribution_coefficients.h>
-#include <dcmpm/mass_solver.h>
+#include <dcmpm/mass_matrix/interface.h>
 #include <dcmpm/material/interface.h>
 #include <dcmpm/node_fields.h>
 #include <dcmpm/output.h>
@@ -148,11 +148,11 @@ namespace dcmpm
       return coefficients;
     }
 
-    /// The mass matrix solves.
-    const MassSolver<dim> &
-    get_mass_solver() const
+    /// The mass matrix solves (lumped or consistent).
+    const MassMatrix::Interface<dim> &
+    get_mass_matrix() const
     {
-      return mass_solver;
+      return *mass_matrix;
     }
 
     /// The history record of the last step (D, CG statistics, probe).
@@ -228,7 +228,7 @@ namespace dcmpm
     BoundaryConditions<dim>         boundary_conditions;
     NodeFields<dim>                 nodes;
     DistributionCoefficients        coefficients;
-    MassSolver<dim>                 mass_solver;
+    std::unique_ptr<MassMatrix::Interface<dim>> mass_matrix;
     StepRecord<dim>                 record;
     /// Initial position of the probe particle.
     Point<dim> probe_origin;

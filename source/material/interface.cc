@@ -14,7 +14,7 @@ namespace dcmpm
   {
     template <int dim>
     void
-    Interface<dim>::declare_particle_fields(ParticleStore<dim> &) const
+    Interface<dim>::declare_particle_fields(ParticleStore<dim> &)
     {}
 
 

@@ -30,7 +30,7 @@ main(int argc, char **argv)
     const double      amplitude = record.measured_amplitude();
     std::cout << "period " << period << " amplitude " << amplitude
               << " CG iterations in the last step "
-              << simulator.get_mass_solver().last_iterations() << std::endl;
+              << simulator.get_mass_matrix().last_iterations() << std::endl;
     deallog << "consistent + DCA + remedy at dt = 3e-8 reached t = 2e-5: "
             << yes_no(simulator.get_time() >= 2e-5) << std::endl;
     deallog << "period within 1 % of 4L/c: "

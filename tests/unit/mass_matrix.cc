@@ -75,7 +75,7 @@ main(int argc, char **argv)
           for (unsigned int b = 0; b < 3; ++b)
             {
               const double m =
-                simulator.get_mass_solver().entry(node[a],
+                simulator.get_mass_matrix().entry(node[a],
                                                   node[b],
                                                   simulator.get_nodes());
               sum += m;
@@ -128,7 +128,7 @@ end
                 fe.shape_value(b, particles.reference_position[p]);
         }
       simulator.advance();
-      const auto &mass_solver  = simulator.get_mass_solver();
+      const auto &mass_matrix  = simulator.get_mass_matrix();
       const auto &node_fields  = simulator.get_nodes();
       const auto &coefficients = simulator.get_coefficients();
       // The remedy by hand: entries coupling a node with mass ratio below
@@ -151,12 +151,12 @@ end
           double sum = 0;
           for (unsigned int j = 0; j < grid.n_nodes(); ++j)
             {
-              const double m = mass_solver.entry(i, j, node_fields);
+              const double m = mass_matrix.entry(i, j, node_fields);
               sum += m;
               largest = std::max(largest, std::abs(m));
               asymmetry =
                 std::max(asymmetry,
-                         std::abs(m - mass_solver.entry(j, i, node_fields)));
+                         std::abs(m - mass_matrix.entry(j, i, node_fields)));
               if (i != j && m != 0 &&
                   (coefficients.mass_ratio(i) < 0.3 ||
                    coefficients.mass_ratio(j) < 0.3))

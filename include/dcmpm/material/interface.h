@@ -59,7 +59,7 @@ namespace dcmpm
        * state beyond the stress.
        */
       virtual void
-      declare_particle_fields(ParticleStore<dim> &particles) const;
+      declare_particle_fields(ParticleStore<dim> &particles);
 
       /**
        * The largest signal speed max_p (c_p + |u_p|) over the particles of

@@ -1,6 +1,6 @@
 #include <dcmpm/background_grid.h>
 #include <dcmpm/distribution_coefficients.h>
-#include <dcmpm/mass_solver.h>
+#include <dcmpm/mass_matrix/consistent.h>
 #include <dcmpm/particle_store.h>
 #include <dcmpm/transfer.h>
 
@@ -18,12 +18,15 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <cstring>
 #include <sstream>
 
 namespace dcmpm
 {
+namespace MassMatrix
+{
   template <int dim>
-  struct MassSolver<dim>::TrilinosObjects
+  struct Consistent<dim>::TrilinosObjects
   {
     IndexSet                       owned;
     TrilinosWrappers::SparseMatrix matrix;
@@ -82,14 +85,12 @@ namespace dcmpm
 
 
   template <int dim>
-  MassSolver<dim>::MassSolver(const BackgroundGrid<dim>        &grid,
-                              const MassMatrixType              type,
+  Consistent<dim>::Consistent(const BackgroundGrid<dim>        &grid,
                               const ConsistentMassParameters   &parameters,
                               const std::vector<unsigned char> &constrained,
                               const MPI_Comm                    communicator)
     : grid(&grid)
     , constrained(constrained)
-    , type(type)
     , parameters(parameters)
   {
     reinit(grid, constrained, communicator);
@@ -99,7 +100,7 @@ namespace dcmpm
 
   template <int dim>
   void
-  MassSolver<dim>::reinit(const BackgroundGrid<dim>        &grid,
+  Consistent<dim>::reinit(const BackgroundGrid<dim>        &grid,
                           const std::vector<unsigned char> &constrained,
                           const MPI_Comm                    communicator)
   {
@@ -107,8 +108,6 @@ namespace dcmpm
     this->constrained = constrained;
     previous_velocity.clear();
     previous_increment.clear();
-    if (type != MassMatrixType::consistent)
-      return;
     trilinos        = std::make_unique<TrilinosObjects>();
     trilinos->owned = grid.get_dof_handler().locally_owned_dofs();
     // The Q1 pattern in global node numbers; rows of ghost nodes go to
@@ -137,20 +136,18 @@ namespace dcmpm
 
 
   template <int dim>
-  MassSolver<dim>::~MassSolver() = default;
+  Consistent<dim>::~Consistent() = default;
 
 
 
   template <int dim>
   void
-  MassSolver<dim>::assemble(const BackgroundGrid<dim>      &grid,
+  Consistent<dim>::assemble(const BackgroundGrid<dim>      &grid,
                             const ParticleStore<dim>       &particles,
                             const Transfer<dim>            &transfer,
                             const NodeFields<dim>          &nodes,
                             const DistributionCoefficients &coefficients)
   {
-    if (type != MassMatrixType::consistent)
-      return;
     constexpr unsigned int          n      = Q1<dim>::n_nodes;
     TrilinosWrappers::SparseMatrix &matrix = trilinos->matrix;
     matrix                                 = 0;
@@ -213,7 +210,7 @@ namespace dcmpm
 
   template <int dim>
   void
-  MassSolver<dim>::solve(const std::vector<Tensor<1, dim>> &rhs,
+  Consistent<dim>::solve(const std::vector<Tensor<1, dim>> &rhs,
                          const std::vector<double>         &lumped_mass,
                          std::vector<Tensor<1, dim>>       &solution,
                          std::vector<Tensor<1, dim>>       &previous,
@@ -298,15 +295,8 @@ namespace dcmpm
 
   template <int dim>
   void
-  MassSolver<dim>::project_velocities(NodeFields<dim> &nodes)
+  Consistent<dim>::project_velocities(NodeFields<dim> &nodes)
   {
-    if (type != MassMatrixType::consistent)
-      {
-        for (unsigned int i = 0; i < nodes.mass.size(); ++i)
-          if (nodes.mass[i] > 0)
-            nodes.velocity[i] = nodes.momentum[i] / nodes.mass[i];
-        return;
-      }
     solve(nodes.momentum,
           nodes.mass,
           nodes.velocity,
@@ -318,20 +308,10 @@ namespace dcmpm
 
   template <int dim>
   void
-  MassSolver<dim>::solve_lagrangian_velocities(NodeFields<dim> &nodes,
+  Consistent<dim>::solve_lagrangian_velocities(NodeFields<dim> &nodes,
                                                const double     dt)
   {
     const unsigned int n_nodes = nodes.mass.size();
-    if (type != MassMatrixType::consistent)
-      {
-        for (unsigned int i = 0; i < n_nodes; ++i)
-          if (nodes.mass[i] > 0)
-            nodes.lagrangian_velocity[i] =
-              nodes.velocity[i] +
-              (dt / nodes.mass[i]) *
-                (nodes.internal_force[i] + nodes.external_force[i]);
-        return;
-      }
     std::vector<Tensor<1, dim>> impulse(n_nodes), du(n_nodes);
     for (unsigned int i = 0; i < n_nodes; ++i)
       impulse[i] = dt * (nodes.internal_force[i] + nodes.external_force[i]);
@@ -349,16 +329,11 @@ namespace dcmpm
 
   template <int dim>
   double
-  MassSolver<dim>::energy_norm(const std::vector<Tensor<1, dim>> &du,
+  Consistent<dim>::energy_norm(const std::vector<Tensor<1, dim>> &du,
                                const std::vector<double> &lumped_mass) const
   {
+    (void)lumped_mass;
     double sum = 0;
-    if (type != MassMatrixType::consistent)
-      {
-        for (unsigned int i = 0; i < grid->n_owned_nodes(); ++i)
-          sum += lumped_mass[i] * du[i].norm_square();
-        return Utilities::MPI::sum(sum, grid->get_communicator());
-      }
     TrilinosWrappers::MPI::Vector &x = trilinos->x;
     TrilinosWrappers::MPI::Vector &y = trilinos->b;
     for (unsigned int d = 0; d < dim; ++d)
@@ -376,18 +351,63 @@ namespace dcmpm
 
   template <int dim>
   double
-  MassSolver<dim>::entry(const unsigned int     i,
+  Consistent<dim>::entry(const unsigned int     i,
                          const unsigned int     j,
                          const NodeFields<dim> &nodes) const
   {
-    if (type != MassMatrixType::consistent)
-      return (i == j ? nodes.mass[i] : 0.0);
+    (void)nodes;
     return trilinos->matrix.el(i, j);
   }
 
 
 
-  template class MassSolver<1>;
-  template class MassSolver<2>;
-  template class MassSolver<3>;
+  template <int dim>
+  std::string
+  Consistent<dim>::description() const
+  {
+    return parameters.lump_small_nodes ?
+             "consistent mass (small nodes lumped)" :
+             "consistent mass";
+  }
+
+
+
+  template <int dim>
+  void
+  Consistent<dim>::save_node_state(const unsigned int i,
+                                   std::vector<char> &bytes) const
+  {
+    const Tensor<1, dim> values[2] = {
+      i < previous_velocity.size() ? previous_velocity[i] : Tensor<1, dim>(),
+      i < previous_increment.size() ? previous_increment[i] :
+                                      Tensor<1, dim>()};
+    const char *begin = reinterpret_cast<const char *>(values);
+    bytes.insert(bytes.end(), begin, begin + sizeof(values));
+  }
+
+
+
+  template <int dim>
+  void
+  Consistent<dim>::load_node_states(const std::vector<char> &states)
+  {
+    const std::size_t size    = node_state_size();
+    const unsigned int n_nodes = states.size() / size;
+    previous_velocity.resize(n_nodes);
+    previous_increment.resize(n_nodes);
+    for (unsigned int i = 0; i < n_nodes; ++i)
+      {
+        Tensor<1, dim> values[2];
+        std::memcpy(values, states.data() + i * size, size);
+        previous_velocity[i]  = values[0];
+        previous_increment[i] = values[1];
+      }
+  }
+
+
+
+  template class Consistent<1>;
+  template class Consistent<2>;
+  template class Consistent<3>;
+} // namespace MassMatrix
 } // namespace dcmpm

@@ -1,0 +1,240 @@
+#include <dcmpm/node_fields.h>
+
+namespace dcmpm
+{
+  namespace
+  {
+    template <typename T>
+    struct Components;
+
+    template <>
+    struct Components<double>
+    {
+      static constexpr unsigned int n = 1;
+      static double &
+      get(double &value, const unsigned int)
+      {
+        return value;
+      }
+    };
+
+    template <int dim>
+    struct Components<Tensor<1, dim>>
+    {
+      static constexpr unsigned int n = dim;
+      static double &
+      get(Tensor<1, dim> &value, const unsigned int c)
+      {
+        return value[c];
+      }
+    };
+
+    template <typename T>
+    std::vector<T> &
+    values(const std::vector<std::unique_ptr<NodeFieldBase>> &fields,
+           const unsigned int                                 index)
+    {
+      return dynamic_cast<NodeField<T> &>(*fields[index]).values;
+    }
+
+    // The core fields in their order (see the references in the header).
+    template <int dim>
+    std::vector<std::unique_ptr<NodeFieldBase>>
+    core_fields()
+    {
+      using namespace NodeFieldFlags;
+      using Vector = Tensor<1, dim>;
+      std::vector<std::unique_ptr<NodeFieldBase>> f;
+      f.push_back(std::make_unique<NodeField<double>>("mass",
+                                                      "node_mass",
+                                                      particle_sum | output));
+      f.push_back(
+        std::make_unique<NodeField<char>>("touched", "", particle_sum));
+      f.push_back(
+        std::make_unique<NodeField<Vector>>("momentum", "", particle_sum));
+      f.push_back(std::make_unique<NodeField<Vector>>("internal_force",
+                                                      "",
+                                                      particle_sum));
+      f.push_back(std::make_unique<NodeField<Vector>>("velocity", "", none));
+      f.push_back(
+        std::make_unique<NodeField<Vector>>("external_force", "", none));
+      // The grid files show u^L: the velocity the particles take at the end
+      // of the step.
+      f.push_back(std::make_unique<NodeField<Vector>>("lagrangian_velocity",
+                                                      "node_velocity",
+                                                      output));
+      f.push_back(
+        std::make_unique<NodeField<Vector>>("weighted_velocity", "", none));
+      f.push_back(
+        std::make_unique<NodeField<Vector>>("velocity_change", "", none));
+      return f;
+    }
+
+    std::vector<std::unique_ptr<NodeFieldBase>>
+    clone_fields(const std::vector<std::unique_ptr<NodeFieldBase>> &fields)
+    {
+      std::vector<std::unique_ptr<NodeFieldBase>> copy;
+      for (const auto &field : fields)
+        copy.push_back(field->clone());
+      return copy;
+    }
+  } // namespace
+
+
+
+  template <typename T>
+  unsigned int
+  NodeField<T>::n_components() const
+  {
+    if constexpr (std::is_same_v<T, char>)
+      return 1;
+    else
+      return Components<T>::n;
+  }
+
+
+
+  template <typename T>
+  double
+  NodeField<T>::component(const unsigned int i, const unsigned int c) const
+  {
+    if constexpr (std::is_same_v<T, char>)
+      return values[i];
+    else
+      return Components<T>::get(const_cast<T &>(values[i]), c);
+  }
+
+
+
+  template <typename T>
+  void
+  NodeField<T>::copy_to(double            *buffer,
+                        const unsigned int stride,
+                        const unsigned int offset,
+                        const unsigned int n_nodes) const
+  {
+    for (unsigned int i = 0; i < n_nodes; ++i)
+      for (unsigned int c = 0; c < n_components(); ++c)
+        buffer[stride * i + offset + c] = component(i, c);
+  }
+
+
+
+  template <typename T>
+  void
+  NodeField<T>::copy_from(const double      *buffer,
+                          const unsigned int stride,
+                          const unsigned int offset,
+                          const unsigned int n_nodes)
+  {
+    for (unsigned int i = 0; i < n_nodes; ++i)
+      {
+        if constexpr (std::is_same_v<T, char>)
+          values[i] = (buffer[stride * i + offset] > 0);
+        else
+          for (unsigned int c = 0; c < Components<T>::n; ++c)
+            Components<T>::get(values[i], c) = buffer[stride * i + offset + c];
+      }
+  }
+
+
+
+  template <int dim>
+  NodeFields<dim>::NodeFields(
+    std::vector<std::unique_ptr<NodeFieldBase>> &&field_list)
+    : fields(std::move(field_list))
+    , mass(values<double>(fields, 0))
+    , touched(values<char>(fields, 1))
+    , momentum(values<Tensor<1, dim>>(fields, 2))
+    , internal_force(values<Tensor<1, dim>>(fields, 3))
+    , velocity(values<Tensor<1, dim>>(fields, 4))
+    , external_force(values<Tensor<1, dim>>(fields, 5))
+    , lagrangian_velocity(values<Tensor<1, dim>>(fields, 6))
+    , weighted_velocity(values<Tensor<1, dim>>(fields, 7))
+    , velocity_change(values<Tensor<1, dim>>(fields, 8))
+  {}
+
+
+
+  template <int dim>
+  NodeFields<dim>::NodeFields()
+    : NodeFields(core_fields<dim>())
+  {}
+
+
+
+  template <int dim>
+  NodeFields<dim>::NodeFields(const NodeFields<dim> &other)
+    : NodeFields(clone_fields(other.fields))
+  {}
+
+
+
+  template <int dim>
+  void
+  NodeFields<dim>::reinit(const unsigned int n_nodes)
+  {
+    for (const auto &field : fields)
+      field->reinit(n_nodes);
+  }
+
+
+
+  template <int dim>
+  unsigned int
+  NodeFields<dim>::n_particle_sum_components() const
+  {
+    unsigned int n = 0;
+    for (const auto &field : fields)
+      if (field->flags & NodeFieldFlags::particle_sum)
+        n += field->n_components();
+    return n;
+  }
+
+
+
+  template <int dim>
+  void
+  NodeFields<dim>::pack_particle_sums(std::vector<double> &buffer,
+                                      const unsigned int   n_nodes) const
+  {
+    const unsigned int stride = n_particle_sum_components();
+    buffer.resize(stride * n_nodes);
+    unsigned int offset = 0;
+    for (const auto &field : fields)
+      if (field->flags & NodeFieldFlags::particle_sum)
+        {
+          field->copy_to(buffer.data(), stride, offset, n_nodes);
+          offset += field->n_components();
+        }
+  }
+
+
+
+  template <int dim>
+  void
+  NodeFields<dim>::unpack_particle_sums(const std::vector<double> &buffer,
+                                        const unsigned int         n_nodes)
+  {
+    const unsigned int stride = n_particle_sum_components();
+    Assert(buffer.size() == stride * n_nodes, ExcInternalError());
+    unsigned int offset = 0;
+    for (const auto &field : fields)
+      if (field->flags & NodeFieldFlags::particle_sum)
+        {
+          field->copy_from(buffer.data(), stride, offset, n_nodes);
+          offset += field->n_components();
+        }
+  }
+
+
+
+  template class NodeField<double>;
+  template class NodeField<char>;
+  template class NodeField<Tensor<1, 1>>;
+  template class NodeField<Tensor<1, 2>>;
+  template class NodeField<Tensor<1, 3>>;
+  template class NodeFields<1>;
+  template class NodeFields<2>;
+  template class NodeFields<3>;
+} // namespace dcmpm
