@@ -42,7 +42,15 @@ namespace dcmpm
                                    const ParticleStore<dim>  &particles,
                                    NodeFields<dim>           &nodes) const
   {
-    for (unsigned int p = 0; p < particles.size(); ++p)
+    // Plain pointers: the store to the char array 'touched' may alias
+    // anything, and would otherwise make the compiler reload every array's
+    // address after it.
+    double *const         mass           = nodes.mass.data();
+    char *const           touched        = nodes.touched.data();
+    Tensor<1, dim> *const momentum_sum   = nodes.momentum.data();
+    Tensor<1, dim> *const internal_force = nodes.internal_force.data();
+    const unsigned int    n_particles    = particles.size();
+    for (unsigned int p = 0; p < n_particles; ++p)
       {
         const auto           &cell_nodes = grid.cell_nodes(particles.cell[p]);
         const double         *N          = &values[p * nodes_per_cell];
@@ -61,12 +69,12 @@ namespace dcmpm
         for (unsigned int v = 0; v < nodes_per_cell; ++v)
           {
             const unsigned int i = cell_nodes[v];
-            nodes.mass[i] += m * N[v];
-            nodes.touched[i] = 1;
-            nodes.momentum[i] += N[v] * momentum;
-            nodes.internal_force[i] += vs * dN[v];
+            mass[i] += m * N[v];
+            touched[i] = 1;
+            momentum_sum[i] += N[v] * momentum;
+            internal_force[i] += vs * dN[v];
             if (axisymmetric)
-              nodes.internal_force[i][0] += hoop_force * N[v];
+              internal_force[i][0] += hoop_force * N[v];
           }
       }
   }

@@ -67,7 +67,9 @@ namespace dcmpm
                                         const unsigned int           body,
                                         ParticleStore<dim> &particles) const
     {
-      const double dt = data.dt;
+      const double                   dt          = data.dt;
+      SymmetricTensor<2, dim> *const stress      = particles.stress.data();
+      double *const                  hoop_stress = particles.hoop_stress.data();
       if (data.axisymmetric)
         return for_each_particle(
           data,
@@ -76,18 +78,14 @@ namespace dcmpm
           [&](const unsigned int    p,
               const Tensor<2, dim> &L,
               const double          hoop_rate) {
-            return update_stress(particles.stress[p],
-                                 L,
-                                 dt,
-                                 &particles.hoop_stress[p],
-                                 hoop_rate);
+            return update_stress(stress[p], L, dt, &hoop_stress[p], hoop_rate);
           });
       return for_each_particle(
         data,
         body,
         particles,
         [&](const unsigned int p, const Tensor<2, dim> &L, const double) {
-          return update_stress(particles.stress[p], L, dt);
+          return update_stress(stress[p], L, dt);
         });
     }
 

@@ -52,14 +52,22 @@ namespace dcmpm
                       const ParticleUpdate        &update)
     {
       constexpr unsigned int nodes_per_cell = Q1<dim>::n_nodes;
-      const std::vector<Tensor<1, dim>> &u_hat = data.nodes.weighted_velocity;
-      const double                       dt    = data.dt;
-      double                             added_energy = 0;
-      for (unsigned int p = 0; p < particles.size(); ++p)
+      // Plain pointers, so that the stores below need not make the compiler
+      // reload the arrays' addresses through the store's references.
+      const Tensor<1, dim> *const u_hat = data.nodes.weighted_velocity.data();
+      const unsigned int *const   cell  = particles.cell.data();
+      const unsigned int *const   body_of = particles.body.data();
+      double *const               volume  = particles.volume.data();
+      double *const               strain_energy = particles.strain_energy.data();
+      Tensor<2, dim> *const       F = particles.deformation_gradient.data();
+      const unsigned int          n_particles = particles.size();
+      const double                dt          = data.dt;
+      double                      added_energy = 0;
+      for (unsigned int p = 0; p < n_particles; ++p)
         {
-          if (!data.single_body && particles.body[p] != body)
+          if (!data.single_body && body_of[p] != body)
             continue;
-          const auto &cell_nodes = data.grid.cell_nodes(particles.cell[p]);
+          const auto &cell_nodes = data.grid.cell_nodes(cell[p]);
           const Tensor<1, dim> *dN = data.transfer.shape_gradients(p);
           Tensor<2, dim>        L;
           for (unsigned int v = 0; v < nodes_per_cell; ++v)
@@ -76,17 +84,16 @@ namespace dcmpm
                 u_radial += N[v] * u_hat[cell_nodes[v]][0];
               hoop_rate = u_radial / data.transfer.radius(p);
             }
-          const double energy = particles.volume[p] * update(p, L, hoop_rate);
-          particles.strain_energy[p] += energy;
+          const double energy = volume[p] * update(p, L, hoop_rate);
+          strain_energy[p] += energy;
           added_energy += energy;
 
           const Tensor<2, dim> increment =
             unit_symmetric_tensor<dim>() + dt * L;
           const double volume_ratio =
             determinant(increment) * (1 + dt * hoop_rate);
-          particles.volume[p] *= volume_ratio;
-          particles.deformation_gradient[p] =
-            increment * particles.deformation_gradient[p];
+          volume[p] *= volume_ratio;
+          F[p]      = increment * F[p];
         }
       return added_energy;
     }
