@@ -3,6 +3,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 namespace dcmpm
 {
@@ -99,6 +100,11 @@ namespace dcmpm
     /// "SIGINT", "SIGTERM" or "signal N".
     std::string
     signal_name(const int signal_number);
+
+    /// The lines of subsection @p name (not nested) of the ShortPRM text
+    /// @p prm: what a resumed run compares with the saved parameters.
+    std::vector<std::string>
+    subsection_lines(const std::string &prm, const std::string &name);
   } // namespace checkpoint
 } // namespace dcmpm
 

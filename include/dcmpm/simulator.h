@@ -38,25 +38,30 @@ namespace dcmpm
   };
 
   /**
-   * The explicit MPM time loop of the paper, one member function per step
-   * of DESIGN.md section 1, called in the paper's order by advance():
-   *
-   *  1. map_particles_to_grid():       node mass (7), momentum, force (5)
-   *  2. apply_distribution_coefficients(): small nodes, f <- C^T f (18, 41)
-   *  3. compute_node_velocities():     mass matrix, u^n (12 or 13), BCs,
-   *                                    body force
-   *  4. update_lagrangian_velocities(): u^L = u^n + M^-1 dt f (9, 19), BCs
-   *  5. update_particles():            velocities (10), positions (11), D
-   *  6. update_stresses():             from C u^L (28, 29)
-   *  7. relocate_particles():          new cells, the leaving policy
-   *  8. monitor_stability():           energies, blow-up detection
-   *
-   * In parallel runs, balance_load() repartitions the mesh before the
-   * step after every 'Parallel/Load balancing interval' steps. run() writes
-   * checkpoints (write_checkpoint(), in checkpoint.cc) at the intervals of
-   * subsection 'Checkpoint' and on SIGINT/SIGTERM; with 'Checkpoint/Resume
-   * from' the constructor continues a saved run (load_checkpoint()) instead of
-   * creating the bodies.
+   * The explicit MPM time loop of the paper (doc/algorithm.md), split by
+   * role over source/simulator/:
+   *  - simulator.cc: set-up (mesh, materials, bodies, probe), the step size;
+   *  - time_step.cc: advance(), which calls one member per step in the
+   *    paper's order (the numbers are those of the timer and of
+   *    doc/algorithm.md):
+   *     0. balance_load() (MPI, every 'Load balancing interval' steps)
+   *     1. map_particles_to_grid():  node mass (7), momentum, force (5)
+   *     2. apply_distribution_coefficients(): small nodes, f <- C^T f (18, 41)
+   *     3. compute_node_velocities(): mass matrix, u^n (12 or 13), BCs,
+   *                                   body force
+   *     4. update_lagrangian_velocities(): u^L = u^n + M^-1 dt f (9, 19), BCs
+   *     5. update_particles():       velocities (10), positions (11), D
+   *     6. update_stresses():        from C u^L (28, 29), one call per body
+   *     7. relocate_particles():     new cells, the leaving policy, migration
+   *     8. monitor_stability():      energies, blow-up detection
+   *  - run.cc: run(), the loop with snapshots, history, screen output and
+   *    the checkpoint schedule (subsection 'Checkpoint', SIGINT/SIGTERM);
+   *  - parallel.cc: migration, load balancing, the exchanges of node sums;
+   *  - checkpoint.cc: what a checkpoint saves of the simulator, and resuming
+   *    ('Checkpoint/Resume from': the constructor calls load_checkpoint()
+   *    instead of creating the bodies). The checkpoint files themselves
+   *    (manifest, CRC, rotation) are in source/checkpoint.cc, which does not
+   *    know the simulator.
    *
    * Steps 2 and 3 only need the node masses of step 1, so the order between
    * them is free; the DCA comes first because the consistent mass matrix's
@@ -269,6 +274,16 @@ namespace dcmpm
     /// move the particles with their cells.
     void
     balance_load();
+
+    /// Add up over the processes the node fields that P2G sums
+    /// (NodeFieldFlags::particle_sum) at nodes shared between partitions.
+    void
+    sum_particle_sums_over_processes();
+
+    /// The DCA's force distribution (eq. 18) when small nodes and their
+    /// neighbours lie on different processes.
+    void
+    distribute_forces_across_processes();
 
     void
     map_particles_to_grid();

@@ -1,0 +1,160 @@
+#include <dcmpm/exceptions.h>
+#include <dcmpm/simulator.h>
+
+#include <deal.II/base/timer.h>
+
+#include <cstring>
+#include <map>
+
+namespace dcmpm
+{
+  template <int dim>
+  bool
+  Simulator<dim>::migrate_particles()
+  {
+    // Particles now in a ghost cell go to that cell's owner. A particle
+    // cannot get past the ghost layer in one step unless it moved more
+    // than a cell: CFL > 1, or a blow-up.
+    std::map<unsigned int, std::vector<char>> outgoing;
+    std::vector<unsigned int>                 leaving;
+    unsigned int                              n_too_far = 0;
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      {
+        const unsigned int c = particles.cell[p];
+        if (grid.is_locally_owned(c))
+          continue;
+        if (grid.owner(c) == numbers::invalid_unsigned_int)
+          {
+            ++n_too_far;
+            continue;
+          }
+        std::vector<char> &buffer = outgoing[grid.owner(c)];
+        const std::string  id     = grid.cell_id(c);
+        const unsigned int length = id.size();
+        const char        *bytes  = reinterpret_cast<const char *>(&length);
+        buffer.insert(buffer.end(), bytes, bytes + sizeof(length));
+        buffer.insert(buffer.end(), id.begin(), id.end());
+        particles.pack(p, buffer);
+        leaving.push_back(p);
+      }
+    if (Utilities::MPI::sum(n_too_far, communicator) > 0)
+      throw InstabilityError(
+        "Unstable at step " + std::to_string(step + 1) +
+        ": a particle moved by more than one cell in one step (a CFL number "
+        "above 1 or a blow-up). Use a smaller time step.");
+
+    const std::map<unsigned int, std::vector<char>> incoming =
+      Utilities::MPI::some_to_some(communicator, outgoing);
+    particles.remove(leaving);
+    for (const auto &[from, buffer] : incoming)
+      {
+        (void)from;
+        std::size_t position = 0;
+        while (position < buffer.size())
+          {
+            unsigned int length;
+            std::memcpy(&length, buffer.data() + position, sizeof(length));
+            position += sizeof(length);
+            const std::string id(buffer.data() + position, length);
+            position += length;
+            const unsigned int c = grid.cell_index(id);
+            Assert(grid.is_locally_owned(c), ExcInternalError());
+            particles.unpack(buffer, position, c);
+          }
+      }
+    return !leaving.empty() || !incoming.empty();
+  }
+
+
+
+  template <int dim>
+  void
+  Simulator<dim>::balance_load()
+  {
+    TimerOutput::Scope t(*timer, "0 load balancing");
+    // Cell weights: p4est's 1000 per cell plus the particles' share.
+    const unsigned int  particle_weight = parameters.parallel.particle_weight;
+    ParticleStore<dim> &old             = particles;
+    ParticleStore<dim>  moved           = particles.empty_copy();
+    grid.repartition(
+      [&](const unsigned int c) {
+        return particle_weight *
+               (old.cell_offsets[c + 1] - old.cell_offsets[c]);
+      },
+      [&](const unsigned int c) {
+        std::vector<char> buffer;
+        old.pack_cell(c, buffer);
+        return buffer;
+      },
+      [&](const unsigned int c, const std::vector<char> &buffer) {
+        moved.unpack_cell(buffer, 0, c);
+      });
+    particles = std::move(moved);
+    particles.sort_by_cell(grid.n_cells());
+    rebuild_node_structures();
+  }
+
+
+
+  template <int dim>
+  void
+  Simulator<dim>::rebuild_node_structures()
+  {
+    boundary_conditions = BoundaryConditions<dim>(grid, parameters.boundary);
+    mass_matrix->reinit(grid,
+                       boundary_conditions.constrained_components(
+                         grid.n_nodes()),
+                       communicator);
+    nodes.reinit(grid.n_nodes());
+  }
+
+
+
+  template <int dim>
+  void
+  Simulator<dim>::sum_particle_sums_over_processes()
+  {
+    // Nodes on partition boundaries got sums from the particles of several
+    // processes: add them up, every particle-sum node field in one
+    // exchange.
+    std::vector<double> buffer;
+    nodes.pack_particle_sums(buffer, grid.n_nodes());
+    grid.sum_over_processes(buffer.data(), nodes.n_particle_sum_components());
+    nodes.unpack_particle_sums(buffer, grid.n_nodes());
+  }
+
+
+
+  template <int dim>
+  void
+  Simulator<dim>::distribute_forces_across_processes()
+  {
+    // Each process distributes the forces of the small nodes it owns; what
+    // that moves onto nodes of other processes is added there.
+    const double threshold = parameters.algorithm.small_mass_threshold;
+    grid.update_ghosts(coefficients.mass_ratios().data(), 1);
+    coefficients.set_ghost_ratios(nodes.mass, threshold, grid.n_owned_nodes());
+    std::vector<Tensor<1, dim>> change = nodes.internal_force;
+    coefficients.distribute_forces(change);
+    for (unsigned int i = 0; i < grid.n_nodes(); ++i)
+      change[i] -= nodes.internal_force[i];
+    grid.sum_over_processes(&change[0][0], dim);
+    for (unsigned int i = 0; i < grid.n_nodes(); ++i)
+      nodes.internal_force[i] += change[i];
+  }
+
+
+
+  // Only the members defined here: the class is instantiated in
+  // simulator.cc.
+#define DCMPM_INSTANTIATE(dim) \
+  template bool Simulator<dim>::migrate_particles(); \
+  template void Simulator<dim>::balance_load(); \
+  template void Simulator<dim>::rebuild_node_structures(); \
+  template void Simulator<dim>::sum_particle_sums_over_processes(); \
+  template void Simulator<dim>::distribute_forces_across_processes();
+  DCMPM_INSTANTIATE(1)
+  DCMPM_INSTANTIATE(2)
+  DCMPM_INSTANTIATE(3)
+#undef DCMPM_INSTANTIATE
+} // namespace dcmpm

@@ -1,0 +1,223 @@
+#include <dcmpm/checkpoint.h>
+#include <dcmpm/exceptions.h>
+#include <dcmpm/output.h>
+#include <dcmpm/simulator.h>
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/timer.h>
+
+#include <deal.II/grid/tria.h>
+
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace dcmpm
+{
+  template <int dim>
+  RunSummary
+  Simulator<dim>::run()
+  {
+    const bool root = (Utilities::MPI::this_mpi_process(communicator) == 0);
+    ConditionalOStream pcout(std::cout, root && parameters.output.progress);
+    const std::unique_ptr<OutputWriter<dim>> writer =
+      resumed ? std::make_unique<OutputWriter<dim>>(parameters.output,
+                                                    communicator,
+                                                    progress.series) :
+                std::make_unique<OutputWriter<dim>>(parameters.output,
+                                                    communicator);
+    History<dim> history(parameters.output.directory + "/history.csv",
+                         probe_id >= 0,
+                         communicator,
+                         resumed ? progress.history_bytes : 0);
+    std::unique_ptr<checkpoint::SignalHandlers> signal_handlers;
+    if (parameters.checkpoint.write_on_signal)
+      signal_handlers = std::make_unique<checkpoint::SignalHandlers>();
+    Timer  wall_timer;
+    double last_checkpoint = 0;
+    if (parameters.output.progress)
+      timer->enable_output();
+
+    const SimulationParameters &s = parameters.simulation;
+    const bool dca                = parameters.algorithm.small_mass_algorithm ==
+                     SmallMassAlgorithm::distribution_coefficients;
+    pcout << "dcmpm: " << dim << "D, "
+          << grid.get_triangulation().n_global_active_cells() << " cells, "
+          << grid.n_global_nodes() << " nodes, "
+          << Utilities::MPI::sum(particles.size(), communicator)
+          << " particles, ";
+    if (n_processes > 1)
+      {
+        const auto particle_counts =
+          Utilities::MPI::min_max_avg(static_cast<double>(particles.size()),
+                                      communicator);
+        pcout << n_processes << " MPI processes (" << particle_counts.min
+              << " to " << particle_counts.max << " particles and up to "
+              << Utilities::MPI::max(grid.n_nodes() - grid.n_owned_nodes(),
+                                     communicator)
+              << " ghost nodes per process), ";
+      }
+    pcout << mass_matrix->description() << ", ";
+    if (dca)
+      pcout << "distribution coefficients (alpha = "
+            << parameters.algorithm.small_mass_threshold << ")";
+    else
+      pcout << "no small-mass algorithm";
+    pcout << ", end time " << s.end_time << ", dt ";
+    if (s.time_step_mode == TimeStepMode::fixed)
+      pcout << s.time_step << " (fixed)\n";
+    else
+      pcout << "from CFL number " << s.cfl_number << '\n';
+    pcout << "Output in <" << writer->directory() << ">";
+    const CheckpointParameters &c = parameters.checkpoint;
+    if (c.interval_steps > 0 || c.interval_minutes > 0)
+      {
+        pcout << ", checkpoints every ";
+        if (c.interval_steps > 0)
+          pcout << c.interval_steps << " steps"
+                << (c.interval_minutes > 0 ? " or " : "");
+        if (c.interval_minutes > 0)
+          pcout << c.interval_minutes << " minutes";
+      }
+    if (c.write_on_signal)
+      pcout << (c.interval_steps > 0 || c.interval_minutes > 0 ?
+                  " and" :
+                  ", a checkpoint")
+            << " on SIGINT/SIGTERM";
+    pcout << '\n';
+
+    if (resumed)
+      pcout << "Resumed from <" << parameters.checkpoint.resume_from
+            << "> at step " << step << ", t = " << time << '\n';
+    else
+      {
+        // Node fields of the initial state, for the first snapshot.
+        map_particles_to_grid();
+        apply_distribution_coefficients();
+        compute_node_velocities();
+        nodes.lagrangian_velocity = nodes.velocity;
+        update_record();
+        writer->write(0, 0.0, grid, particles, nodes, coefficients);
+        history.write(0, 0.0, 0.0, energies, record);
+        progress.initial_total = energies.total();
+        progress.next_output   = parameters.output.output_interval;
+        progress.next_progress = 0.1 * s.end_time;
+        progress.written_last  = true;
+      }
+
+    while (!finished())
+      {
+        progress.particle_steps += record.n_particles;
+        advance();
+        progress.written_last = false;
+        if (step % parameters.output.history_interval == 0 || finished())
+          history.write(step, time, last_time_step, energies, record);
+        if (parameters.output.output_interval > 0 &&
+            time >= progress.next_output * (1 - 1e-12))
+          {
+            writer->write(step, time, grid, particles, nodes, coefficients);
+            progress.written_last = true;
+            while (progress.next_output <= time * (1 + 1e-12))
+              progress.next_output += parameters.output.output_interval;
+          }
+        if (time >= progress.next_progress * (1 - 1e-12) || finished())
+          {
+            pcout << "step " << std::setw(8) << step
+                  << "  t = " << std::setw(11) << std::setprecision(4)
+                  << std::scientific << time << "  dt = " << last_time_step
+                  << "  K = " << energies.kinetic << "  U = " << energies.strain
+                  << "  K+U-W = " << energies.total()
+                  << "  small nodes = " << coefficients.n_small_nodes()
+                  << std::defaultfloat << "  wall " << std::setprecision(3)
+                  << wall_timer.wall_time() << " s\n";
+            while (progress.next_progress <= time * (1 + 1e-12))
+              progress.next_progress += 0.1 * s.end_time;
+          }
+        checkpoint_if_due(*writer,
+                          history,
+                          wall_timer.wall_time(),
+                          last_checkpoint);
+      }
+    if (!progress.written_last)
+      writer->write(step, time, grid, particles, nodes, coefficients);
+
+    RunSummary summary;
+    summary.n_steps             = step;
+    summary.final_time          = time;
+    summary.wall_time           = progress.wall_time + wall_timer.wall_time();
+    summary.particle_steps      = progress.particle_steps;
+    summary.n_removed_particles = n_removed;
+    const double scale = std::max(std::abs(progress.initial_total), 1e-300);
+    summary.relative_energy_drift =
+      (energies.total() - progress.initial_total) / scale;
+
+    pcout << "Finished " << step << " steps to t = " << time << " in "
+          << summary.wall_time << " s: " << std::setprecision(3)
+          << summary.particle_steps / std::max(summary.wall_time, 1e-9)
+          << " particle-steps/s; relative change of K+U-W: "
+          << summary.relative_energy_drift;
+    if (n_removed > 0)
+      pcout << "; " << n_removed
+            << " particle(s) left the mesh and were removed";
+    pcout << '\n';
+    if (parameters.output.progress && root)
+      timer->print_summary();
+    // (On other processes the timer's table goes nowhere.)
+    return summary;
+  }
+
+
+
+  template <int dim>
+  void
+  Simulator<dim>::checkpoint_if_due(const OutputWriter<dim> &writer,
+                                    History<dim>            &history,
+                                    const double             wall_time,
+                                    double                  &last_checkpoint)
+  {
+    const CheckpointParameters &c = parameters.checkpoint;
+    // A signal may reach only some processes, and only process 0's clock
+    // counts: all decide together.
+    int flags[2] = {checkpoint::SignalHandlers::received(),
+                    (Utilities::MPI::this_mpi_process(communicator) == 0 &&
+                     c.interval_minutes > 0 &&
+                     wall_time - last_checkpoint >= 60 * c.interval_minutes) ?
+                      1 :
+                      0};
+    if (n_processes > 1)
+      Utilities::MPI::max(ArrayView<const int>(flags, 2),
+                          communicator,
+                          ArrayView<int>(flags, 2));
+    const int  signal = flags[0];
+    const bool due    = signal != 0 || flags[1] != 0 ||
+                     (c.interval_steps > 0 && step % c.interval_steps == 0);
+    // A run that has just finished needs no checkpoint, signal or not.
+    if (!due || finished())
+      return;
+    write_checkpoint(writer, history, wall_time);
+    last_checkpoint = wall_time;
+    if (signal != 0)
+      {
+        std::ostringstream message;
+        message << "stopped by " << checkpoint::signal_name(signal)
+                << " after step " << step << " (t = " << time
+                << "); the checkpoint is in <"
+                << checkpoint::latest_directory(parameters.output.directory)
+                << ">, continue with: dcmpm --resume "
+                << parameters.output.directory;
+        throw InterruptedError(message.str(), signal);
+      }
+  }
+
+
+
+  // Only the members defined here: the class is instantiated in
+  // simulator.cc.
+#define DCMPM_INSTANTIATE(dim) \
+  template RunSummary Simulator<dim>::run(); \
+  template void Simulator<dim>::checkpoint_if_due(const OutputWriter<dim> &, History<dim> &, const double, double &);
+  DCMPM_INSTANTIATE(1)
+  DCMPM_INSTANTIATE(2)
+  DCMPM_INSTANTIATE(3)
+#undef DCMPM_INSTANTIATE
+} // namespace dcmpm

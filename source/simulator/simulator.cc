@@ -1,0 +1,261 @@
+#include <dcmpm/bodies.h>
+#include <dcmpm/exceptions.h>
+#include <dcmpm/expressions.h>
+#include <dcmpm/simulator.h>
+
+#include <deal.II/base/function.h>
+#include <deal.II/base/timer.h>
+
+#include <deal.II/grid/tria.h>
+
+#include <cctype>
+#include <limits>
+#include <set>
+
+namespace dcmpm
+{
+  namespace
+  {
+    // Whether an expression mentions one of the variables x, y, z, t; if
+    // not, it is evaluated once instead of at every node and step.
+    bool
+    depends_on_variables(const std::string &expression)
+    {
+      const std::set<std::string> variables = {"x", "y", "z", "t"};
+      std::string                 word;
+      for (const char c : expression + " ")
+        {
+          if (std::isalnum(static_cast<unsigned char>(c)) || c == '_')
+            word += c;
+          else
+            {
+              if (variables.count(word) > 0)
+                return true;
+              word.clear();
+            }
+        }
+      return false;
+    }
+
+
+    // An axisymmetric mesh must lie in the half plane r = x >= 0.
+    template <int dim>
+    void
+    check_half_plane(const BackgroundGrid<dim> &grid)
+    {
+      const Triangulation<dim> &tria = grid.get_triangulation();
+      double                    size = 0, min_radius = 0;
+      for (const auto &cell : tria.active_cell_iterators())
+        {
+          size = std::max(size, cell->diameter());
+          for (const unsigned int v : cell->vertex_indices())
+            min_radius = std::min(min_radius, cell->vertex(v)[0]);
+        }
+      DCMPM_CHECK_INPUT(min_radius >= -1e-10 * size,
+                        "Simulation/Geometry = axisymmetric needs a mesh in "
+                        "the half plane r = x >= 0, but a vertex has x = "
+                          << min_radius << ".");
+    }
+  } // namespace
+
+
+
+  template <int dim>
+  Simulator<dim>::Simulator(const Parameters &parameters,
+                            const MPI_Comm    communicator)
+    : parameters(parameters)
+    , communicator(communicator)
+    , n_processes(Utilities::MPI::n_mpi_processes(communicator))
+    , grid(parameters.mesh, parameters.input_directory, communicator)
+    , materials(Material::create_models<dim>(parameters))
+    , boundary_conditions(grid, parameters.boundary)
+    , mass_matrix(MassMatrix::create(
+        grid,
+        parameters.algorithm.mass_matrix,
+        parameters.consistent_mass,
+        boundary_conditions.constrained_components(grid.n_nodes()),
+        communicator))
+    , transfer(parameters.simulation.geometry == Geometry::axisymmetric)
+    , monitor(parameters.stability)
+  {
+    DCMPM_CHECK_INPUT(parameters.simulation.dimension == dim,
+                      "Internal: a " << dim << "D simulator got Dimension = "
+                                     << parameters.simulation.dimension);
+    if (parameters.simulation.geometry == Geometry::axisymmetric)
+      check_half_plane(grid);
+    // The particle fields: the hoop stress is written only where it means
+    // something; the models add their state before any particle exists.
+    particles.set_output("hoop_stress",
+                         parameters.simulation.geometry ==
+                           Geometry::axisymmetric);
+    for (const auto &model : materials)
+      model->declare_particle_fields(particles);
+    timer      = std::make_unique<TimerOutput>(std::cout,
+                                          TimerOutput::never,
+                                          TimerOutput::wall_times);
+    body_force = parse_expression<dim>(parameters.body_force.expression,
+                                       parameters.body_force.constants,
+                                       dim,
+                                       true,
+                                       "Body force/Expression");
+    body_force_is_constant =
+      !depends_on_variables(parameters.body_force.expression);
+    if (body_force_is_constant)
+      for (unsigned int d = 0; d < dim; ++d)
+        constant_body_force[d] = body_force->value(Point<dim>(), d);
+
+    if (!parameters.checkpoint.resume_from.empty())
+      {
+        load_checkpoint(parameters.checkpoint.resume_from);
+        nodes.reinit(grid.n_nodes());
+        return;
+      }
+    create_particles(parameters, grid, particles);
+    // p4est's first partition balances cells; balance particles at once.
+    if (n_processes > 1 && parameters.parallel.load_balancing_interval > 0)
+      balance_load();
+    find_probe();
+
+    nodes.reinit(grid.n_nodes());
+    energies.evaluate(particles, 0.0, communicator);
+    monitor.initialize(energies);
+    record.staggered_total_energy = energies.total();
+    update_record();
+  }
+
+
+
+  template <int dim>
+  void
+  Simulator<dim>::find_probe()
+  {
+    probe_id = parameters.output.probe_particle;
+    if (!parameters.output.probe_point.empty())
+      {
+        DCMPM_CHECK_INPUT(parameters.output.probe_point.size() >= dim,
+                          "Output/Probe point needs " << dim
+                                                      << " coordinates.");
+        Point<dim> target;
+        for (unsigned int d = 0; d < dim; ++d)
+          target[d] = parameters.output.probe_point[d];
+        // The nearest particle over all processes (ties: the smaller id).
+        std::pair<double, int> nearest(std::numeric_limits<double>::max(), -1);
+        for (unsigned int p = 0; p < particles.size(); ++p)
+          nearest =
+            std::min(nearest,
+                     std::make_pair(particles.position[p].distance(target),
+                                    static_cast<int>(particles.id[p])));
+        for (const auto &candidate :
+             Utilities::MPI::all_gather(communicator, nearest))
+          nearest = std::min(nearest, candidate);
+        probe_id = nearest.second;
+      }
+    if (probe_id >= 0)
+      {
+        bool           found = false;
+        Tensor<1, dim> origin;
+        for (unsigned int p = 0; p < particles.size(); ++p)
+          if (particles.id[p] == static_cast<unsigned int>(probe_id))
+            {
+              origin = particles.position[p];
+              found  = true;
+            }
+        // Every process knows the origin: the probe may migrate.
+        probe_origin = Point<dim>(Utilities::MPI::sum(origin, communicator));
+        DCMPM_CHECK_INPUT(Utilities::MPI::logical_or(found, communicator),
+                          "Output/Probe particle = "
+                            << parameters.output.probe_particle
+                            << " but there are only "
+                            << Utilities::MPI::sum(particles.size(),
+                                                   communicator)
+                            << " particles.");
+      }
+  }
+
+
+
+  template <int dim>
+  Simulator<dim>::~Simulator() = default;
+
+
+
+  template <int dim>
+  bool
+  Simulator<dim>::finished() const
+  {
+    const SimulationParameters &s = parameters.simulation;
+    if (s.max_steps > 0 && step >= s.max_steps)
+      return true;
+    if (s.time_step_mode == TimeStepMode::fixed)
+      // Count steps instead of comparing accumulated times, so that
+      // End time = N * Time step gives exactly N steps.
+      return step >= static_cast<unsigned int>(
+                       std::ceil(s.end_time / s.time_step - 1e-6));
+    return time >= s.end_time * (1 - 1e-12);
+  }
+
+
+
+  template <int dim>
+  double
+  Simulator<dim>::cfl_limit() const
+  {
+    double fastest = 0;
+    for (unsigned int b = 0; b < materials.size(); ++b)
+      fastest = std::max(fastest, materials[b]->max_signal_speed(particles, b));
+    return grid.minimum_cell_size() /
+           Utilities::MPI::max(fastest, communicator);
+  }
+
+
+
+  template <int dim>
+  double
+  Simulator<dim>::compute_time_step() const
+  {
+    const SimulationParameters &s = parameters.simulation;
+    if (s.time_step_mode == TimeStepMode::fixed)
+      return s.time_step;
+    return std::min(s.cfl_number * cfl_limit(), s.end_time - time);
+  }
+
+
+
+  template <int dim>
+  void
+  Simulator<dim>::update_record()
+  {
+    record.smallest_mass_ratio =
+      Utilities::MPI::min(coefficients.smallest_mass_ratio(), communicator);
+    record.n_small_nodes =
+      Utilities::MPI::sum(coefficients.n_small_nodes(), communicator);
+    record.n_particles   = Utilities::MPI::sum(particles.size(), communicator);
+    record.cg_iterations = mass_matrix->last_iterations();
+    record.cg_residual   = mass_matrix->last_residual();
+    if (probe_id >= 0)
+      {
+        // The probe lives on one process; the others add zero. Particles
+        // are reordered only when they change cells, so the last index is
+        // usually still right; search only when it is not.
+        const unsigned int id = probe_id;
+        if (probe_index >= particles.size() || particles.id[probe_index] != id)
+          {
+            probe_index = numbers::invalid_unsigned_int;
+            for (unsigned int p = 0; p < particles.size(); ++p)
+              if (particles.id[p] == id)
+                probe_index = p;
+          }
+        Tensor<1, dim> displacement;
+        if (probe_index != numbers::invalid_unsigned_int)
+          displacement = particles.position[probe_index] - probe_origin;
+        record.probe_displacement =
+          Utilities::MPI::sum(displacement, communicator);
+      }
+  }
+
+
+
+  template class Simulator<1>;
+  template class Simulator<2>;
+  template class Simulator<3>;
+} // namespace dcmpm

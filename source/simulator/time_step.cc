@@ -1,0 +1,280 @@
+#include <dcmpm/exceptions.h>
+#include <dcmpm/material/stress_update.h>
+#include <dcmpm/simulator.h>
+
+#include <deal.II/base/function.h>
+#include <deal.II/base/timer.h>
+
+#include <deal.II/lac/vector.h>
+
+namespace dcmpm
+{
+  template <int dim>
+  void
+  Simulator<dim>::advance()
+  {
+    // Repartition before the step, not after the one that made it due:
+    // the node fields and coefficients that output and checkpoints read
+    // after a step stay in the numbering they were computed in.
+    if (balance_due)
+      {
+        balance_load();
+        balance_due = false;
+      }
+    const double dt = compute_time_step();
+    last_time_step  = dt;
+
+    map_particles_to_grid();
+    apply_distribution_coefficients();
+    compute_node_velocities();
+    update_lagrangian_velocities(dt);
+    update_particles(dt);
+    update_stresses(dt);
+    relocate_particles();
+
+    time += dt;
+    ++step;
+    const unsigned int interval = parameters.parallel.load_balancing_interval;
+    balance_due = (n_processes > 1 && interval > 0 && step % interval == 0);
+    update_record();
+    monitor_stability(dt);
+  }
+
+
+
+  template <int dim>
+  void
+  Simulator<dim>::map_particles_to_grid()
+  {
+    TimerOutput::Scope t(*timer, "1 particles to grid");
+    nodes.reinit(grid.n_nodes());
+    transfer.evaluate_shape_functions(grid, particles);
+    transfer.particles_to_grid(grid, particles, nodes);
+    if (n_processes > 1)
+      sum_particle_sums_over_processes();
+  }
+
+
+
+  template <int dim>
+  void
+  Simulator<dim>::apply_distribution_coefficients()
+  {
+    TimerOutput::Scope t(*timer, "2 distribution coefficients");
+    const double       threshold = parameters.algorithm.small_mass_threshold;
+    coefficients.compute(nodes.mass,
+                         nodes.touched,
+                         grid.adjacency_offsets,
+                         grid.adjacency_indices,
+                         threshold,
+                         parameters.algorithm.small_mass_algorithm ==
+                           SmallMassAlgorithm::distribution_coefficients,
+                         grid.n_owned_nodes());
+    if (n_processes == 1)
+      coefficients.distribute_forces(nodes.internal_force);
+    else
+      distribute_forces_across_processes();
+  }
+
+
+
+  template <int dim>
+  void
+  Simulator<dim>::compute_node_velocities()
+  {
+    TimerOutput::Scope t(*timer, "3 mass solve: node velocities");
+    mass_matrix->assemble(grid, particles, transfer, nodes, coefficients);
+    mass_matrix->project_velocities(nodes);
+    boundary_conditions.apply(nodes.velocity);
+
+    // External force m_i b(x_i, t): stays at its node (not distributed).
+    if (body_force_is_constant)
+      {
+        if (constant_body_force.norm() > 0)
+          for (unsigned int i = 0; i < grid.n_nodes(); ++i)
+            nodes.external_force[i] = nodes.mass[i] * constant_body_force;
+      }
+    else
+      {
+        body_force->set_time(time);
+        Vector<double> b(dim);
+        for (unsigned int i = 0; i < grid.n_nodes(); ++i)
+          if (nodes.mass[i] > 0)
+            {
+              body_force->vector_value(grid.node_position(i), b);
+              for (unsigned int d = 0; d < dim; ++d)
+                nodes.external_force[i][d] = nodes.mass[i] * b[d];
+            }
+      }
+  }
+
+
+
+  template <int dim>
+  void
+  Simulator<dim>::update_lagrangian_velocities(const double dt)
+  {
+    TimerOutput::Scope t(*timer, "4 mass solve: Lagrangian velocities");
+    mass_matrix->solve_lagrangian_velocities(nodes, dt);
+    boundary_conditions.apply(nodes.lagrangian_velocity);
+
+    // Work of the body forces over the step with the mid-step velocity
+    // (the third term of eq. 32), over the owned nodes of every process.
+    double work = 0;
+    for (unsigned int i = 0; i < grid.n_owned_nodes(); ++i)
+      if (nodes.mass[i] > 0)
+        work += 0.5 * dt * nodes.external_force[i] *
+                (nodes.lagrangian_velocity[i] + nodes.velocity[i]);
+    external_work += Utilities::MPI::sum(work, communicator);
+  }
+
+
+
+  template <int dim>
+  void
+  Simulator<dim>::update_particles(const double dt)
+  {
+    TimerOutput::Scope t(*timer, "5 grid to particles");
+    auto sums = transfer.grid_to_particles(grid, nodes, dt, particles);
+    if (n_processes > 1)
+      {
+        double local[2] = {sums.change_squared, sums.old_times_new};
+        double global[2];
+        Utilities::MPI::sum(ArrayView<const double>(local, 2),
+                            communicator,
+                            ArrayView<double>(global, 2));
+        sums.change_squared = global[0];
+        sums.old_times_new  = global[1];
+      }
+    // The staggered energy sum_p m_p u_p^n . u_p^{n+1} / 2 + U^n - W^n is
+    // what this explicit scheme conserves (for a linear spring exactly, as
+    // the leapfrog method does); K + U - W at one instant oscillates about
+    // it by O(omega dt). U^n and W^n are still those of the step's start.
+    record.staggered_total_energy =
+      0.5 * sums.old_times_new + energies.strain - energies.external_work;
+
+    // The mass-matrix dissipation (eqs. 36-37): with u_p^{n+1} - u_p^n =
+    // sum_i du_i S_i, the kinetic energy changes by
+    // sum_i (u_i^n + du_i/2) . (M du)_i - D, D = (du . M du - sum_p m_p
+    // |du_p|^2) / 2, which is zero for the particle-built consistent matrix
+    // and the D of eq. (37) for the lumped one.
+    for (unsigned int i = 0; i < grid.n_nodes(); ++i)
+      nodes.velocity_change[i] =
+        nodes.lagrangian_velocity[i] - nodes.velocity[i];
+    record.dissipation =
+      0.5 * (mass_matrix->energy_norm(nodes.velocity_change, nodes.mass) -
+             sums.change_squared);
+    record.cumulative_dissipation += record.dissipation;
+  }
+
+
+
+  template <int dim>
+  void
+  Simulator<dim>::update_stresses(const double dt)
+  {
+    TimerOutput::Scope t(*timer, "6 stress update");
+    coefficients.weight_velocities(nodes.lagrangian_velocity,
+                                   nodes.weighted_velocity);
+    // The owners weighted their nodes; the ghost copies follow.
+    if (n_processes > 1)
+      grid.update_ghosts(&nodes.weighted_velocity[0][0], dim);
+    const Material::StressUpdateData<dim> data{grid,
+                                               transfer,
+                                               nodes,
+                                               dt,
+                                               transfer.is_axisymmetric(),
+                                               materials.size() == 1};
+    for (unsigned int b = 0; b < materials.size(); ++b)
+      materials[b]->update_stresses(data, b, particles);
+  }
+
+
+
+  template <int dim>
+  void
+  Simulator<dim>::relocate_particles()
+  {
+    TimerOutput::Scope        t(*timer, "7 relocate");
+    std::vector<unsigned int> outside;
+    bool                      changed = particles.relocate(grid, outside);
+    const unsigned int        n_outside =
+      Utilities::MPI::sum(static_cast<unsigned int>(outside.size()),
+                          communicator);
+    if (n_outside > 0)
+      {
+        std::string where;
+        if (!outside.empty())
+          {
+            const unsigned int p = outside.front();
+            std::ostringstream text;
+            text << "particle " << particles.id[p] << " (body "
+                 << particles.body[p] << ") left the mesh at step " << step + 1
+                 << " (t = " << time + last_time_step << "), now at ("
+                 << particles.position[p] << ")";
+            where = text.str();
+          }
+        // Every process reports the same particle: the first one found.
+        if (n_processes > 1)
+          for (const std::string &other :
+               Utilities::MPI::all_gather(communicator, where))
+            if (!other.empty())
+              {
+                where = other;
+                break;
+              }
+        if (parameters.algorithm.leaving_policy == LeavingPolicy::error)
+          throw ParticleLeftMeshError(
+            "A " + where +
+            "; set 'Particles leaving the mesh = remove' to delete such "
+            "particles.");
+        if (parameters.output.progress &&
+            Utilities::MPI::this_mpi_process(communicator) == 0)
+          std::cout << "Removed " << n_outside << " particle(s): the " << where
+                    << (n_outside > 1 ? ", ..." : "") << '\n';
+        particles.remove(outside);
+        n_removed += n_outside;
+      }
+    if (n_processes > 1)
+      changed = migrate_particles() || changed;
+    if (changed)
+      particles.sort_by_cell(grid.n_cells());
+  }
+
+
+
+  template <int dim>
+  void
+  Simulator<dim>::monitor_stability(const double dt)
+  {
+    energies.evaluate(particles, external_work, communicator);
+    monitor.check(step,
+                  time,
+                  dt,
+                  energies,
+                  nodes,
+                  grid,
+                  coefficients,
+                  parameters.algorithm.small_mass_algorithm ==
+                    SmallMassAlgorithm::distribution_coefficients);
+  }
+
+
+
+  // Only the members defined here: the class is instantiated in
+  // simulator.cc.
+#define DCMPM_INSTANTIATE(dim) \
+  template void Simulator<dim>::advance(); \
+  template void Simulator<dim>::map_particles_to_grid(); \
+  template void Simulator<dim>::apply_distribution_coefficients(); \
+  template void Simulator<dim>::compute_node_velocities(); \
+  template void Simulator<dim>::update_lagrangian_velocities(const double); \
+  template void Simulator<dim>::update_particles(const double); \
+  template void Simulator<dim>::update_stresses(const double); \
+  template void Simulator<dim>::relocate_particles(); \
+  template void Simulator<dim>::monitor_stability(const double);
+  DCMPM_INSTANTIATE(1)
+  DCMPM_INSTANTIATE(2)
+  DCMPM_INSTANTIATE(3)
+#undef DCMPM_INSTANTIATE
+} // namespace dcmpm
