@@ -1,8 +1,11 @@
 #include <dcmpm/background_grid.h>
 #include <dcmpm/exceptions.h>
 #include <dcmpm/expressions.h>
+#include <dcmpm/parameter_visitor.h>
+#include <dcmpm/parameters.h>
 
 #include <deal.II/base/geometry_info.h>
+#include <deal.II/base/patterns.h>
 
 #include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_handler.h>
@@ -842,4 +845,61 @@ namespace dcmpm
   template class BackgroundGrid<1>;
   template class BackgroundGrid<2>;
   template class BackgroundGrid<3>;
+  /// Subsection "MeshParameters".
+  void
+  MeshParameters::visit(ParameterVisitor &v)
+  {
+    using namespace dealii;
+    v.entry("Type",
+            type,
+            Patterns::Selection("box|gmsh"),
+            "'box': a subdivided box whose boundary ids are 0 "
+            "(x = lower), 1 (x = upper), 2 (y = lower), 3, 4 "
+            "(z = lower), 5. 'gmsh': read 'Gmsh file' with "
+            "deal.II's GridIn; boundary ids are the physical "
+            "tags of the file.");
+    v.entry("Box lower corner",
+            lower_corner,
+            Patterns::List(Patterns::Double(), 1, 3),
+            "Lower corner of the box." + ParameterVisitor::per_dimension_note);
+    v.entry("Box upper corner",
+            upper_corner,
+            Patterns::List(Patterns::Double(), 1, 3),
+            "Upper corner of the box." + ParameterVisitor::per_dimension_note);
+    v.entry("Subdivisions",
+            subdivisions,
+            Patterns::List(Patterns::Integer(1), 1, 3),
+            "Cells per direction of the box: one value for all "
+            "directions or one per direction.");
+    v.entry("Gmsh file",
+            gmsh_file,
+            Patterns::Anything(),
+            "Mesh file (.msh) for 'Type = gmsh', relative to "
+            "the parameter file's directory.");
+    v.entry("Global refinements",
+            global_refinements,
+            Patterns::Integer(0, 12),
+            "Uniform refinements of the mesh.");
+    v.entry("Random distortion",
+            random_distortion,
+            Patterns::Double(0, 0.4),
+            "Move interior vertices randomly by up to this "
+            "fraction of the local cell size (deal.II's "
+            "GridTools::distort_random, fixed seed): makes a "
+            "non-Cartesian mesh for testing the general "
+            "mapping path.");
+    v.entry(
+      "Transformation",
+      transformation,
+      Patterns::Anything(),
+      "Optional map applied to every vertex after refinement: dim "
+      "components separated by ';' in x, y, z, e.g. 'x*sin(y); -x*cos(y)' "
+      "turns the box [a, b] x [0, pi] into a half annulus in the r-z "
+      "plane. The map must keep the orientation. Cells stay bilinear (straight edges). Empty: no map.");
+    v.entry("Transformation constants",
+            transformation_constants,
+            Patterns::Anything(),
+            "Constants for 'Transformation', 'name=value, ...' "
+            "(pi is predefined).");
+  }
 } // namespace dcmpm

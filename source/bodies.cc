@@ -2,11 +2,16 @@
 #include <dcmpm/bodies.h>
 #include <dcmpm/exceptions.h>
 #include <dcmpm/expressions.h>
+#include <dcmpm/material/interface.h>
+#include <dcmpm/parameter_visitor.h>
+#include <dcmpm/parameters.h>
 #include <dcmpm/particle_store.h>
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/numbers.h>
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/patterns.h>
 
 #include <deal.II/lac/vector.h>
 
@@ -265,4 +270,99 @@ namespace dcmpm
   create_particles<3>(const Parameters &,
                       const BackgroundGrid<3> &,
                       ParticleStore<3> &);
+  /// Subsection "BodyParameters".
+  void
+  BodyParameters::visit(ParameterVisitor &v)
+  {
+    using namespace dealii;
+    v.selection(
+      "Region",
+      region,
+      {{"box", RegionType::box},
+       {"sphere", RegionType::sphere},
+       {"annulus", RegionType::annulus},
+       {"expression", RegionType::expression},
+       {"file", RegionType::file}},
+      "The region this body fills. 'box' uses the box corners, 'sphere' "
+      "the center and radius (a disk in 2D, an interval in 1D), 'annulus' "
+      "the center, inner and outer radius (a spherical shell in 3D), "
+      "'expression' fills where the region expression is positive, and "
+      "'file' reads one particle position per line from the particle "
+      "file.");
+    v.entry("Box lower corner",
+            box_lower,
+            Patterns::List(Patterns::Double(), 1, 3),
+            "Lower corner of a box region." +
+              ParameterVisitor::per_dimension_note);
+    v.entry("Box upper corner",
+            box_upper,
+            Patterns::List(Patterns::Double(), 1, 3),
+            "Upper corner of a box region." +
+              ParameterVisitor::per_dimension_note);
+    v.entry("Center",
+            center,
+            Patterns::List(Patterns::Double(), 1, 3),
+            "Center of a sphere or annulus region." +
+              ParameterVisitor::per_dimension_note);
+    v.entry("Radius",
+            radius,
+            Patterns::Double(0),
+            "Radius of a sphere region; outer radius of an "
+            "annulus region.");
+    v.entry("Inner radius",
+            inner_radius,
+            Patterns::Double(0),
+            "Inner radius of an annulus region.");
+    v.entry("Region expression",
+            region_expression,
+            Patterns::Anything(),
+            "For Region = expression: particles are placed where "
+            "this function of x, y, z is positive.");
+    v.entry("Particle file",
+            particle_file,
+            Patterns::Anything(),
+            "For Region = file: a text file with one particle per line, dim "
+            "coordinates optionally followed by the particle's region volume. "
+            "Lines starting with # are comments. Relative to the parameter "
+            "file's directory.");
+    v.entry("Particle volume",
+            particle_volume,
+            Patterns::Double(0),
+            "For Region = file: the region volume (length in 1D, "
+            "area in 2D) of each particle when the file has no "
+            "volume column.");
+    v.entry("Particles per cell per direction",
+            particles_per_direction,
+            Patterns::Integer(1, 20),
+            "For box, sphere, annulus and expression regions: each cell is "
+            "divided into n^dim sub-cells; a particle sits at every sub-cell "
+            "centre that lies inside the region and carries the sub-cell's "
+            "volume.");
+    v.entry("Density",
+            density,
+            Patterns::Double(),
+            "Material density rho^0 (mass per volume). Particle "
+            "mass = density * volume fraction * region volume.");
+    v.entry("Volume fraction",
+            volume_fraction,
+            Patterns::Double(),
+            "Fraction theta of the region volume occupied by the material (the "
+            "paper's theta). The particle's material volume is theta times its "
+            "region volume; the rest is void.");
+    v.entry("Initial velocity",
+            initial_velocity,
+            Patterns::Anything(),
+            "Initial velocity, dim components separated by ';', "
+            "as functions of x, y, z (deal.II FunctionParser "
+            "syntax). Extra components are ignored.");
+    v.entry("Constants",
+            constants,
+            Patterns::Anything(),
+            "Constants for the expressions of this body, as "
+            "'name=value, name=value'.");
+    if (v.declaring())
+      Material::declare_parameters(v.handler());
+    else
+      material = v.handler().get("Material");
+  }
 } // namespace dcmpm

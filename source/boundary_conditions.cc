@@ -1,8 +1,12 @@
 #include <dcmpm/background_grid.h>
 #include <dcmpm/boundary_conditions.h>
 #include <dcmpm/exceptions.h>
+#include <dcmpm/parameter_visitor.h>
+#include <dcmpm/parameters.h>
 
+#include <deal.II/base/patterns.h>
 #include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/utilities.h>
 
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_q.h>
@@ -174,4 +178,40 @@ namespace dcmpm
   template class BoundaryConditions<1>;
   template class BoundaryConditions<2>;
   template class BoundaryConditions<3>;
+  /// Subsection "Boundary conditions".
+  void
+  BoundaryParameters::visit(ParameterVisitor &v)
+  {
+    using namespace dealii;
+    const std::vector<std::pair<std::string, BoundaryType>> names = {
+      {"fixed", BoundaryType::fixed},
+      {"slip", BoundaryType::slip},
+      {"axis", BoundaryType::axis},
+      {"free", BoundaryType::free}};
+    std::string text;
+    for (const auto &[id, type] : conditions)
+      for (const auto &[name, t] : names)
+        if (t == type)
+          text += (text.empty() ? "" : ", ") + std::to_string(id) + ": " + name;
+    v.entry("Velocity conditions",
+            text,
+            Patterns::Map(Patterns::Integer(0, 255),
+                          Patterns::Selection("fixed|slip|axis|free")),
+            "Velocity condition per boundary id, e.g. '0: fixed, 2: slip'. "
+            "'fixed' sets the node velocity to zero, 'slip' its component "
+            "normal to the boundary, 'axis' its radial (x) component on the "
+            "symmetry axis r = 0 of an axisymmetric run, 'free' nothing. Ids "
+            "not listed are free.");
+    if (v.declaring())
+      return;
+    conditions.clear();
+    for (const std::string &pair : Utilities::split_string_list(text, ','))
+      {
+        const std::vector<std::string> key_value =
+          Utilities::split_string_list(pair, ':');
+        for (const auto &[name, type] : names)
+          if (name == key_value[1])
+            conditions[Utilities::string_to_int(key_value[0])] = type;
+      }
+  }
 } // namespace dcmpm

@@ -1,7 +1,10 @@
 #include <dcmpm/checkpoint.h>
 #include <dcmpm/exceptions.h>
+#include <dcmpm/parameter_visitor.h>
+#include <dcmpm/parameters.h>
 
 #include <deal.II/base/mpi.h>
+#include <deal.II/base/patterns.h>
 #include <deal.II/base/timer.h>
 #include <deal.II/base/utilities.h>
 
@@ -351,4 +354,39 @@ namespace dcmpm
       return lines;
     }
   } // namespace checkpoint
+  /// Subsection "CheckpointParameters".
+  void
+  CheckpointParameters::visit(ParameterVisitor &v)
+  {
+    using namespace dealii;
+    v.entry("Interval (steps)",
+            interval_steps,
+            Patterns::Integer(0),
+            "Write a checkpoint every this many steps into "
+            "OUTPUT/checkpoint (the one before is kept as "
+            "OUTPUT/checkpoint-previous until the new one is complete); 0: "
+            "never. Continue a run with `dcmpm --resume OUTPUT`.");
+    v.entry("Interval (minutes)",
+            interval_minutes,
+            Patterns::Double(0),
+            "Write a checkpoint whenever this many minutes of "
+            "wall-clock time have passed since the start or the "
+            "last checkpoint; 0: never.");
+    v.entry("Write on signal",
+            write_on_signal,
+            "On SIGINT (Ctrl-C) or SIGTERM (a batch system's "
+            "time limit), finish the current step, write a "
+            "checkpoint and stop with exit code 128 + the "
+            "signal number. A second signal stops at once "
+            "(the previous checkpoint stays intact).");
+    v.entry("Resume from",
+            resume_from,
+            Patterns::Anything(),
+            "A checkpoint directory (relative to the parameter file) to "
+            "continue instead of creating the bodies; the run then writes into "
+            "the directory holding the checkpoint, appending to its "
+            "history.csv and .pvd series. The rest of the file must describe "
+            "the saved run (`dcmpm --resume DIR` uses the parameters saved in "
+            "the checkpoint). Empty: a new run.");
+  }
 } // namespace dcmpm

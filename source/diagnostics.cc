@@ -3,7 +3,11 @@
 #include <dcmpm/distribution_coefficients.h>
 #include <dcmpm/exceptions.h>
 #include <dcmpm/node_fields.h>
+#include <dcmpm/parameter_visitor.h>
+#include <dcmpm/parameters.h>
 #include <dcmpm/particle_store.h>
+
+#include <deal.II/base/patterns.h>
 
 #include <cmath>
 #include <filesystem>
@@ -241,4 +245,20 @@ namespace dcmpm
   template class History<1>;
   template class History<2>;
   template class History<3>;
+  /// Subsection "StabilityParameters".
+  void
+  StabilityParameters::visit(ParameterVisitor &v)
+  {
+    using namespace dealii;
+    v.entry(
+      "Energy growth tolerance",
+      energy_growth_tolerance,
+      Patterns::Double(0),
+      "The run stops as unstable when the total energy (kinetic + strain "
+      "- external work) exceeds its initial value by this fraction of the "
+      "largest energy seen so far, or when any value is not finite. The "
+      "explicit scheme's energy oscillates by O(omega dt) without growing "
+      "(a few per cent at CFL 0.3 after a sudden start); a blow-up grows "
+      "exponentially, so the default 0.2 separates the two.");
+  }
 } // namespace dcmpm

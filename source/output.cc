@@ -3,9 +3,12 @@
 #include <dcmpm/exceptions.h>
 #include <dcmpm/node_fields.h>
 #include <dcmpm/output.h>
+#include <dcmpm/parameter_visitor.h>
+#include <dcmpm/parameters.h>
 #include <dcmpm/particle_store.h>
 
 #include <deal.II/base/data_out_base.h>
+#include <deal.II/base/patterns.h>
 
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/dofs/dof_tools.h>
@@ -265,8 +268,10 @@ namespace dcmpm
                    grid,
                    nodes,
                    coefficients);
-        series.grid_records
-          .emplace_back(time, write_piece_record("grid", grid_names(nodes), {}));
+        series.grid_records.emplace_back(time,
+                                         write_piece_record("grid",
+                                                            grid_names(nodes),
+                                                            {}));
         if (this_process == 0)
           write_pvd(parameters.directory + "/grid.pvd", series.grid_records);
       }
@@ -333,10 +338,9 @@ namespace dcmpm
     for (const auto &field : nodes.field_list())
       if (field->flags & NodeFieldFlags::output)
         for (unsigned int c = 0; c < field->n_components(); ++c)
-          names.push_back(field->output_name +
-                          (field->n_components() > 1 ?
-                             std::string("_") + axes[c] :
-                             std::string()));
+          names.push_back(field->output_name + (field->n_components() > 1 ?
+                                                  std::string("_") + axes[c] :
+                                                  std::string()));
     names.emplace_back("small_node");
     names.emplace_back("node_mass_ratio");
     if (n_processes > 1)
@@ -460,7 +464,7 @@ namespace dcmpm
     const DoFHandler<dim> &dof_handler = grid.get_dof_handler();
     IndexSet               relevant;
     DoFTools::extract_locally_relevant_dofs(dof_handler, relevant);
-    const VectorType        model(dof_handler.locally_owned_dofs(),
+    const VectorType model(dof_handler.locally_owned_dofs(),
                            relevant,
                            grid.get_communicator());
     // In the order of grid_names(): the node fields, small_node,
@@ -510,4 +514,63 @@ namespace dcmpm
   template class OutputWriter<1>;
   template class OutputWriter<2>;
   template class OutputWriter<3>;
+  /// Subsection "OutputParameters".
+  void
+  OutputParameters::visit(ParameterVisitor &v)
+  {
+    using namespace dealii;
+    v.entry("Directory",
+            directory,
+            Patterns::Anything(),
+            "Directory for VTU/PVD files and history.csv, "
+            "created if missing, relative to the working "
+            "directory.");
+    v.entry("Overwrite",
+            overwrite,
+            "A run into a directory that holds an earlier run's "
+            "results (history.csv or a .pvd file) stops with a "
+            "message unless this is true (or the command line "
+            "has --overwrite); then the earlier run's files "
+            "(history.csv, *.pvd, particles-*, grid-*, its "
+            "checkpoints) are deleted first.");
+    v.entry("Output interval",
+            output_interval,
+            Patterns::Double(0),
+            "Simulated time between particle and grid "
+            "snapshots; 0 writes only the first and last step.");
+    v.entry("Write particles",
+            write_particles,
+            "Write particles.pvd and particles-NNNNN.vtu.");
+    v.entry("Write particle table",
+            write_particle_table,
+            "Also write particles-NNNNN.csv at every snapshot: "
+            "time, id, body, position, velocity, mass, volume, stress "
+            "(and hoop stress in axisymmetric runs), strain "
+            "energy; for scripts.");
+    v.entry("Write grid",
+            write_grid,
+            "Write grid.pvd and grid-NNNNN.vtu with the node "
+            "mass, velocity and small-node flag.");
+    v.entry("History interval",
+            history_interval,
+            Patterns::Integer(1),
+            "Steps between rows of history.csv; the last step "
+            "is always written.");
+    v.entry("Progress",
+            progress,
+            "Print about ten progress lines during the run.");
+    v.entry("Probe particle",
+            probe_particle,
+            Patterns::Integer(-1),
+            "Id of a particle (its line in a particle file, or "
+            "its order of creation) whose displacement from its "
+            "initial position is written to history.csv as "
+            "probe_displacement_x, ...; -1 for none.");
+    v.entry("Probe point",
+            probe_point,
+            Patterns::List(Patterns::Double(), 0, 3),
+            "Instead of 'Probe particle': the particle nearest "
+            "to this point at the start is the probe. Empty: "
+            "not used.");
+  }
 } // namespace dcmpm

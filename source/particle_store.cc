@@ -86,7 +86,7 @@ namespace dcmpm
     {
       using namespace FieldFlags;
       std::vector<std::unique_ptr<ParticleFieldBase>> fields;
-      const auto add = [&fields](auto *type,
+      const auto add = [&fields](auto              *type,
                                  const char        *name,
                                  const FieldKind    kind,
                                  const unsigned int flags,
@@ -116,7 +116,11 @@ namespace dcmpm
           persistent | output,
           SymmetricTensor<2, dim>());
       add((double *)nullptr, "hoop_stress", FieldKind::scalar, persistent, 0.0);
-      add((double *)nullptr, "mass", FieldKind::scalar, persistent | output, 0.0);
+      add((double *)nullptr,
+          "mass",
+          FieldKind::scalar,
+          persistent | output,
+          0.0);
       add((double *)nullptr,
           "volume",
           FieldKind::scalar,
@@ -480,11 +484,11 @@ namespace dcmpm
 
   template class ParticleField<double>;
   template class ParticleField<unsigned int>;
-#define DCMPM_INSTANTIATE(dim)                                  \
-  template class ParticleField<Point<dim>>;                     \
-  template class ParticleField<Tensor<1, dim>>;                 \
-  template class ParticleField<Tensor<2, dim>>;                 \
-  template class ParticleField<SymmetricTensor<2, dim>>;        \
+#define DCMPM_INSTANTIATE(dim)                           \
+  template class ParticleField<Point<dim>>;              \
+  template class ParticleField<Tensor<1, dim>>;          \
+  template class ParticleField<Tensor<2, dim>>;          \
+  template class ParticleField<SymmetricTensor<2, dim>>; \
   template class ParticleStore<dim>;
   DCMPM_INSTANTIATE(1)
   DCMPM_INSTANTIATE(2)

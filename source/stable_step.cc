@@ -1,7 +1,10 @@
 #include <dcmpm/exceptions.h>
+#include <dcmpm/parameter_visitor.h>
+#include <dcmpm/parameters.h>
 #include <dcmpm/simulator.h>
 #include <dcmpm/stable_step.h>
 
+#include <deal.II/base/patterns.h>
 #include <deal.II/base/table_handler.h>
 
 #include <cmath>
@@ -197,5 +200,34 @@ namespace dcmpm
     if (steps.size() == 2)
       out << "ratio (distribution coefficients / none): " << steps[0] / steps[1]
           << std::endl;
+  }
+  /// Subsection "StableStepParameters".
+  void
+  StableStepParameters::visit(ParameterVisitor &v)
+  {
+    using namespace dealii;
+    v.entry("Lower bound",
+            lower_bound,
+            Patterns::Double(0),
+            "`dcmpm --find-stable-step` bisects the largest "
+            "fixed time step for which the run stays stable up "
+            "to 'Simulation/End time'. This is the smallest step "
+            "tried; 0 means 1e-3 times the CFL-1 step h_min / "
+            "max_p (c_p + |u_p|).");
+    v.entry("Upper bound",
+            upper_bound,
+            Patterns::Double(0),
+            "The first unstable candidate; doubled while it is "
+            "still stable. 0 means twice the CFL-1 step.");
+    v.entry("Relative tolerance",
+            relative_tolerance,
+            Patterns::Double(1e-6, 1),
+            "Bisection stops when the unstable and the stable "
+            "step differ by less than this fraction.");
+    v.entry("Compare small mass algorithms",
+            compare_small_mass_algorithms,
+            "Search with 'distribution coefficients' and with "
+            "'none' and print both steps and their ratio; false "
+            "searches with the file's algorithm only.");
   }
 } // namespace dcmpm

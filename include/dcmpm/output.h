@@ -58,9 +58,10 @@ namespace dcmpm
   public:
     /**
      * The particle files carry the fields of the ParticleStore flagged for
-     * output (FieldFlags::vtu, FieldFlags::table). In a parallel run (more than one process in @p communicator) every
-     * process writes its own NAME-NNNNN.RRRR.vtu and process 0 the
-     * NAME-NNNNN.pvtu record and the .pvd series.
+     * output (FieldFlags::vtu, FieldFlags::table). In a parallel run (more than
+     * one process in @p communicator) every process writes its own
+     * NAME-NNNNN.RRRR.vtu and process 0 the NAME-NNNNN.pvtu record and the .pvd
+     * series.
      */
     explicit OutputWriter(const OutputParameters &parameters,
                           const MPI_Comm          communicator = MPI_COMM_SELF);

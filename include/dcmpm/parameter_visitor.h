@@ -48,44 +48,46 @@ namespace dcmpm
 
     /// A number, a flag or a string (Patterns::Anything() if none given).
     void
-    entry(const std::string                 &name,
-          double                            &value,
+    entry(const std::string                   &name,
+          double                              &value,
           const dealii::Patterns::PatternBase &pattern,
-          const std::string                 &documentation);
+          const std::string                   &documentation);
 
     void
-    entry(const std::string                 &name,
-          unsigned int                      &value,
+    entry(const std::string                   &name,
+          unsigned int                        &value,
           const dealii::Patterns::PatternBase &pattern,
-          const std::string                 &documentation);
+          const std::string                   &documentation);
 
     void
-    entry(const std::string                 &name,
-          int                               &value,
+    entry(const std::string                   &name,
+          int                                 &value,
           const dealii::Patterns::PatternBase &pattern,
-          const std::string                 &documentation);
+          const std::string                   &documentation);
 
     void
-    entry(const std::string &name, bool &value, const std::string &documentation);
+    entry(const std::string &name,
+          bool              &value,
+          const std::string &documentation);
 
     void
-    entry(const std::string                 &name,
-          std::string                       &value,
+    entry(const std::string                   &name,
+          std::string                         &value,
           const dealii::Patterns::PatternBase &pattern,
-          const std::string                 &documentation);
+          const std::string                   &documentation);
 
     /// A comma-separated list of numbers (the pattern is a Patterns::List).
     void
-    entry(const std::string                 &name,
-          std::vector<double>               &values,
+    entry(const std::string                   &name,
+          std::vector<double>                 &values,
           const dealii::Patterns::PatternBase &pattern,
-          const std::string                 &documentation);
+          const std::string                   &documentation);
 
     void
-    entry(const std::string                 &name,
-          std::vector<unsigned int>         &values,
+    entry(const std::string                   &name,
+          std::vector<unsigned int>           &values,
           const dealii::Patterns::PatternBase &pattern,
-          const std::string                 &documentation);
+          const std::string                   &documentation);
 
     /**
      * One of a list of names, each standing for a value of @p value's
@@ -106,11 +108,17 @@ namespace dcmpm
           if (choice == value)
             current = text;
         }
-      const std::string chosen = selection_text(name, current, names, documentation);
+      const std::string chosen =
+        selection_text(name, current, names, documentation);
       for (const auto &[text, choice] : choices)
         if (text == chosen)
           value = choice;
     }
+
+    /// The sentence that documents a list of one value per direction.
+    inline static const std::string per_dimension_note =
+      " Give one value per space dimension, separated by commas; values "
+      "past the dimension are ignored.";
 
     /// Whether this pass declares (else it parses).
     bool

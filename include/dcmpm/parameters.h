@@ -13,6 +13,8 @@ namespace dealii
 
 namespace dcmpm
 {
+  class ParameterVisitor;
+
   /**
    * How the explicit time step is chosen.
    */
@@ -103,6 +105,11 @@ namespace dcmpm
     unsigned int max_steps = 0;
     /// Planar or axisymmetric (dimension 2 only).
     Geometry geometry = Geometry::planar;
+
+    /// Declare or read the entries of this subsection (in the component's
+    /// own file, source/simulator/simulator.cc).
+    void
+    visit(ParameterVisitor &visitor);
   };
 
   /// Subsection "Mesh".
@@ -111,11 +118,11 @@ namespace dcmpm
     /// "box" or "gmsh".
     std::string type = "box";
     /// Box corners, one value per space dimension.
-    std::vector<double> lower_corner;
-    std::vector<double> upper_corner;
+    std::vector<double> lower_corner = {0, 0, 0};
+    std::vector<double> upper_corner = {1, 1, 1};
     /// Cells per direction of the box (one value per dimension, or one for
     /// all).
-    std::vector<unsigned int> subdivisions;
+    std::vector<unsigned int> subdivisions = {10};
     /// Gmsh file, relative to the parameter file's directory.
     std::string gmsh_file;
     /// Uniform refinements applied after creating or reading the mesh.
@@ -127,6 +134,11 @@ namespace dcmpm
     std::string transformation;
     /// Constants for the transformation, "name=value, ...".
     std::string transformation_constants;
+
+    /// Declare or read the entries of this subsection (in the component's
+    /// own file, source/background_grid.cc).
+    void
+    visit(ParameterVisitor &visitor);
   };
 
   /// Subsection "Algorithm".
@@ -138,6 +150,11 @@ namespace dcmpm
     double         small_mass_threshold = 0.04;
     LeavingPolicy  leaving_policy       = LeavingPolicy::error;
     MassMatrixType mass_matrix          = MassMatrixType::lumped;
+
+    /// Declare or read the entries of this subsection (in the component's
+    /// own file, source/simulator/simulator.cc).
+    void
+    visit(ParameterVisitor &visitor);
   };
 
   /// Subsection "Consistent mass".
@@ -151,6 +168,11 @@ namespace dcmpm
     bool lump_small_nodes = true;
     /// Nodes with m_l < threshold * max_{N(l)} m_j are lumped.
     double remedy_threshold = 0.3;
+
+    /// Declare or read the entries of this subsection (in the component's
+    /// own file, source/mass_matrix/consistent.cc).
+    void
+    visit(ParameterVisitor &visitor);
   };
 
   /// Subsection "Boundary conditions".
@@ -158,6 +180,11 @@ namespace dcmpm
   {
     /// Boundary id -> condition; ids not listed are free.
     std::map<unsigned int, BoundaryType> conditions;
+
+    /// Declare or read the entries of this subsection (in the component's
+    /// own file, source/boundary_conditions.cc).
+    void
+    visit(ParameterVisitor &visitor);
   };
 
   /// Subsection "Body force".
@@ -167,19 +194,24 @@ namespace dcmpm
     std::string expression = "0; 0; 0";
     /// Constants for the expression, "name=value, ...".
     std::string constants;
+
+    /// Declare or read the entries of this subsection (in the component's
+    /// own file, source/simulator/simulator.cc).
+    void
+    visit(ParameterVisitor &visitor);
   };
 
   /// Subsection "Body <n>".
   struct BodyParameters
   {
-    RegionType          region = RegionType::box;
-    std::vector<double> box_lower;
-    std::vector<double> box_upper;
-    std::vector<double> center;
-    double              radius       = 0.0;
+    RegionType          region       = RegionType::box;
+    std::vector<double> box_lower    = {0, 0, 0};
+    std::vector<double> box_upper    = {1, 1, 1};
+    std::vector<double> center       = {0, 0, 0};
+    double              radius       = 1.0;
     double              inner_radius = 0.0;
     /// Inside where the expression (in x, y, z) is positive.
-    std::string region_expression;
+    std::string region_expression = "1";
     /// Positions, one particle per line, relative to the parameter file.
     std::string particle_file;
     /// Region volume of each particle from a file (before volume fraction).
@@ -193,6 +225,11 @@ namespace dcmpm
     /// dim components separated by ';', in x, y, z.
     std::string initial_velocity = "0; 0; 0";
     std::string constants;
+
+    /// Declare or read the entries of this subsection (in the component's
+    /// own file, source/bodies.cc).
+    void
+    visit(ParameterVisitor &visitor);
   };
 
   /// Subsection "Output".
@@ -215,6 +252,11 @@ namespace dcmpm
     int probe_particle = -1;
     /// If not empty: the particle nearest to this point is the probe.
     std::vector<double> probe_point;
+
+    /// Declare or read the entries of this subsection (in the component's
+    /// own file, source/output.cc).
+    void
+    visit(ParameterVisitor &visitor);
   };
 
   /// Subsection "Stability monitor".
@@ -222,6 +264,11 @@ namespace dcmpm
   {
     /// Relative growth of the total energy that counts as a blow-up.
     double energy_growth_tolerance = 0.2;
+
+    /// Declare or read the entries of this subsection (in the component's
+    /// own file, source/diagnostics.cc).
+    void
+    visit(ParameterVisitor &visitor);
   };
 
   /// Subsection "Parallel".
@@ -231,6 +278,11 @@ namespace dcmpm
     unsigned int load_balancing_interval = 100;
     /// Weight of one particle against p4est's 1000 per cell.
     unsigned int particle_weight = 10000;
+
+    /// Declare or read the entries of this subsection (in the component's
+    /// own file, source/simulator/parallel.cc).
+    void
+    visit(ParameterVisitor &visitor);
   };
 
   /// Subsection "Checkpoint".
@@ -244,6 +296,11 @@ namespace dcmpm
     bool write_on_signal = true;
     /// Absolute path of the checkpoint to continue; empty: a new run.
     std::string resume_from;
+
+    /// Declare or read the entries of this subsection (in the component's
+    /// own file, source/checkpoint.cc).
+    void
+    visit(ParameterVisitor &visitor);
   };
 
   /// Subsection "Stable step finder" (used by `dcmpm --find-stable-step`).
@@ -258,6 +315,11 @@ namespace dcmpm
     /// Search with the distribution coefficients and without, and print
     /// the ratio; false: only with the file's small mass algorithm.
     bool compare_small_mass_algorithms = true;
+
+    /// Declare or read the entries of this subsection (in the component's
+    /// own file, source/stable_step.cc).
+    void
+    visit(ParameterVisitor &visitor);
   };
 
   /**
@@ -300,6 +362,14 @@ namespace dcmpm
     /// Copy the values out of a handler filled by declare() and parsing.
     void
     parse(dealii::ParameterHandler &prm);
+
+    /**
+     * Declare or read every subsection: each component's struct visits its
+     * own entries (XParameters::visit() in the component's file); this
+     * only assembles them.
+     */
+    void
+    visit(ParameterVisitor &visitor);
 
     /**
      * Read a parameter file: a first pass finds the number of bodies, the

@@ -450,8 +450,7 @@ namespace dcmpm
                                name + "'."));
         return existing;
       }
-    auto field =
-      std::make_unique<ParticleField<T>>(name, kind, flags, initial);
+    auto field = std::make_unique<ParticleField<T>>(name, kind, flags, initial);
     field->values.assign(size(), initial);
     fields.push_back(std::move(field));
     return fields.size() - 1;

@@ -223,18 +223,18 @@ namespace dcmpm
       }
     };
 
-    const Parameters                parameters;
-    const MPI_Comm                  communicator;
-    const unsigned int              n_processes;
-    BackgroundGrid<dim>             grid;
-    ParticleStore<dim>              particles;
+    const Parameters    parameters;
+    const MPI_Comm      communicator;
+    const unsigned int  n_processes;
+    BackgroundGrid<dim> grid;
+    ParticleStore<dim>  particles;
     /// The material model of each body (entry b: `Body b`).
     std::vector<std::unique_ptr<Material::Interface<dim>>> materials;
-    BoundaryConditions<dim>         boundary_conditions;
-    NodeFields<dim>                 nodes;
-    DistributionCoefficients        coefficients;
-    std::unique_ptr<MassMatrix::Interface<dim>> mass_matrix;
-    StepRecord<dim>                 record;
+    BoundaryConditions<dim>                                boundary_conditions;
+    NodeFields<dim>                                        nodes;
+    DistributionCoefficients                               coefficients;
+    std::unique_ptr<MassMatrix::Interface<dim>>            mass_matrix;
+    StepRecord<dim>                                        record;
     /// Initial position of the probe particle.
     Point<dim> probe_origin;
     /// Id of the probe particle; -1: none.

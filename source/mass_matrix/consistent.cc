@@ -1,10 +1,13 @@
 #include <dcmpm/background_grid.h>
 #include <dcmpm/distribution_coefficients.h>
 #include <dcmpm/mass_matrix/consistent.h>
+#include <dcmpm/parameter_visitor.h>
+#include <dcmpm/parameters.h>
 #include <dcmpm/particle_store.h>
 #include <dcmpm/transfer.h>
 
 #include <deal.II/base/index_set.h>
+#include <deal.II/base/patterns.h>
 
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/dofs/dof_tools.h>
@@ -23,391 +26,430 @@
 
 namespace dcmpm
 {
-namespace MassMatrix
-{
-  template <int dim>
-  struct Consistent<dim>::TrilinosObjects
+  namespace MassMatrix
   {
-    IndexSet                       owned;
-    TrilinosWrappers::SparseMatrix matrix;
-    /// The inverse lumped masses: M_L^{-1} M has its spectrum in a fixed
-    /// interval (about [1/3, 1] per direction for Q1 on uniform particle
-    /// distributions), so CG needs a mesh-independent number of steps;
-    /// measured against Jacobi (diag m_ii) in doc/mass_matrix.md.
-    DiagonalMatrix<TrilinosWrappers::MPI::Vector> preconditioner;
-    mutable TrilinosWrappers::MPI::Vector         x, b;
-  };
-
-
-
-  namespace
-  {
-    /**
-     * The mass matrix with the unknowns of one velocity component that a
-     * boundary condition prescribes to zero eliminated: those rows and
-     * columns act as the identity. CG on this operator, with zero right-hand
-     * side and starting value there, solves the reduced system.
-     */
-    class ConstrainedMatrix
+    template <int dim>
+    struct Consistent<dim>::TrilinosObjects
     {
-    public:
-      ConstrainedMatrix(const TrilinosWrappers::SparseMatrix       &matrix,
-                        const std::vector<types::global_dof_index> &fixed)
-        : matrix(matrix)
-        , fixed(fixed)
-      {}
-
-      void
-      vmult(TrilinosWrappers::MPI::Vector       &dst,
-            const TrilinosWrappers::MPI::Vector &src) const
-      {
-        if (fixed.empty())
-          {
-            matrix.vmult(dst, src);
-            return;
-          }
-        tmp.reinit(src, false);
-        tmp = src;
-        for (const auto i : fixed)
-          tmp[i] = 0;
-        matrix.vmult(dst, tmp);
-        for (const auto i : fixed)
-          dst[i] = src[i];
-      }
-
-    private:
-      const TrilinosWrappers::SparseMatrix       &matrix;
-      const std::vector<types::global_dof_index> &fixed;
-      mutable TrilinosWrappers::MPI::Vector       tmp;
+      IndexSet                       owned;
+      TrilinosWrappers::SparseMatrix matrix;
+      /// The inverse lumped masses: M_L^{-1} M has its spectrum in a fixed
+      /// interval (about [1/3, 1] per direction for Q1 on uniform particle
+      /// distributions), so CG needs a mesh-independent number of steps;
+      /// measured against Jacobi (diag m_ii) in doc/mass_matrix.md.
+      DiagonalMatrix<TrilinosWrappers::MPI::Vector> preconditioner;
+      mutable TrilinosWrappers::MPI::Vector         x, b;
     };
-  } // namespace
 
 
 
-  template <int dim>
-  Consistent<dim>::Consistent(const BackgroundGrid<dim>        &grid,
-                              const ConsistentMassParameters   &parameters,
-                              const std::vector<unsigned char> &constrained,
-                              const MPI_Comm                    communicator)
-    : grid(&grid)
-    , constrained(constrained)
-    , parameters(parameters)
-  {
-    reinit(grid, constrained, communicator);
-  }
-
-
-
-  template <int dim>
-  void
-  Consistent<dim>::reinit(const BackgroundGrid<dim>        &grid,
-                          const std::vector<unsigned char> &constrained,
-                          const MPI_Comm                    communicator)
-  {
-    this->grid        = &grid;
-    this->constrained = constrained;
-    previous_velocity.clear();
-    previous_increment.clear();
-    trilinos        = std::make_unique<TrilinosObjects>();
-    trilinos->owned = grid.get_dof_handler().locally_owned_dofs();
-    // The Q1 pattern in global node numbers; rows of ghost nodes go to
-    // their owners.
-    IndexSet relevant;
-    DoFTools::extract_locally_relevant_dofs(grid.get_dof_handler(), relevant);
-    DynamicSparsityPattern dsp(relevant);
-    for (unsigned int i = 0; i < grid.n_nodes(); ++i)
-      for (unsigned int k = grid.adjacency_offsets[i];
-           k < grid.adjacency_offsets[i + 1];
-           ++k)
-        dsp.add(grid.global_node(i),
-                grid.global_node(grid.adjacency_indices[k]));
-    SparsityTools::distribute_sparsity_pattern(dsp,
-                                               trilinos->owned,
-                                               communicator,
-                                               relevant);
-    trilinos->matrix.reinit(trilinos->owned,
-                            trilinos->owned,
-                            dsp,
-                            communicator);
-    trilinos->x.reinit(trilinos->owned, communicator);
-    trilinos->b.reinit(trilinos->owned, communicator);
-  }
-
-
-
-  template <int dim>
-  Consistent<dim>::~Consistent() = default;
-
-
-
-  template <int dim>
-  void
-  Consistent<dim>::assemble(const BackgroundGrid<dim>      &grid,
-                            const ParticleStore<dim>       &particles,
-                            const Transfer<dim>            &transfer,
-                            const NodeFields<dim>          &nodes,
-                            const DistributionCoefficients &coefficients)
-  {
-    constexpr unsigned int          n      = Q1<dim>::n_nodes;
-    TrilinosWrappers::SparseMatrix &matrix = trilinos->matrix;
-    matrix                                 = 0;
-
-    FullMatrix<double>                   local(n, n);
-    std::vector<types::global_dof_index> indices(n);
-    for (unsigned int c = 0; c < grid.n_cells(); ++c)
+    namespace
+    {
+      /**
+       * The mass matrix with the unknowns of one velocity component that a
+       * boundary condition prescribes to zero eliminated: those rows and
+       * columns act as the identity. CG on this operator, with zero right-hand
+       * side and starting value there, solves the reduced system.
+       */
+      class ConstrainedMatrix
       {
-        const unsigned int first = particles.cell_offsets[c];
-        const unsigned int last  = particles.cell_offsets[c + 1];
-        if (first == last)
-          continue;
-        local = 0;
-        for (unsigned int p = first; p < last; ++p)
-          {
-            const double *S = transfer.shape_values(p);
-            const double  m = particles.mass[p];
+      public:
+        ConstrainedMatrix(const TrilinosWrappers::SparseMatrix       &matrix,
+                          const std::vector<types::global_dof_index> &fixed)
+          : matrix(matrix)
+          , fixed(fixed)
+        {}
+
+        void
+        vmult(TrilinosWrappers::MPI::Vector       &dst,
+              const TrilinosWrappers::MPI::Vector &src) const
+        {
+          if (fixed.empty())
+            {
+              matrix.vmult(dst, src);
+              return;
+            }
+          tmp.reinit(src, false);
+          tmp = src;
+          for (const auto i : fixed)
+            tmp[i] = 0;
+          matrix.vmult(dst, tmp);
+          for (const auto i : fixed)
+            dst[i] = src[i];
+        }
+
+      private:
+        const TrilinosWrappers::SparseMatrix       &matrix;
+        const std::vector<types::global_dof_index> &fixed;
+        mutable TrilinosWrappers::MPI::Vector       tmp;
+      };
+    } // namespace
+
+
+
+    template <int dim>
+    Consistent<dim>::Consistent(const BackgroundGrid<dim>        &grid,
+                                const ConsistentMassParameters   &parameters,
+                                const std::vector<unsigned char> &constrained,
+                                const MPI_Comm                    communicator)
+      : grid(&grid)
+      , constrained(constrained)
+      , parameters(parameters)
+    {
+      reinit(grid, constrained, communicator);
+    }
+
+
+
+    template <int dim>
+    void
+    Consistent<dim>::reinit(const BackgroundGrid<dim>        &grid,
+                            const std::vector<unsigned char> &constrained,
+                            const MPI_Comm                    communicator)
+    {
+      this->grid        = &grid;
+      this->constrained = constrained;
+      previous_velocity.clear();
+      previous_increment.clear();
+      trilinos        = std::make_unique<TrilinosObjects>();
+      trilinos->owned = grid.get_dof_handler().locally_owned_dofs();
+      // The Q1 pattern in global node numbers; rows of ghost nodes go to
+      // their owners.
+      IndexSet relevant;
+      DoFTools::extract_locally_relevant_dofs(grid.get_dof_handler(), relevant);
+      DynamicSparsityPattern dsp(relevant);
+      for (unsigned int i = 0; i < grid.n_nodes(); ++i)
+        for (unsigned int k = grid.adjacency_offsets[i];
+             k < grid.adjacency_offsets[i + 1];
+             ++k)
+          dsp.add(grid.global_node(i),
+                  grid.global_node(grid.adjacency_indices[k]));
+      SparsityTools::distribute_sparsity_pattern(dsp,
+                                                 trilinos->owned,
+                                                 communicator,
+                                                 relevant);
+      trilinos->matrix.reinit(trilinos->owned,
+                              trilinos->owned,
+                              dsp,
+                              communicator);
+      trilinos->x.reinit(trilinos->owned, communicator);
+      trilinos->b.reinit(trilinos->owned, communicator);
+    }
+
+
+
+    template <int dim>
+    Consistent<dim>::~Consistent() = default;
+
+
+
+    template <int dim>
+    void
+    Consistent<dim>::assemble(const BackgroundGrid<dim>      &grid,
+                              const ParticleStore<dim>       &particles,
+                              const Transfer<dim>            &transfer,
+                              const NodeFields<dim>          &nodes,
+                              const DistributionCoefficients &coefficients)
+    {
+      constexpr unsigned int          n      = Q1<dim>::n_nodes;
+      TrilinosWrappers::SparseMatrix &matrix = trilinos->matrix;
+      matrix                                 = 0;
+
+      FullMatrix<double>                   local(n, n);
+      std::vector<types::global_dof_index> indices(n);
+      for (unsigned int c = 0; c < grid.n_cells(); ++c)
+        {
+          const unsigned int first = particles.cell_offsets[c];
+          const unsigned int last  = particles.cell_offsets[c + 1];
+          if (first == last)
+            continue;
+          local = 0;
+          for (unsigned int p = first; p < last; ++p)
+            {
+              const double *S = transfer.shape_values(p);
+              const double  m = particles.mass[p];
+              for (unsigned int a = 0; a < n; ++a)
+                for (unsigned int b = 0; b < n; ++b)
+                  local(a, b) += m * S[a] * S[b];
+            }
+          const auto &cell_nodes = grid.cell_nodes(c);
+          if (parameters.lump_small_nodes)
+            // The remedy, cell by cell: the sum over cells of what is moved
+            // is the global lumping of the rows and columns of small nodes,
+            // and it needs no access to rows owned by other processes.
             for (unsigned int a = 0; a < n; ++a)
               for (unsigned int b = 0; b < n; ++b)
-                local(a, b) += m * S[a] * S[b];
-          }
-        const auto &cell_nodes = grid.cell_nodes(c);
-        if (parameters.lump_small_nodes)
-          // The remedy, cell by cell: the sum over cells of what is moved
-          // is the global lumping of the rows and columns of small nodes,
-          // and it needs no access to rows owned by other processes.
+                if (a != b && (coefficients.mass_ratio(cell_nodes[a]) <
+                                 parameters.remedy_threshold ||
+                               coefficients.mass_ratio(cell_nodes[b]) <
+                                 parameters.remedy_threshold))
+                  {
+                    local(a, a) += local(a, b);
+                    local(a, b) = 0;
+                  }
           for (unsigned int a = 0; a < n; ++a)
-            for (unsigned int b = 0; b < n; ++b)
-              if (a != b && (coefficients.mass_ratio(cell_nodes[a]) <
-                               parameters.remedy_threshold ||
-                             coefficients.mass_ratio(cell_nodes[b]) <
-                               parameters.remedy_threshold))
-                {
-                  local(a, a) += local(a, b);
-                  local(a, b) = 0;
-                }
-        for (unsigned int a = 0; a < n; ++a)
-          indices[a] = grid.global_node(cell_nodes[a]);
-        matrix.add(indices, local);
-      }
-    matrix.compress(VectorOperation::add);
+            indices[a] = grid.global_node(cell_nodes[a]);
+          matrix.add(indices, local);
+        }
+      matrix.compress(VectorOperation::add);
 
-    // Massless nodes: identity rows, so that the system is regular there.
-    for (unsigned int i = 0; i < grid.n_owned_nodes(); ++i)
-      if (!(nodes.mass[i] > 0))
-        matrix.set(grid.global_node(i), grid.global_node(i), 1.0);
-    matrix.compress(VectorOperation::insert);
-    TrilinosWrappers::MPI::Vector &inverse =
-      trilinos->preconditioner.get_vector();
-    inverse.reinit(trilinos->owned, matrix.get_mpi_communicator());
-    for (unsigned int i = 0; i < grid.n_owned_nodes(); ++i)
-      inverse[grid.global_node(i)] =
-        (nodes.mass[i] > 0 ? 1.0 / nodes.mass[i] : 1.0);
-    inverse.compress(VectorOperation::insert);
-    iterations = 0;
-    residual   = 0;
-  }
+      // Massless nodes: identity rows, so that the system is regular there.
+      for (unsigned int i = 0; i < grid.n_owned_nodes(); ++i)
+        if (!(nodes.mass[i] > 0))
+          matrix.set(grid.global_node(i), grid.global_node(i), 1.0);
+      matrix.compress(VectorOperation::insert);
+      TrilinosWrappers::MPI::Vector &inverse =
+        trilinos->preconditioner.get_vector();
+      inverse.reinit(trilinos->owned, matrix.get_mpi_communicator());
+      for (unsigned int i = 0; i < grid.n_owned_nodes(); ++i)
+        inverse[grid.global_node(i)] =
+          (nodes.mass[i] > 0 ? 1.0 / nodes.mass[i] : 1.0);
+      inverse.compress(VectorOperation::insert);
+      iterations = 0;
+      residual   = 0;
+    }
 
 
 
-  template <int dim>
-  void
-  Consistent<dim>::solve(const std::vector<Tensor<1, dim>> &rhs,
-                         const std::vector<double>         &lumped_mass,
-                         std::vector<Tensor<1, dim>>       &solution,
-                         std::vector<Tensor<1, dim>>       &previous,
-                         const char                        *what)
-  {
-    if (previous.size() != rhs.size())
-      previous.assign(rhs.size(), Tensor<1, dim>());
-    TrilinosWrappers::MPI::Vector &x = trilinos->x;
-    TrilinosWrappers::MPI::Vector &b = trilinos->b;
-    for (unsigned int d = 0; d < dim; ++d)
-      {
-        // Warm start: the previous step's solution where the node had
-        // mass then, the lumped solution (O(dx^2) from the consistent one,
-        // eq. 6 versus eq. 3) at nodes that just got mass.
-        // Local node i < n_owned is the global row g.
-        const unsigned int n_owned = grid->n_owned_nodes();
-        for (unsigned int i = 0; i < n_owned; ++i)
-          {
-            const auto g      = grid->global_node(i);
-            const bool active = lumped_mass[i] > 0;
-            b[g]              = active ? rhs[i][d] : 0.0;
-            x[g]              = !active             ? 0.0 :
-                                previous[i][d] != 0 ? previous[i][d] :
-                                                      rhs[i][d] / lumped_mass[i];
-          }
-        std::vector<types::global_dof_index> fixed;
-        for (unsigned int i = 0; i < n_owned; ++i)
-          if (constrained[i] & (1u << d))
+    template <int dim>
+    void
+    Consistent<dim>::solve(const std::vector<Tensor<1, dim>> &rhs,
+                           const std::vector<double>         &lumped_mass,
+                           std::vector<Tensor<1, dim>>       &solution,
+                           std::vector<Tensor<1, dim>>       &previous,
+                           const char                        *what)
+    {
+      if (previous.size() != rhs.size())
+        previous.assign(rhs.size(), Tensor<1, dim>());
+      TrilinosWrappers::MPI::Vector &x = trilinos->x;
+      TrilinosWrappers::MPI::Vector &b = trilinos->b;
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          // Warm start: the previous step's solution where the node had
+          // mass then, the lumped solution (O(dx^2) from the consistent one,
+          // eq. 6 versus eq. 3) at nodes that just got mass.
+          // Local node i < n_owned is the global row g.
+          const unsigned int n_owned = grid->n_owned_nodes();
+          for (unsigned int i = 0; i < n_owned; ++i)
             {
-              const auto g = grid->global_node(i);
-              fixed.push_back(g);
-              b[g] = x[g] = 0;
+              const auto g      = grid->global_node(i);
+              const bool active = lumped_mass[i] > 0;
+              b[g]              = active ? rhs[i][d] : 0.0;
+              x[g]              = !active             ? 0.0 :
+                                  previous[i][d] != 0 ? previous[i][d] :
+                                                        rhs[i][d] / lumped_mass[i];
             }
-        b.compress(VectorOperation::insert);
-        x.compress(VectorOperation::insert);
-        const double norm = b.l2_norm();
-        if (norm == 0)
-          {
-            for (unsigned int i = 0; i < grid->n_nodes(); ++i)
-              solution[i][d] = previous[i][d] = 0;
-            continue;
-          }
-        SolverControl control(parameters.max_iterations,
-                              parameters.tolerance * norm,
-                              false,
-                              false);
-        SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
-        try
-          {
-            cg.solve(ConstrainedMatrix(trilinos->matrix, fixed),
-                     x,
-                     b,
-                     trilinos->preconditioner);
-          }
-        catch (const SolverControl::NoConvergence &)
-          {
-            std::ostringstream message;
-            message << "The consistent-mass CG solve for the " << what
-                    << " did not converge: residual "
-                    << control.last_value() / norm << " (relative) after "
-                    << control.last_step() << " iterations, tolerance "
-                    << parameters.tolerance
-                    << ". Raise 'Consistent mass/Maximum CG iterations', "
-                       "loosen 'CG tolerance', or use 'Small mass remedy = "
-                       "lump small nodes'.";
-            throw SolverError(message.str());
-          }
-        iterations += control.last_step();
-        residual = std::max(residual, control.last_value() / norm);
-        for (unsigned int i = 0; i < n_owned; ++i)
-          solution[i][d] = previous[i][d] = x[grid->global_node(i)];
-      }
-    // The owners solved for their nodes; the ghost copies follow.
-    if (Utilities::MPI::n_mpi_processes(grid->get_communicator()) > 1)
-      {
-        grid->update_ghosts(&solution[0][0], dim);
-        previous = solution;
-      }
-  }
+          std::vector<types::global_dof_index> fixed;
+          for (unsigned int i = 0; i < n_owned; ++i)
+            if (constrained[i] & (1u << d))
+              {
+                const auto g = grid->global_node(i);
+                fixed.push_back(g);
+                b[g] = x[g] = 0;
+              }
+          b.compress(VectorOperation::insert);
+          x.compress(VectorOperation::insert);
+          const double norm = b.l2_norm();
+          if (norm == 0)
+            {
+              for (unsigned int i = 0; i < grid->n_nodes(); ++i)
+                solution[i][d] = previous[i][d] = 0;
+              continue;
+            }
+          SolverControl control(parameters.max_iterations,
+                                parameters.tolerance * norm,
+                                false,
+                                false);
+          SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
+          try
+            {
+              cg.solve(ConstrainedMatrix(trilinos->matrix, fixed),
+                       x,
+                       b,
+                       trilinos->preconditioner);
+            }
+          catch (const SolverControl::NoConvergence &)
+            {
+              std::ostringstream message;
+              message << "The consistent-mass CG solve for the " << what
+                      << " did not converge: residual "
+                      << control.last_value() / norm << " (relative) after "
+                      << control.last_step() << " iterations, tolerance "
+                      << parameters.tolerance
+                      << ". Raise 'Consistent mass/Maximum CG iterations', "
+                         "loosen 'CG tolerance', or use 'Small mass remedy = "
+                         "lump small nodes'.";
+              throw SolverError(message.str());
+            }
+          iterations += control.last_step();
+          residual = std::max(residual, control.last_value() / norm);
+          for (unsigned int i = 0; i < n_owned; ++i)
+            solution[i][d] = previous[i][d] = x[grid->global_node(i)];
+        }
+      // The owners solved for their nodes; the ghost copies follow.
+      if (Utilities::MPI::n_mpi_processes(grid->get_communicator()) > 1)
+        {
+          grid->update_ghosts(&solution[0][0], dim);
+          previous = solution;
+        }
+    }
 
 
 
-  template <int dim>
+    template <int dim>
+    void
+    Consistent<dim>::project_velocities(NodeFields<dim> &nodes)
+    {
+      solve(nodes.momentum,
+            nodes.mass,
+            nodes.velocity,
+            previous_velocity,
+            "node velocities (eq. 12)");
+    }
+
+
+
+    template <int dim>
+    void
+    Consistent<dim>::solve_lagrangian_velocities(NodeFields<dim> &nodes,
+                                                 const double     dt)
+    {
+      const unsigned int          n_nodes = nodes.mass.size();
+      std::vector<Tensor<1, dim>> impulse(n_nodes), du(n_nodes);
+      for (unsigned int i = 0; i < n_nodes; ++i)
+        impulse[i] = dt * (nodes.internal_force[i] + nodes.external_force[i]);
+      solve(impulse,
+            nodes.mass,
+            du,
+            previous_increment,
+            "Lagrangian velocities (eq. 19)");
+      for (unsigned int i = 0; i < n_nodes; ++i)
+        nodes.lagrangian_velocity[i] =
+          (nodes.mass[i] > 0 ? nodes.velocity[i] + du[i] : Tensor<1, dim>());
+    }
+
+
+
+    template <int dim>
+    double
+    Consistent<dim>::energy_norm(const std::vector<Tensor<1, dim>> &du,
+                                 const std::vector<double> &lumped_mass) const
+    {
+      (void)lumped_mass;
+      double                         sum = 0;
+      TrilinosWrappers::MPI::Vector &x   = trilinos->x;
+      TrilinosWrappers::MPI::Vector &y   = trilinos->b;
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          for (unsigned int i = 0; i < grid->n_owned_nodes(); ++i)
+            x[grid->global_node(i)] = du[i][d];
+          x.compress(VectorOperation::insert);
+          trilinos->matrix.vmult(y, x);
+          sum += x * y;
+        }
+      return sum;
+    }
+
+
+
+    template <int dim>
+    double
+    Consistent<dim>::entry(const unsigned int     i,
+                           const unsigned int     j,
+                           const NodeFields<dim> &nodes) const
+    {
+      (void)nodes;
+      return trilinos->matrix.el(i, j);
+    }
+
+
+
+    template <int dim>
+    std::string
+    Consistent<dim>::description() const
+    {
+      return parameters.lump_small_nodes ?
+               "consistent mass (small nodes lumped)" :
+               "consistent mass";
+    }
+
+
+
+    template <int dim>
+    void
+    Consistent<dim>::save_node_state(const unsigned int i,
+                                     std::vector<char> &bytes) const
+    {
+      const Tensor<1, dim> values[2] = {i < previous_velocity.size() ?
+                                          previous_velocity[i] :
+                                          Tensor<1, dim>(),
+                                        i < previous_increment.size() ?
+                                          previous_increment[i] :
+                                          Tensor<1, dim>()};
+      const char *begin = reinterpret_cast<const char *>(values);
+      bytes.insert(bytes.end(), begin, begin + sizeof(values));
+    }
+
+
+
+    template <int dim>
+    void
+    Consistent<dim>::load_node_states(const std::vector<char> &states)
+    {
+      const std::size_t  size    = node_state_size();
+      const unsigned int n_nodes = states.size() / size;
+      previous_velocity.resize(n_nodes);
+      previous_increment.resize(n_nodes);
+      for (unsigned int i = 0; i < n_nodes; ++i)
+        {
+          Tensor<1, dim> values[2];
+          std::memcpy(values, states.data() + i * size, size);
+          previous_velocity[i]  = values[0];
+          previous_increment[i] = values[1];
+        }
+    }
+
+
+
+    template class Consistent<1>;
+    template class Consistent<2>;
+    template class Consistent<3>;
+  } // namespace MassMatrix
+
+
+
+  /// Subsection "ConsistentMassParameters".
   void
-  Consistent<dim>::project_velocities(NodeFields<dim> &nodes)
+  ConsistentMassParameters::visit(ParameterVisitor &v)
   {
-    solve(nodes.momentum,
-          nodes.mass,
-          nodes.velocity,
-          previous_velocity,
-          "node velocities (eq. 12)");
+    using namespace dealii;
+    v.entry("CG tolerance",
+            tolerance,
+            Patterns::Double(0),
+            "CG stops when the residual is below this fraction of "
+            "the norm of the right-hand side.");
+    v.entry("Maximum CG iterations",
+            max_iterations,
+            Patterns::Integer(1),
+            "A solve that has not converged after this many "
+            "iterations stops the run with an error.");
+    v.selection(
+      "Small mass remedy",
+      lump_small_nodes,
+      {{"lump small nodes", true}, {"none", false}},
+      "A particle-built consistent matrix is singular or nearly so at "
+      "nodes that few particles see. 'lump small nodes' moves every entry "
+      "m_lj coupling such a node l (m_l < Remedy threshold * "
+      "max_{N(l)} m_j) to the diagonals m_ll and m_jj: the matrix stays "
+      "symmetric and its row sums stay the lumped masses, so momentum "
+      "stays exact. 'none' uses the matrix as assembled.");
+    v.entry(
+      "Remedy threshold",
+      remedy_threshold,
+      Patterns::Double(0, 1),
+      "Mass ratio below which 'lump small nodes' lumps a node. It is larger "
+      "than the DCA's 4 %: in 2D the particle-built matrix is too badly "
+      "conditioned for a stable explicit step already at nodes with ratios "
+      "of 0.05 to 0.2 (doc/mass_matrix.md has the measurements).");
   }
-
-
-
-  template <int dim>
-  void
-  Consistent<dim>::solve_lagrangian_velocities(NodeFields<dim> &nodes,
-                                               const double     dt)
-  {
-    const unsigned int n_nodes = nodes.mass.size();
-    std::vector<Tensor<1, dim>> impulse(n_nodes), du(n_nodes);
-    for (unsigned int i = 0; i < n_nodes; ++i)
-      impulse[i] = dt * (nodes.internal_force[i] + nodes.external_force[i]);
-    solve(impulse,
-          nodes.mass,
-          du,
-          previous_increment,
-          "Lagrangian velocities (eq. 19)");
-    for (unsigned int i = 0; i < n_nodes; ++i)
-      nodes.lagrangian_velocity[i] =
-        (nodes.mass[i] > 0 ? nodes.velocity[i] + du[i] : Tensor<1, dim>());
-  }
-
-
-
-  template <int dim>
-  double
-  Consistent<dim>::energy_norm(const std::vector<Tensor<1, dim>> &du,
-                               const std::vector<double> &lumped_mass) const
-  {
-    (void)lumped_mass;
-    double sum = 0;
-    TrilinosWrappers::MPI::Vector &x = trilinos->x;
-    TrilinosWrappers::MPI::Vector &y = trilinos->b;
-    for (unsigned int d = 0; d < dim; ++d)
-      {
-        for (unsigned int i = 0; i < grid->n_owned_nodes(); ++i)
-          x[grid->global_node(i)] = du[i][d];
-        x.compress(VectorOperation::insert);
-        trilinos->matrix.vmult(y, x);
-        sum += x * y;
-      }
-    return sum;
-  }
-
-
-
-  template <int dim>
-  double
-  Consistent<dim>::entry(const unsigned int     i,
-                         const unsigned int     j,
-                         const NodeFields<dim> &nodes) const
-  {
-    (void)nodes;
-    return trilinos->matrix.el(i, j);
-  }
-
-
-
-  template <int dim>
-  std::string
-  Consistent<dim>::description() const
-  {
-    return parameters.lump_small_nodes ?
-             "consistent mass (small nodes lumped)" :
-             "consistent mass";
-  }
-
-
-
-  template <int dim>
-  void
-  Consistent<dim>::save_node_state(const unsigned int i,
-                                   std::vector<char> &bytes) const
-  {
-    const Tensor<1, dim> values[2] = {
-      i < previous_velocity.size() ? previous_velocity[i] : Tensor<1, dim>(),
-      i < previous_increment.size() ? previous_increment[i] :
-                                      Tensor<1, dim>()};
-    const char *begin = reinterpret_cast<const char *>(values);
-    bytes.insert(bytes.end(), begin, begin + sizeof(values));
-  }
-
-
-
-  template <int dim>
-  void
-  Consistent<dim>::load_node_states(const std::vector<char> &states)
-  {
-    const std::size_t size    = node_state_size();
-    const unsigned int n_nodes = states.size() / size;
-    previous_velocity.resize(n_nodes);
-    previous_increment.resize(n_nodes);
-    for (unsigned int i = 0; i < n_nodes; ++i)
-      {
-        Tensor<1, dim> values[2];
-        std::memcpy(values, states.data() + i * size, size);
-        previous_velocity[i]  = values[0];
-        previous_increment[i] = values[1];
-      }
-  }
-
-
-
-  template class Consistent<1>;
-  template class Consistent<2>;
-  template class Consistent<3>;
-} // namespace MassMatrix
 } // namespace dcmpm

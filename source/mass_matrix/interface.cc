@@ -7,7 +7,8 @@ namespace dcmpm
   {
     template <int dim>
     void
-    Interface<dim>::save_node_state(const unsigned int, std::vector<char> &) const
+    Interface<dim>::save_node_state(const unsigned int,
+                                    std::vector<char> &) const
     {}
 
 
@@ -40,12 +41,12 @@ namespace dcmpm
     template class Interface<1>;
     template class Interface<2>;
     template class Interface<3>;
-#define DCMPM_INSTANTIATE(dim)                                        \
-  template std::unique_ptr<Interface<dim>> create<dim>(               \
-    const BackgroundGrid<dim> &,                                      \
-    const MassMatrixType,                                             \
-    const ConsistentMassParameters &,                                 \
-    const std::vector<unsigned char> &,                               \
+#define DCMPM_INSTANTIATE(dim)                          \
+  template std::unique_ptr<Interface<dim>> create<dim>( \
+    const BackgroundGrid<dim> &,                        \
+    const MassMatrixType,                               \
+    const ConsistentMassParameters &,                   \
+    const std::vector<unsigned char> &,                 \
     const MPI_Comm);
     DCMPM_INSTANTIATE(1)
     DCMPM_INSTANTIATE(2)

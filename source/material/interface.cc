@@ -88,8 +88,7 @@ namespace dcmpm
     {
       std::string section = name;
       if (!section.empty())
-        section[0] =
-          std::toupper(static_cast<unsigned char>(section.front()));
+        section[0] = std::toupper(static_cast<unsigned char>(section.front()));
       return section;
     }
 

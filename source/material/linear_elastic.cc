@@ -49,7 +49,7 @@ namespace dcmpm
     template <int dim>
     double
     LinearElastic<dim>::max_signal_speed(const ParticleStore<dim> &particles,
-                                         const unsigned int body) const
+                                         const unsigned int        body) const
     {
       const double c       = wave_speed();
       double       fastest = 0;
@@ -80,13 +80,14 @@ namespace dcmpm
               const double          hoop_rate) {
             return update_stress(stress[p], L, dt, &hoop_stress[p], hoop_rate);
           });
-      return for_each_particle(
-        data,
-        body,
-        particles,
-        [&](const unsigned int p, const Tensor<2, dim> &L, const double) {
-          return update_stress(stress[p], L, dt);
-        });
+      return for_each_particle(data,
+                               body,
+                               particles,
+                               [&](const unsigned int    p,
+                                   const Tensor<2, dim> &L,
+                                   const double) {
+                                 return update_stress(stress[p], L, dt);
+                               });
     }
 
 

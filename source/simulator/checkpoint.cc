@@ -168,8 +168,7 @@ namespace dcmpm
                     node_states.resize(grid.n_nodes() * state_size);
                     for (const unsigned int i : grid.cell_nodes(c))
                       {
-                        DCMPM_CHECK_INPUT(position + state_size <=
-                                            bytes.size(),
+                        DCMPM_CHECK_INPUT(position + state_size <= bytes.size(),
                                           "The checkpoint <"
                                             << directory
                                             << "> was not written by a "

@@ -1,6 +1,9 @@
 #include <dcmpm/exceptions.h>
+#include <dcmpm/parameter_visitor.h>
+#include <dcmpm/parameters.h>
 #include <dcmpm/simulator.h>
 
+#include <deal.II/base/patterns.h>
 #include <deal.II/base/timer.h>
 
 #include <cstring>
@@ -102,9 +105,9 @@ namespace dcmpm
   {
     boundary_conditions = BoundaryConditions<dim>(grid, parameters.boundary);
     mass_matrix->reinit(grid,
-                       boundary_conditions.constrained_components(
-                         grid.n_nodes()),
-                       communicator);
+                        boundary_conditions.constrained_components(
+                          grid.n_nodes()),
+                        communicator);
     nodes.reinit(grid.n_nodes());
   }
 
@@ -147,14 +150,35 @@ namespace dcmpm
 
   // Only the members defined here: the class is instantiated in
   // simulator.cc.
-#define DCMPM_INSTANTIATE(dim) \
-  template bool Simulator<dim>::migrate_particles(); \
-  template void Simulator<dim>::balance_load(); \
-  template void Simulator<dim>::rebuild_node_structures(); \
+#define DCMPM_INSTANTIATE(dim)                                      \
+  template bool Simulator<dim>::migrate_particles();                \
+  template void Simulator<dim>::balance_load();                     \
+  template void Simulator<dim>::rebuild_node_structures();          \
   template void Simulator<dim>::sum_particle_sums_over_processes(); \
   template void Simulator<dim>::distribute_forces_across_processes();
   DCMPM_INSTANTIATE(1)
   DCMPM_INSTANTIATE(2)
   DCMPM_INSTANTIATE(3)
 #undef DCMPM_INSTANTIATE
+  /// Subsection "ParallelParameters".
+  void
+  ParallelParameters::visit(ParameterVisitor &v)
+  {
+    using namespace dealii;
+    v.entry("Load balancing interval",
+            load_balancing_interval,
+            Patterns::Integer(0),
+            "In runs on several MPI processes: repartition the "
+            "mesh every this many steps so that the cell weights "
+            "(1000 per cell plus 'Particle weight' per particle) "
+            "are balanced, moving the particles with their "
+            "cells; 0 keeps the first partition.");
+    v.entry("Particle weight",
+            particle_weight,
+            Patterns::Integer(0),
+            "Load of one particle against p4est's 1000 per cell "
+            "in the load balancing: the particle loops dominate "
+            "the cost of a step, so the default balances "
+            "particle counts.");
+  }
 } // namespace dcmpm

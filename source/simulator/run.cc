@@ -21,11 +21,11 @@ namespace dcmpm
     const bool root = (Utilities::MPI::this_mpi_process(communicator) == 0);
     ConditionalOStream pcout(std::cout, root && parameters.output.progress);
     const std::unique_ptr<OutputWriter<dim>> writer =
-      resumed ? std::make_unique<OutputWriter<dim>>(parameters.output,
-                                                    communicator,
-                                                    progress.series) :
-                std::make_unique<OutputWriter<dim>>(parameters.output,
-                                                    communicator);
+      resumed ?
+        std::make_unique<OutputWriter<dim>>(parameters.output,
+                                            communicator,
+                                            progress.series) :
+        std::make_unique<OutputWriter<dim>>(parameters.output, communicator);
     History<dim> history(parameters.output.directory + "/history.csv",
                          probe_id >= 0,
                          communicator,
@@ -213,9 +213,12 @@ namespace dcmpm
 
   // Only the members defined here: the class is instantiated in
   // simulator.cc.
-#define DCMPM_INSTANTIATE(dim) \
-  template RunSummary Simulator<dim>::run(); \
-  template void Simulator<dim>::checkpoint_if_due(const OutputWriter<dim> &, History<dim> &, const double, double &);
+#define DCMPM_INSTANTIATE(dim)                                               \
+  template RunSummary Simulator<dim>::run();                                 \
+  template void Simulator<dim>::checkpoint_if_due(const OutputWriter<dim> &, \
+                                                  History<dim> &,            \
+                                                  const double,              \
+                                                  double &);
   DCMPM_INSTANTIATE(1)
   DCMPM_INSTANTIATE(2)
   DCMPM_INSTANTIATE(3)

@@ -1,9 +1,12 @@
 #include <dcmpm/bodies.h>
 #include <dcmpm/exceptions.h>
 #include <dcmpm/expressions.h>
+#include <dcmpm/parameter_visitor.h>
+#include <dcmpm/parameters.h>
 #include <dcmpm/simulator.h>
 
 #include <deal.II/base/function.h>
+#include <deal.II/base/patterns.h>
 #include <deal.II/base/timer.h>
 
 #include <deal.II/grid/tria.h>
@@ -69,12 +72,12 @@ namespace dcmpm
     , grid(parameters.mesh, parameters.input_directory, communicator)
     , materials(Material::create_models<dim>(parameters))
     , boundary_conditions(grid, parameters.boundary)
-    , mass_matrix(MassMatrix::create(
-        grid,
-        parameters.algorithm.mass_matrix,
-        parameters.consistent_mass,
-        boundary_conditions.constrained_components(grid.n_nodes()),
-        communicator))
+    , mass_matrix(MassMatrix::create(grid,
+                                     parameters.algorithm.mass_matrix,
+                                     parameters.consistent_mass,
+                                     boundary_conditions.constrained_components(
+                                       grid.n_nodes()),
+                                     communicator))
     , transfer(parameters.simulation.geometry == Geometry::axisymmetric)
     , monitor(parameters.stability)
   {
@@ -258,4 +261,105 @@ namespace dcmpm
   template class Simulator<1>;
   template class Simulator<2>;
   template class Simulator<3>;
+  /// Subsection "SimulationParameters".
+  void
+  SimulationParameters::visit(ParameterVisitor &v)
+  {
+    using namespace dealii;
+    v.entry("End time",
+            end_time,
+            Patterns::Double(0),
+            "The run stops at this simulated time.");
+    v.selection("Time step mode",
+                time_step_mode,
+                {{"fixed", TimeStepMode::fixed}, {"cfl", TimeStepMode::cfl}},
+                "'fixed' uses 'Time step'; 'cfl' sets every step to "
+                "CFL number * h_min / max_p (c_p + |u_p|) with c_p "
+                "the dilatational wave speed of the particle's "
+                "material.");
+    v.entry("Time step",
+            time_step,
+            Patterns::Double(0),
+            "The time step for 'Time step mode = fixed'.");
+    v.entry("CFL number",
+            cfl_number,
+            Patterns::Double(0),
+            "The CFL number for 'Time step mode = cfl'.");
+    v.entry("Maximum number of steps",
+            max_steps,
+            Patterns::Integer(0),
+            "Stop after this many steps even if the end time is "
+            "not reached; 0 means no limit.");
+    v.selection(
+      "Geometry",
+      geometry,
+      {{"planar", Geometry::planar}, {"axisymmetric", Geometry::axisymmetric}},
+      "'planar': Cartesian coordinates (plane strain in 2D). "
+      "'axisymmetric' (Dimension = 2 only): the mesh lies in the r-z half "
+      "plane, x = r >= 0 and y = z; particle volumes and masses carry 2 pi "
+      "r, the hoop strain rate is u_r / r and the radial node force gains "
+      "the hoop-stress term. Use the boundary condition 'axis' on r = 0.");
+  }
+
+
+
+  /// Subsection "AlgorithmParameters".
+  void
+  AlgorithmParameters::visit(ParameterVisitor &v)
+  {
+    using namespace dealii;
+    v.selection(
+      "Small mass algorithm",
+      small_mass_algorithm,
+      {{"none", SmallMassAlgorithm::none},
+       {"distribution coefficients",
+        SmallMassAlgorithm::distribution_coefficients}},
+      "'distribution coefficients' moves the internal force of small-mass "
+      "nodes to their neighbours in proportion to sqrt(mass) (the paper's "
+      "eqs. 18 and 41) and weights the velocities used for the stress "
+      "update the same way (eq. 29). 'none' is the original MPM.");
+    v.entry("Small mass threshold",
+            small_mass_threshold,
+            Patterns::Double(0, 1),
+            "The paper's alpha: node l is small when m_l < alpha "
+            "* max_{j in N(l)} m_j, N(l) the nodes sharing a "
+            "cell with l.");
+    v.selection(
+      "Mass matrix",
+      mass_matrix,
+      {{"lumped", MassMatrixType::lumped},
+       {"consistent", MassMatrixType::consistent}},
+      "The mass matrix of the node equations: 'lumped' (the row-sum "
+      "diagonal, eq. 7) or 'consistent' (m_ij = sum_p m_p S_i S_j, eq. 4, "
+      "assembled every step into a Trilinos matrix; the velocity "
+      "projection, eq. 12, and the Lagrangian update, eq. 19, are solved "
+      "by CG). See subsection 'Consistent mass'.");
+    v.selection("Particles leaving the mesh",
+                leaving_policy,
+                {{"error", LeavingPolicy::error},
+                 {"remove", LeavingPolicy::remove}},
+                "'error' stops the run naming the particle; "
+                "'remove' deletes such particles and reports how "
+                "many were removed.");
+  }
+
+
+
+  /// Subsection "BodyForceParameters".
+  void
+  BodyForceParameters::visit(ParameterVisitor &v)
+  {
+    using namespace dealii;
+    v.entry("Expression",
+            expression,
+            Patterns::Anything(),
+            "Specific body force (acceleration), dim components "
+            "separated by ';', as functions of x, y, z and t. "
+            "Applied at the nodes as m_i b(x_i, t) (eq. 6). "
+            "Extra components are ignored.");
+    v.entry("Constants",
+            constants,
+            Patterns::Anything(),
+            "Constants for the expression, as 'g=9.81, ...'.");
+  }
 } // namespace dcmpm

@@ -263,15 +263,15 @@ namespace dcmpm
 
   // Only the members defined here: the class is instantiated in
   // simulator.cc.
-#define DCMPM_INSTANTIATE(dim) \
-  template void Simulator<dim>::advance(); \
-  template void Simulator<dim>::map_particles_to_grid(); \
-  template void Simulator<dim>::apply_distribution_coefficients(); \
-  template void Simulator<dim>::compute_node_velocities(); \
+#define DCMPM_INSTANTIATE(dim)                                              \
+  template void Simulator<dim>::advance();                                  \
+  template void Simulator<dim>::map_particles_to_grid();                    \
+  template void Simulator<dim>::apply_distribution_coefficients();          \
+  template void Simulator<dim>::compute_node_velocities();                  \
   template void Simulator<dim>::update_lagrangian_velocities(const double); \
-  template void Simulator<dim>::update_particles(const double); \
-  template void Simulator<dim>::update_stresses(const double); \
-  template void Simulator<dim>::relocate_particles(); \
+  template void Simulator<dim>::update_particles(const double);             \
+  template void Simulator<dim>::update_stresses(const double);              \
+  template void Simulator<dim>::relocate_particles();                       \
   template void Simulator<dim>::monitor_stability(const double);
   DCMPM_INSTANTIATE(1)
   DCMPM_INSTANTIATE(2)

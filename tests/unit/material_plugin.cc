@@ -88,21 +88,21 @@ namespace
                     const unsigned int                     body,
                     ParticleStore<dim> &particles) const override
     {
-      std::vector<double> &strain = particles.template field<double>(
-        volume_strain);
+      std::vector<double> &strain =
+        particles.template field<double>(volume_strain);
       return Material::for_each_particle(
         data,
         body,
         particles,
         [&](const unsigned int p, const Tensor<2, dim> &L, const double) {
-          strain[p] += std::log(
-            determinant(unit_symmetric_tensor<dim>() + data.dt * L));
+          strain[p] +=
+            std::log(determinant(unit_symmetric_tensor<dim>() + data.dt * L));
           return 0.0;
         });
     }
 
   private:
-    double               signal_speed = 1;
+    double       signal_speed  = 1;
     unsigned int volume_strain = 0;
   };
 
@@ -177,8 +177,8 @@ main(int argc, char **argv)
           << std::endl;
 
   {
-    Simulator<2> simulator(Parameters::read_string(
-      mesh_and_time + "subsection Body 0" + dust_body));
+    Simulator<2> simulator(
+      Parameters::read_string(mesh_and_time + "subsection Body 0" + dust_body));
     const ParticleStore<2>   &particles = simulator.get_particles();
     const unsigned int        field = particles.field_index("volume_strain");
     std::vector<Tensor<1, 2>> initial_velocity(particles.size());
@@ -208,9 +208,8 @@ main(int argc, char **argv)
       simulator.advance();
 
     double       velocity_change = 0, field_error = 0, largest_strain = 0;
-    unsigned int n_moved = 0;
-    const std::vector<double> &strain =
-      particles.field<double>(field);
+    unsigned int n_moved              = 0;
+    const std::vector<double> &strain = particles.field<double>(field);
     for (unsigned int p = 0; p < particles.size(); ++p)
       {
         const unsigned int id = particles.id[p];
@@ -218,8 +217,8 @@ main(int argc, char **argv)
           std::max(velocity_change,
                    (particles.velocity[p] - initial_velocity[id]).norm());
         const double exact = std::log(particles.volume[p] / initial_volume[id]);
-        field_error    = std::max(field_error, std::abs(strain[p] - exact));
-        largest_strain = std::max(largest_strain, std::abs(exact));
+        field_error        = std::max(field_error, std::abs(strain[p] - exact));
+        largest_strain     = std::max(largest_strain, std::abs(exact));
         n_moved += (particles.cell[p] != initial_cell[id]);
       }
     std::cout << "steps " << simulator.get_step() << " velocity change "
@@ -230,8 +229,7 @@ main(int argc, char **argv)
             << yes_no(velocity_change == 0) << std::endl;
     deallog << "strain energy zero (exactly): "
             << yes_no(simulator.get_energies().strain == 0) << std::endl;
-    deallog << "particles changed cells: " << yes_no(n_moved > 10)
-            << std::endl;
+    deallog << "particles changed cells: " << yes_no(n_moved > 10) << std::endl;
     deallog << "volumes changed (> 1e-3): " << yes_no(largest_strain > 1e-3)
             << std::endl;
     deallog << "declared field = ln(v/v0) of its particle (1e-13): "
@@ -246,15 +244,15 @@ subsection Simulation
   set Time step = 0.005
 end
 )";
-    Simulator<2> alone(Parameters::read_string(
+    Simulator<2>      alone(Parameters::read_string(
       mesh_and_time + fixed_steps + "subsection Body 0" + elastic_body));
-    Simulator<2> both(Parameters::read_string(
+    Simulator<2>      both(Parameters::read_string(
       mesh_and_time + fixed_steps +
       "subsection Bodies\n  set Number of bodies = 2\nend\n"
-      "subsection Body 0" +
+           "subsection Body 0" +
       dust_body + "subsection Body 1" + elastic_body));
-    const double kinetic = alone.get_energies().kinetic;
-    double       largest = 0, difference = 0;
+    const double      kinetic = alone.get_energies().kinetic;
+    double            largest = 0, difference = 0;
     while (!alone.finished())
       {
         alone.advance();
@@ -262,8 +260,7 @@ end
         const double u_alone = alone.get_energies().strain;
         largest              = std::max(largest, u_alone);
         difference =
-          std::max(difference,
-                   std::abs(both.get_energies().strain - u_alone));
+          std::max(difference, std::abs(both.get_energies().strain - u_alone));
       }
     std::cout << "elastic body: initial K " << kinetic << " largest U "
               << largest << " largest difference with the dust body "
@@ -288,8 +285,7 @@ subsection Output
 end
 )"));
     simulator.run();
-    const std::string vtu =
-      read("results-material-plugin/particles-00001.vtu");
+    const std::string vtu = read("results-material-plugin/particles-00001.vtu");
     const std::string table =
       read("results-material-plugin/particles-00001.csv");
     deallog << "particle VTU has the field volume_strain: "

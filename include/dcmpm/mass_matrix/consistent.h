@@ -100,11 +100,11 @@ namespace dcmpm
       struct TrilinosObjects;
       std::unique_ptr<TrilinosObjects> trilinos;
       /// The mesh: its local node numbering and the ghost exchange.
-      const BackgroundGrid<dim>       *grid;
-      std::vector<unsigned char>       constrained;
-      const ConsistentMassParameters   parameters;
-      unsigned int                     iterations = 0;
-      double                           residual   = 0;
+      const BackgroundGrid<dim>     *grid;
+      std::vector<unsigned char>     constrained;
+      const ConsistentMassParameters parameters;
+      unsigned int                   iterations = 0;
+      double                         residual   = 0;
       /// The solutions of the previous step: the CG starting values.
       std::vector<Tensor<1, dim>> previous_velocity, previous_increment;
 

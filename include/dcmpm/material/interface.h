@@ -144,23 +144,23 @@ namespace dcmpm
  * from Material::Interface<dim> with a static
  * `declare_parameters(ParameterHandler &)`) under @p name, in one .cc file.
  */
-#define DCMPM_REGISTER_MATERIAL_MODEL(classname, name, description)        \
-  namespace                                                                \
-  {                                                                        \
-    const bool dcmpm_material_registered_##classname =                     \
-      ::dcmpm::Material::register_model(                                   \
-        {name,                                                             \
-         description,                                                      \
-         &classname<2>::declare_parameters,                                \
-         []() -> std::unique_ptr<::dcmpm::Material::Interface<1>> {        \
-           return std::make_unique<classname<1>>();                        \
-         },                                                                \
-         []() -> std::unique_ptr<::dcmpm::Material::Interface<2>> {        \
-           return std::make_unique<classname<2>>();                        \
-         },                                                                \
-         []() -> std::unique_ptr<::dcmpm::Material::Interface<3>> {        \
-           return std::make_unique<classname<3>>();                        \
-         }});                                                              \
+#define DCMPM_REGISTER_MATERIAL_MODEL(classname, name, description) \
+  namespace                                                         \
+  {                                                                 \
+    const bool dcmpm_material_registered_##classname =              \
+      ::dcmpm::Material::register_model(                            \
+        {name,                                                      \
+         description,                                               \
+         &classname<2>::declare_parameters,                         \
+         []() -> std::unique_ptr<::dcmpm::Material::Interface<1>> { \
+           return std::make_unique<classname<1>>();                 \
+         },                                                         \
+         []() -> std::unique_ptr<::dcmpm::Material::Interface<2>> { \
+           return std::make_unique<classname<2>>();                 \
+         },                                                         \
+         []() -> std::unique_ptr<::dcmpm::Material::Interface<3>> { \
+           return std::make_unique<classname<3>>();                 \
+         }});                                                       \
   }
 
 #endif

@@ -54,21 +54,21 @@ namespace dcmpm
       constexpr unsigned int nodes_per_cell = Q1<dim>::n_nodes;
       // Plain pointers, so that the stores below need not make the compiler
       // reload the arrays' addresses through the store's references.
-      const Tensor<1, dim> *const u_hat = data.nodes.weighted_velocity.data();
-      const unsigned int *const   cell  = particles.cell.data();
+      const Tensor<1, dim> *const u_hat   = data.nodes.weighted_velocity.data();
+      const unsigned int *const   cell    = particles.cell.data();
       const unsigned int *const   body_of = particles.body.data();
       double *const               volume  = particles.volume.data();
-      double *const               strain_energy = particles.strain_energy.data();
-      Tensor<2, dim> *const       F = particles.deformation_gradient.data();
-      const unsigned int          n_particles = particles.size();
-      const double                dt          = data.dt;
-      double                      added_energy = 0;
+      double *const         strain_energy = particles.strain_energy.data();
+      Tensor<2, dim> *const F           = particles.deformation_gradient.data();
+      const unsigned int    n_particles = particles.size();
+      const double          dt          = data.dt;
+      double                added_energy = 0;
       for (unsigned int p = 0; p < n_particles; ++p)
         {
           if (!data.single_body && body_of[p] != body)
             continue;
-          const auto &cell_nodes = data.grid.cell_nodes(cell[p]);
-          const Tensor<1, dim> *dN = data.transfer.shape_gradients(p);
+          const auto           &cell_nodes = data.grid.cell_nodes(cell[p]);
+          const Tensor<1, dim> *dN         = data.transfer.shape_gradients(p);
           Tensor<2, dim>        L;
           for (unsigned int v = 0; v < nodes_per_cell; ++v)
             L += outer_product(u_hat[cell_nodes[v]], dN[v]);
@@ -93,7 +93,7 @@ namespace dcmpm
           const double volume_ratio =
             determinant(increment) * (1 + dt * hoop_rate);
           volume[p] *= volume_ratio;
-          F[p]      = increment * F[p];
+          F[p] = increment * F[p];
         }
       return added_energy;
     }
