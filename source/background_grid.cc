@@ -845,11 +845,12 @@ namespace dcmpm
   template class BackgroundGrid<1>;
   template class BackgroundGrid<2>;
   template class BackgroundGrid<3>;
-  /// Subsection "MeshParameters".
+
+
+
   void
   MeshParameters::visit(ParameterVisitor &v)
   {
-    using namespace dealii;
     v.entry("Type",
             type,
             Patterns::Selection("box|gmsh"),

@@ -270,11 +270,12 @@ namespace dcmpm
   create_particles<3>(const Parameters &,
                       const BackgroundGrid<3> &,
                       ParticleStore<3> &);
-  /// Subsection "BodyParameters".
+
+
+
   void
   BodyParameters::visit(ParameterVisitor &v)
   {
-    using namespace dealii;
     v.selection(
       "Region",
       region,

@@ -178,7 +178,9 @@ namespace dcmpm
   template class BoundaryConditions<1>;
   template class BoundaryConditions<2>;
   template class BoundaryConditions<3>;
-  /// Subsection "Boundary conditions".
+
+
+
   void
   BoundaryParameters::visit(ParameterVisitor &v)
   {

@@ -354,21 +354,22 @@ namespace dcmpm
       return lines;
     }
   } // namespace checkpoint
-  /// Subsection "CheckpointParameters".
+
+
+
   void
   CheckpointParameters::visit(ParameterVisitor &v)
   {
-    using namespace dealii;
     v.entry("Interval (steps)",
             interval_steps,
-            Patterns::Integer(0),
+            dealii::Patterns::Integer(0),
             "Write a checkpoint every this many steps into "
             "OUTPUT/checkpoint (the one before is kept as "
             "OUTPUT/checkpoint-previous until the new one is complete); 0: "
             "never. Continue a run with `dcmpm --resume OUTPUT`.");
     v.entry("Interval (minutes)",
             interval_minutes,
-            Patterns::Double(0),
+            dealii::Patterns::Double(0),
             "Write a checkpoint whenever this many minutes of "
             "wall-clock time have passed since the start or the "
             "last checkpoint; 0: never.");
@@ -381,7 +382,7 @@ namespace dcmpm
             "(the previous checkpoint stays intact).");
     v.entry("Resume from",
             resume_from,
-            Patterns::Anything(),
+            dealii::Patterns::Anything(),
             "A checkpoint directory (relative to the parameter file) to "
             "continue instead of creating the bodies; the run then writes into "
             "the directory holding the checkpoint, appending to its "

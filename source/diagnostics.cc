@@ -245,11 +245,12 @@ namespace dcmpm
   template class History<1>;
   template class History<2>;
   template class History<3>;
-  /// Subsection "StabilityParameters".
+
+
+
   void
   StabilityParameters::visit(ParameterVisitor &v)
   {
-    using namespace dealii;
     v.entry(
       "Energy growth tolerance",
       energy_growth_tolerance,

@@ -4,39 +4,6 @@ namespace dcmpm
 {
   namespace
   {
-    template <typename T>
-    struct Components;
-
-    template <>
-    struct Components<double>
-    {
-      static constexpr unsigned int n = 1;
-      static double &
-      get(double &value, const unsigned int)
-      {
-        return value;
-      }
-    };
-
-    template <int dim>
-    struct Components<Tensor<1, dim>>
-    {
-      static constexpr unsigned int n = dim;
-      static double &
-      get(Tensor<1, dim> &value, const unsigned int c)
-      {
-        return value[c];
-      }
-    };
-
-    template <typename T>
-    std::vector<T> &
-    values(const std::vector<std::unique_ptr<NodeFieldBase>> &fields,
-           const unsigned int                                 index)
-    {
-      return dynamic_cast<NodeField<T> &>(*fields[index]).values;
-    }
-
     // The core fields in their order (see the references in the header).
     template <int dim>
     std::vector<std::unique_ptr<NodeFieldBase>>
@@ -69,40 +36,7 @@ namespace dcmpm
         std::make_unique<NodeField<Vector>>("velocity_change", "", none));
       return f;
     }
-
-    std::vector<std::unique_ptr<NodeFieldBase>>
-    clone_fields(const std::vector<std::unique_ptr<NodeFieldBase>> &fields)
-    {
-      std::vector<std::unique_ptr<NodeFieldBase>> copy;
-      for (const auto &field : fields)
-        copy.push_back(field->clone());
-      return copy;
-    }
   } // namespace
-
-
-
-  template <typename T>
-  unsigned int
-  NodeField<T>::n_components() const
-  {
-    if constexpr (std::is_same_v<T, char>)
-      return 1;
-    else
-      return Components<T>::n;
-  }
-
-
-
-  template <typename T>
-  double
-  NodeField<T>::component(const unsigned int i, const unsigned int c) const
-  {
-    if constexpr (std::is_same_v<T, char>)
-      return values[i];
-    else
-      return Components<T>::get(const_cast<T &>(values[i]), c);
-  }
 
 
 
@@ -128,13 +62,8 @@ namespace dcmpm
                           const unsigned int n_nodes)
   {
     for (unsigned int i = 0; i < n_nodes; ++i)
-      {
-        if constexpr (std::is_same_v<T, char>)
-          values[i] = (buffer[stride * i + offset] > 0);
-        else
-          for (unsigned int c = 0; c < Components<T>::n; ++c)
-            Components<T>::get(values[i], c) = buffer[stride * i + offset + c];
-      }
+      for (unsigned int c = 0; c < Components<T>::n; ++c)
+        Components<T>::set(values[i], c, buffer[stride * i + offset + c]);
   }
 
 
@@ -142,16 +71,16 @@ namespace dcmpm
   template <int dim>
   NodeFields<dim>::NodeFields(
     std::vector<std::unique_ptr<NodeFieldBase>> &&field_list)
-    : fields(std::move(field_list))
-    , mass(values<double>(fields, 0))
-    , touched(values<char>(fields, 1))
-    , momentum(values<Tensor<1, dim>>(fields, 2))
-    , internal_force(values<Tensor<1, dim>>(fields, 3))
-    , velocity(values<Tensor<1, dim>>(fields, 4))
-    , external_force(values<Tensor<1, dim>>(fields, 5))
-    , lagrangian_velocity(values<Tensor<1, dim>>(fields, 6))
-    , weighted_velocity(values<Tensor<1, dim>>(fields, 7))
-    , velocity_change(values<Tensor<1, dim>>(fields, 8))
+    : FieldList<NodeFieldBase, NodeField>(std::move(field_list))
+    , mass(checked_field<double>(0))
+    , touched(checked_field<char>(1))
+    , momentum(checked_field<Tensor<1, dim>>(2))
+    , internal_force(checked_field<Tensor<1, dim>>(3))
+    , velocity(checked_field<Tensor<1, dim>>(4))
+    , external_force(checked_field<Tensor<1, dim>>(5))
+    , lagrangian_velocity(checked_field<Tensor<1, dim>>(6))
+    , weighted_velocity(checked_field<Tensor<1, dim>>(7))
+    , velocity_change(checked_field<Tensor<1, dim>>(8))
   {}
 
 
@@ -165,7 +94,7 @@ namespace dcmpm
 
   template <int dim>
   NodeFields<dim>::NodeFields(const NodeFields<dim> &other)
-    : NodeFields(clone_fields(other.fields))
+    : NodeFields(other.copy_fields(true))
   {}
 
 

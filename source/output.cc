@@ -514,11 +514,12 @@ namespace dcmpm
   template class OutputWriter<1>;
   template class OutputWriter<2>;
   template class OutputWriter<3>;
-  /// Subsection "OutputParameters".
+
+
+
   void
   OutputParameters::visit(ParameterVisitor &v)
   {
-    using namespace dealii;
     v.entry("Directory",
             directory,
             Patterns::Anything(),

@@ -47,44 +47,51 @@ namespace dcmpm
 
 
 
+  template <typename T, typename>
   void
   ParameterVisitor::entry(const std::string           &name,
-                          double                      &value,
+                          T                           &value,
                           const Patterns::PatternBase &pattern,
                           const std::string           &documentation)
   {
     if (declaring())
-      prm.declare_entry(name, to_text(value), pattern, documentation);
-    else
+      {
+        std::string text;
+        if constexpr (std::is_floating_point_v<T>)
+          text = to_text(value);
+        else
+          text = std::to_string(value);
+        prm.declare_entry(name, text, pattern, documentation);
+      }
+    else if constexpr (std::is_floating_point_v<T>)
       value = prm.get_double(name);
-  }
-
-
-
-  void
-  ParameterVisitor::entry(const std::string           &name,
-                          unsigned int                &value,
-                          const Patterns::PatternBase &pattern,
-                          const std::string           &documentation)
-  {
-    if (declaring())
-      prm.declare_entry(name, std::to_string(value), pattern, documentation);
     else
       value = prm.get_integer(name);
   }
 
 
 
+  template <typename T>
   void
   ParameterVisitor::entry(const std::string           &name,
-                          int                         &value,
+                          std::vector<T>              &values,
                           const Patterns::PatternBase &pattern,
                           const std::string           &documentation)
   {
     if (declaring())
-      prm.declare_entry(name, std::to_string(value), pattern, documentation);
-    else
-      value = prm.get_integer(name);
+      {
+        prm.declare_entry(name, list_text(values), pattern, documentation);
+        return;
+      }
+    values.clear();
+    for (const std::string &s :
+         Utilities::split_string_list(prm.get(name), ','))
+      {
+        if constexpr (std::is_floating_point_v<T>)
+          values.push_back(Utilities::string_to_double(s));
+        else
+          values.push_back(Utilities::string_to_int(s));
+      }
   }
 
 
@@ -119,44 +126,6 @@ namespace dcmpm
 
 
 
-  void
-  ParameterVisitor::entry(const std::string           &name,
-                          std::vector<double>         &values,
-                          const Patterns::PatternBase &pattern,
-                          const std::string           &documentation)
-  {
-    if (declaring())
-      prm.declare_entry(name, list_text(values), pattern, documentation);
-    else
-      {
-        values.clear();
-        for (const std::string &s :
-             Utilities::split_string_list(prm.get(name), ','))
-          values.push_back(Utilities::string_to_double(s));
-      }
-  }
-
-
-
-  void
-  ParameterVisitor::entry(const std::string           &name,
-                          std::vector<unsigned int>   &values,
-                          const Patterns::PatternBase &pattern,
-                          const std::string           &documentation)
-  {
-    if (declaring())
-      prm.declare_entry(name, list_text(values), pattern, documentation);
-    else
-      {
-        values.clear();
-        for (const std::string &s :
-             Utilities::split_string_list(prm.get(name), ','))
-          values.push_back(Utilities::string_to_int(s));
-      }
-  }
-
-
-
   std::string
   ParameterVisitor::selection_text(const std::string              &name,
                                    const std::string              &current,
@@ -171,4 +140,32 @@ namespace dcmpm
     prm.declare_entry(name, current, Patterns::Selection(list), documentation);
     return current;
   }
+
+
+
+  template void
+  ParameterVisitor::entry(const std::string &,
+                          double &,
+                          const Patterns::PatternBase &,
+                          const std::string &);
+  template void
+  ParameterVisitor::entry(const std::string &,
+                          unsigned int &,
+                          const Patterns::PatternBase &,
+                          const std::string &);
+  template void
+  ParameterVisitor::entry(const std::string &,
+                          int &,
+                          const Patterns::PatternBase &,
+                          const std::string &);
+  template void
+  ParameterVisitor::entry(const std::string &,
+                          std::vector<double> &,
+                          const Patterns::PatternBase &,
+                          const std::string &);
+  template void
+  ParameterVisitor::entry(const std::string &,
+                          std::vector<unsigned int> &,
+                          const Patterns::PatternBase &,
+                          const std::string &);
 } // namespace dcmpm

@@ -9,76 +9,6 @@ namespace dcmpm
 {
   namespace
   {
-    // The number of numbers in one value of each type a field may hold.
-    template <typename T>
-    struct Components;
-
-    template <>
-    struct Components<double>
-    {
-      static constexpr unsigned int n = 1;
-      static double
-      get(const double value, const unsigned int)
-      {
-        return value;
-      }
-    };
-
-    template <>
-    struct Components<unsigned int>
-    {
-      static constexpr unsigned int n = 1;
-      static double
-      get(const unsigned int value, const unsigned int)
-      {
-        return value;
-      }
-    };
-
-    template <int dim>
-    struct Components<Point<dim>>
-    {
-      static constexpr unsigned int n = dim;
-      static double
-      get(const Point<dim> &value, const unsigned int c)
-      {
-        return value[c];
-      }
-    };
-
-    template <int dim>
-    struct Components<Tensor<1, dim>>
-    {
-      static constexpr unsigned int n = dim;
-      static double
-      get(const Tensor<1, dim> &value, const unsigned int c)
-      {
-        return value[c];
-      }
-    };
-
-    template <int dim>
-    struct Components<Tensor<2, dim>>
-    {
-      static constexpr unsigned int n = dim * dim;
-      static double
-      get(const Tensor<2, dim> &value, const unsigned int c)
-      {
-        return value[c / dim][c % dim];
-      }
-    };
-
-    template <int dim>
-    struct Components<SymmetricTensor<2, dim>>
-    {
-      static constexpr unsigned int n = dim * dim;
-      static double
-      get(const SymmetricTensor<2, dim> &value, const unsigned int c)
-      {
-        return value[c / dim][c % dim];
-      }
-    };
-
     // The core fields in their order (see the references in the header).
     template <int dim>
     std::vector<std::unique_ptr<ParticleFieldBase>>
@@ -149,62 +79,26 @@ namespace dcmpm
       add((unsigned int *)nullptr, "cell", FieldKind::index, none, 0u);
       return fields;
     }
-
-    template <typename T>
-    std::vector<T> &
-    values(const std::vector<std::unique_ptr<ParticleFieldBase>> &fields,
-           const unsigned int                                     index)
-    {
-      return dynamic_cast<ParticleField<T> &>(*fields[index]).values;
-    }
-
-    std::vector<std::unique_ptr<ParticleFieldBase>>
-    clone_fields(const std::vector<std::unique_ptr<ParticleFieldBase>> &fields,
-                 const bool with_values)
-    {
-      std::vector<std::unique_ptr<ParticleFieldBase>> copy;
-      for (const auto &field : fields)
-        copy.push_back(with_values ? field->clone() : field->clone_empty());
-      return copy;
-    }
   } // namespace
-
-
-
-  template <typename T>
-  unsigned int
-  ParticleField<T>::n_components() const
-  {
-    return Components<T>::n;
-  }
-
-
-
-  template <typename T>
-  double
-  ParticleField<T>::component(const unsigned int p, const unsigned int c) const
-  {
-    return Components<T>::get(values[p], c);
-  }
 
 
 
   template <int dim>
   ParticleStore<dim>::ParticleStore(
     std::vector<std::unique_ptr<ParticleFieldBase>> &&field_list)
-    : fields(std::move(field_list))
-    , position(values<Point<dim>>(fields, 0))
-    , reference_position(values<Point<dim>>(fields, 1))
-    , velocity(values<Tensor<1, dim>>(fields, 2))
-    , stress(values<SymmetricTensor<2, dim>>(fields, 3))
-    , hoop_stress(values<double>(fields, 4))
-    , mass(values<double>(fields, 5))
-    , volume(values<double>(fields, 6))
-    , body(values<unsigned int>(fields, 7))
-    , id(values<unsigned int>(fields, 8))
-    , deformation_gradient(values<Tensor<2, dim>>(fields, 9))
-    , strain_energy(values<double>(fields, 10))
-    , cell(values<unsigned int>(fields, 11))
+    : FieldList<ParticleFieldBase, ParticleField>(std::move(field_list))
+    , position(checked_field<Point<dim>>(0))
+    , reference_position(checked_field<Point<dim>>(1))
+    , velocity(checked_field<Tensor<1, dim>>(2))
+    , stress(checked_field<SymmetricTensor<2, dim>>(3))
+    , hoop_stress(checked_field<double>(4))
+    , mass(checked_field<double>(5))
+    , volume(checked_field<double>(6))
+    , body(checked_field<unsigned int>(7))
+    , id(checked_field<unsigned int>(8))
+    , deformation_gradient(checked_field<Tensor<2, dim>>(9))
+    , strain_energy(checked_field<double>(10))
+    , cell(checked_field<unsigned int>(11))
   {}
 
 
@@ -218,7 +112,7 @@ namespace dcmpm
 
   template <int dim>
   ParticleStore<dim>::ParticleStore(const ParticleStore<dim> &other)
-    : ParticleStore(clone_fields(other.fields, true))
+    : ParticleStore(other.copy_fields(true))
   {
     cell_offsets = other.cell_offsets;
   }
@@ -229,7 +123,7 @@ namespace dcmpm
   ParticleStore<dim>
   ParticleStore<dim>::empty_copy() const
   {
-    return ParticleStore<dim>(clone_fields(fields, false));
+    return ParticleStore<dim>(copy_fields(false));
   }
 
 
@@ -248,18 +142,6 @@ namespace dcmpm
       }
     cell_offsets.swap(other.cell_offsets);
     return *this;
-  }
-
-
-
-  template <int dim>
-  unsigned int
-  ParticleStore<dim>::field_index(const std::string &name) const
-  {
-    for (unsigned int f = 0; f < fields.size(); ++f)
-      if (fields[f]->name == name)
-        return f;
-    return numbers::invalid_unsigned_int;
   }
 
 

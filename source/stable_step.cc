@@ -201,11 +201,12 @@ namespace dcmpm
       out << "ratio (distribution coefficients / none): " << steps[0] / steps[1]
           << std::endl;
   }
-  /// Subsection "StableStepParameters".
+
+
+
   void
   StableStepParameters::visit(ParameterVisitor &v)
   {
-    using namespace dealii;
     v.entry("Lower bound",
             lower_bound,
             Patterns::Double(0),

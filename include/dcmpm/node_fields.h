@@ -1,6 +1,8 @@
 #ifndef dcmpm_node_fields_h
 #define dcmpm_node_fields_h
 
+#include <dcmpm/field_list.h>
+
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/tensor.h>
 
@@ -47,6 +49,10 @@ namespace dcmpm
 
     virtual std::unique_ptr<NodeFieldBase>
     clone() const = 0;
+
+    /// A copy with no nodes.
+    virtual std::unique_ptr<NodeFieldBase>
+    clone_empty() const = 0;
 
     /// Size for @p n_nodes nodes, every value zero.
     virtual void
@@ -101,6 +107,12 @@ namespace dcmpm
       return std::make_unique<NodeField<T>>(*this);
     }
 
+    std::unique_ptr<NodeFieldBase>
+    clone_empty() const override
+    {
+      return std::make_unique<NodeField<T>>(name, output_name, flags);
+    }
+
     void
     reinit(const unsigned int n_nodes) override
     {
@@ -108,10 +120,16 @@ namespace dcmpm
     }
 
     unsigned int
-    n_components() const override;
+    n_components() const override
+    {
+      return Components<T>::n;
+    }
 
     double
-    component(const unsigned int i, const unsigned int c) const override;
+    component(const unsigned int i, const unsigned int c) const override
+    {
+      return Components<T>::get(values[i], c);
+    }
 
     void
     copy_to(double            *buffer,
@@ -139,11 +157,8 @@ namespace dcmpm
    * grid output loop over the list.
    */
   template <int dim>
-  class NodeFields
+  class NodeFields : public FieldList<NodeFieldBase, NodeField>
   {
-    /// Every field; first, since the references below point into it.
-    std::vector<std::unique_ptr<NodeFieldBase>> fields;
-
   public:
     /// The core fields, no nodes.
     NodeFields();
@@ -187,31 +202,6 @@ namespace dcmpm
                   const unsigned int flags,
                   const std::string &output_name = "");
 
-    /// The values of field @p index (from declare_field()).
-    template <typename T>
-    std::vector<T> &
-    field(const unsigned int index)
-    {
-      Assert(index < fields.size(), ExcIndexRange(index, 0, fields.size()));
-      return static_cast<NodeField<T> &>(*fields[index]).values;
-    }
-
-    /// The values of field @p index (from declare_field()).
-    template <typename T>
-    const std::vector<T> &
-    field(const unsigned int index) const
-    {
-      Assert(index < fields.size(), ExcIndexRange(index, 0, fields.size()));
-      return static_cast<const NodeField<T> &>(*fields[index]).values;
-    }
-
-    /// Every field in declaration order.
-    const std::vector<std::unique_ptr<NodeFieldBase>> &
-    field_list() const
-    {
-      return fields;
-    }
-
     /// Size every field for @p n_nodes nodes and set it to zero.
     void
     reinit(const unsigned int n_nodes);
@@ -247,9 +237,8 @@ namespace dcmpm
                                  const unsigned int flags,
                                  const std::string &output_name)
   {
-    for (const auto &field : fields)
-      AssertThrow(field->name != name,
-                  ExcMessage("Two node fields are named '" + name + "'."));
+    AssertThrow(this->field_index(name) == numbers::invalid_unsigned_int,
+                ExcMessage("Two node fields are named '" + name + "'."));
     fields.push_back(std::make_unique<NodeField<T>>(name, output_name, flags));
     return fields.size() - 1;
   }

@@ -2,6 +2,7 @@
 #define dcmpm_parameter_visitor_h
 
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -46,46 +47,34 @@ namespace dcmpm
       , mode(mode)
     {}
 
-    /// A number, a flag or a string (Patterns::Anything() if none given).
+    /// A number (double, unsigned int or int).
+    template <typename Number,
+              typename = std::enable_if_t<std::is_arithmetic_v<Number> &&
+                                          !std::is_same_v<Number, bool>>>
     void
     entry(const std::string                   &name,
-          double                              &value,
+          Number                              &value,
           const dealii::Patterns::PatternBase &pattern,
           const std::string                   &documentation);
 
+    /// A comma-separated list of numbers (the pattern is a Patterns::List).
+    template <typename Number>
     void
     entry(const std::string                   &name,
-          unsigned int                        &value,
+          std::vector<Number>                 &values,
           const dealii::Patterns::PatternBase &pattern,
           const std::string                   &documentation);
 
-    void
-    entry(const std::string                   &name,
-          int                                 &value,
-          const dealii::Patterns::PatternBase &pattern,
-          const std::string                   &documentation);
-
+    /// A flag.
     void
     entry(const std::string &name,
           bool              &value,
           const std::string &documentation);
 
+    /// A string.
     void
     entry(const std::string                   &name,
           std::string                         &value,
-          const dealii::Patterns::PatternBase &pattern,
-          const std::string                   &documentation);
-
-    /// A comma-separated list of numbers (the pattern is a Patterns::List).
-    void
-    entry(const std::string                   &name,
-          std::vector<double>                 &values,
-          const dealii::Patterns::PatternBase &pattern,
-          const std::string                   &documentation);
-
-    void
-    entry(const std::string                   &name,
-          std::vector<unsigned int>           &values,
           const dealii::Patterns::PatternBase &pattern,
           const std::string                   &documentation);
 

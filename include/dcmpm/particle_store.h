@@ -1,6 +1,8 @@
 #ifndef dcmpm_particle_store_h
 #define dcmpm_particle_store_h
 
+#include <dcmpm/field_list.h>
+
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/point.h>
 #include <deal.II/base/symmetric_tensor.h>
@@ -200,10 +202,16 @@ namespace dcmpm
     }
 
     unsigned int
-    n_components() const override;
+    n_components() const override
+    {
+      return Components<T>::n;
+    }
 
     double
-    component(const unsigned int p, const unsigned int c) const override;
+    component(const unsigned int p, const unsigned int c) const override
+    {
+      return Components<T>::get(values[p], c);
+    }
 
     /// One value per particle.
     std::vector<T> values;
@@ -229,12 +237,8 @@ namespace dcmpm
    * old cell and its neighbours first.
    */
   template <int dim>
-  class ParticleStore
+  class ParticleStore : public FieldList<ParticleFieldBase, ParticleField>
   {
-    /// Every field; declared first, since the references below point into
-    /// it.
-    std::vector<std::unique_ptr<ParticleFieldBase>> fields;
-
   public:
     /// The core fields, no particles.
     ParticleStore();
@@ -300,36 +304,6 @@ namespace dcmpm
                   const FieldKind    kind,
                   const unsigned int flags,
                   const T           &initial = T());
-
-    /// The values of field @p index (from declare_field()) of type @p T.
-    template <typename T>
-    std::vector<T> &
-    field(const unsigned int index)
-    {
-      Assert(index < fields.size(), ExcIndexRange(index, 0, fields.size()));
-      return static_cast<ParticleField<T> &>(*fields[index]).values;
-    }
-
-    /// The values of field @p index (from declare_field()) of type @p T.
-    template <typename T>
-    const std::vector<T> &
-    field(const unsigned int index) const
-    {
-      Assert(index < fields.size(), ExcIndexRange(index, 0, fields.size()));
-      return static_cast<const ParticleField<T> &>(*fields[index]).values;
-    }
-
-    /// The index of the field named @p name, numbers::invalid_unsigned_int
-    /// if there is none.
-    unsigned int
-    field_index(const std::string &name) const;
-
-    /// Every field, in declaration order (for output loops).
-    const std::vector<std::unique_ptr<ParticleFieldBase>> &
-    field_list() const
-    {
-      return fields;
-    }
 
     /// Write field @p name into the output files or not.
     void

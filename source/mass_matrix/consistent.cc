@@ -418,11 +418,9 @@ namespace dcmpm
 
 
 
-  /// Subsection "ConsistentMassParameters".
   void
   ConsistentMassParameters::visit(ParameterVisitor &v)
   {
-    using namespace dealii;
     v.entry("CG tolerance",
             tolerance,
             Patterns::Double(0),

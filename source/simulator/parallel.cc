@@ -160,11 +160,12 @@ namespace dcmpm
   DCMPM_INSTANTIATE(2)
   DCMPM_INSTANTIATE(3)
 #undef DCMPM_INSTANTIATE
-  /// Subsection "ParallelParameters".
+
+
+
   void
   ParallelParameters::visit(ParameterVisitor &v)
   {
-    using namespace dealii;
     v.entry("Load balancing interval",
             load_balancing_interval,
             Patterns::Integer(0),

@@ -261,11 +261,12 @@ namespace dcmpm
   template class Simulator<1>;
   template class Simulator<2>;
   template class Simulator<3>;
-  /// Subsection "SimulationParameters".
+
+
+
   void
   SimulationParameters::visit(ParameterVisitor &v)
   {
-    using namespace dealii;
     v.entry("End time",
             end_time,
             Patterns::Double(0),
@@ -303,11 +304,9 @@ namespace dcmpm
 
 
 
-  /// Subsection "AlgorithmParameters".
   void
   AlgorithmParameters::visit(ParameterVisitor &v)
   {
-    using namespace dealii;
     v.selection(
       "Small mass algorithm",
       small_mass_algorithm,
@@ -345,11 +344,9 @@ namespace dcmpm
 
 
 
-  /// Subsection "BodyForceParameters".
   void
   BodyForceParameters::visit(ParameterVisitor &v)
   {
-    using namespace dealii;
     v.entry("Expression",
             expression,
             Patterns::Anything(),
