@@ -48,8 +48,9 @@ namespace dcmpm
                         const unsigned int n_nodes) const
   {
     for (unsigned int i = 0; i < n_nodes; ++i)
-      for (unsigned int c = 0; c < n_components(); ++c)
-        buffer[stride * i + offset + c] = component(i, c);
+      for (unsigned int c = 0; c < Components<T>::n; ++c)
+        buffer[stride * i + offset + c] =
+          Components<T>::get(this->values[i], c);
   }
 
 
@@ -63,7 +64,7 @@ namespace dcmpm
   {
     for (unsigned int i = 0; i < n_nodes; ++i)
       for (unsigned int c = 0; c < Components<T>::n; ++c)
-        Components<T>::set(values[i], c, buffer[stride * i + offset + c]);
+        Components<T>::set(this->values[i], c, buffer[stride * i + offset + c]);
   }
 
 

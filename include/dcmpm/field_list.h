@@ -90,6 +90,86 @@ namespace dcmpm
 
 
   /**
+   * What every particle or node field is: a name, flags (FieldFlags or
+   * NodeFieldFlags bits) and one value of n_components() numbers per
+   * particle or node. @p Self is the derived base (ParticleFieldBase or
+   * NodeFieldBase) that the copies are of.
+   */
+  template <typename Self>
+  class FieldBase
+  {
+  public:
+    FieldBase(const std::string &name, const unsigned int flags)
+      : name(name)
+      , flags(flags)
+    {}
+
+    virtual ~FieldBase() = default;
+
+    /// A copy with the same values.
+    virtual std::unique_ptr<Self>
+    clone() const = 0;
+
+    /// A copy with no values.
+    virtual std::unique_ptr<Self>
+    clone_empty() const = 0;
+
+    /// Number of values (particles or nodes).
+    virtual std::size_t
+    size() const = 0;
+
+    /// Numbers in one value (dim for a vector, dim^2 for a tensor).
+    virtual unsigned int
+    n_components() const = 0;
+
+    /// Number @p c of value @p i, as a double; symmetric tensors count all
+    /// dim^2 entries (row by row).
+    virtual double
+    component(const unsigned int i, const unsigned int c) const = 0;
+
+    /// The name in code, output files and messages.
+    const std::string name;
+    /// What the field takes part in.
+    unsigned int flags;
+  };
+
+
+
+  /**
+   * The typed part that the particle and node fields share: @p Base (a
+   * ParticleFieldBase or NodeFieldBase) with a std::vector<T> of values.
+   */
+  template <typename T, typename Base>
+  class TypedField : public Base
+  {
+  public:
+    using Base::Base;
+
+    std::size_t
+    size() const override
+    {
+      return values.size();
+    }
+
+    unsigned int
+    n_components() const override
+    {
+      return Components<T>::n;
+    }
+
+    double
+    component(const unsigned int i, const unsigned int c) const override
+    {
+      return Components<T>::get(values[i], c);
+    }
+
+    /// One value per particle or node.
+    std::vector<T> values;
+  };
+
+
+
+  /**
    * The named fields of a ParticleStore or of NodeFields: a list of
    * type-erased fields (@p Base, with a member `name`) whose values are
    * reached by index as the typed arrays of @p TypedField<T>::values.

@@ -34,37 +34,19 @@ namespace dcmpm
    * the parallel exchange and the grid output loop over a list. Every call
    * covers all nodes: one virtual call per field, not per node.
    */
-  class NodeFieldBase
+  class NodeFieldBase : public FieldBase<NodeFieldBase>
   {
   public:
     NodeFieldBase(const std::string &name,
                   const std::string &output_name,
                   const unsigned int flags)
-      : name(name)
+      : FieldBase<NodeFieldBase>(name, flags)
       , output_name(output_name)
-      , flags(flags)
     {}
-
-    virtual ~NodeFieldBase() = default;
-
-    virtual std::unique_ptr<NodeFieldBase>
-    clone() const = 0;
-
-    /// A copy with no nodes.
-    virtual std::unique_ptr<NodeFieldBase>
-    clone_empty() const = 0;
 
     /// Size for @p n_nodes nodes, every value zero.
     virtual void
     reinit(const unsigned int n_nodes) = 0;
-
-    /// Numbers per node (1 or dim).
-    virtual unsigned int
-    n_components() const = 0;
-
-    /// Component @p c at node @p i, as a double.
-    virtual double
-    component(const unsigned int i, const unsigned int c) const = 0;
 
     /**
      * Copy the values of the first @p n_nodes nodes into @p buffer: node i's
@@ -83,23 +65,19 @@ namespace dcmpm
               const unsigned int offset,
               const unsigned int n_nodes) = 0;
 
-    /// The name in code and messages.
-    const std::string name;
     /// The name in the grid files (NodeFieldFlags::output); a vector gets
     /// one scalar per component, NAME_x, NAME_y, NAME_z.
     const std::string output_name;
-    /// NodeFieldFlags bits.
-    const unsigned int flags;
   };
 
 
   /// A NodeFieldBase of values of type @p T: double, char (a flag) or
   /// Tensor<1, dim>.
   template <typename T>
-  class NodeField : public NodeFieldBase
+  class NodeField : public TypedField<T, NodeFieldBase>
   {
   public:
-    using NodeFieldBase::NodeFieldBase;
+    using TypedField<T, NodeFieldBase>::TypedField;
 
     std::unique_ptr<NodeFieldBase>
     clone() const override
@@ -110,25 +88,15 @@ namespace dcmpm
     std::unique_ptr<NodeFieldBase>
     clone_empty() const override
     {
-      return std::make_unique<NodeField<T>>(name, output_name, flags);
+      return std::make_unique<NodeField<T>>(this->name,
+                                            this->output_name,
+                                            this->flags);
     }
 
     void
     reinit(const unsigned int n_nodes) override
     {
-      values.assign(n_nodes, T());
-    }
-
-    unsigned int
-    n_components() const override
-    {
-      return Components<T>::n;
-    }
-
-    double
-    component(const unsigned int i, const unsigned int c) const override
-    {
-      return Components<T>::get(values[i], c);
+      this->values.assign(n_nodes, T());
     }
 
     void
@@ -142,9 +110,6 @@ namespace dcmpm
               const unsigned int stride,
               const unsigned int offset,
               const unsigned int n_nodes) override;
-
-    /// One value per node.
-    std::vector<T> values;
   };
 
 

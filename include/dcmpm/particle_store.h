@@ -58,30 +58,15 @@ namespace dcmpm
    * the store can sort, remove, pack, unpack and write every field with one
    * loop over its list.
    */
-  class ParticleFieldBase
+  class ParticleFieldBase : public FieldBase<ParticleFieldBase>
   {
   public:
     ParticleFieldBase(const std::string &name,
                       const FieldKind    kind,
                       const unsigned int flags)
-      : name(name)
+      : FieldBase<ParticleFieldBase>(name, flags)
       , kind(kind)
-      , flags(flags)
     {}
-
-    virtual ~ParticleFieldBase() = default;
-
-    /// A copy with the same values.
-    virtual std::unique_ptr<ParticleFieldBase>
-    clone() const = 0;
-
-    /// A copy with no particles.
-    virtual std::unique_ptr<ParticleFieldBase>
-    clone_empty() const = 0;
-
-    /// Number of particles.
-    virtual std::size_t
-    size() const = 0;
 
     /// Append the field's initial value.
     virtual void
@@ -107,33 +92,21 @@ namespace dcmpm
     virtual std::size_t
     value_size() const = 0;
 
-    /// Number of numbers of one value (dim for a vector, dim^2 for a tensor).
-    virtual unsigned int
-    n_components() const = 0;
-
-    /// Component @p c of particle @p p's value; symmetric tensors count
-    /// all dim^2 entries (row by row).
-    virtual double
-    component(const unsigned int p, const unsigned int c) const = 0;
-
-    /// The name in output files and messages.
-    const std::string name;
-    const FieldKind   kind;
-    /// FieldFlags bits.
-    unsigned int flags;
+    /// How the field is written.
+    const FieldKind kind;
   };
 
 
   /// A ParticleFieldBase holding values of type @p T (trivially copyable).
   template <typename T>
-  class ParticleField : public ParticleFieldBase
+  class ParticleField : public TypedField<T, ParticleFieldBase>
   {
   public:
     ParticleField(const std::string &name,
                   const FieldKind    kind,
                   const unsigned int flags,
                   const T           &initial)
-      : ParticleFieldBase(name, kind, flags)
+      : TypedField<T, ParticleFieldBase>(name, kind, flags)
       , initial(initial)
     {}
 
@@ -146,19 +119,16 @@ namespace dcmpm
     std::unique_ptr<ParticleFieldBase>
     clone_empty() const override
     {
-      return std::make_unique<ParticleField<T>>(name, kind, flags, initial);
-    }
-
-    std::size_t
-    size() const override
-    {
-      return values.size();
+      return std::make_unique<ParticleField<T>>(this->name,
+                                                this->kind,
+                                                this->flags,
+                                                initial);
     }
 
     void
     push_initial() override
     {
-      values.push_back(initial);
+      this->values.push_back(initial);
     }
 
     void
@@ -166,20 +136,20 @@ namespace dcmpm
     {
       std::vector<T> sorted(new_to_old.size());
       for (unsigned int k = 0; k < new_to_old.size(); ++k)
-        sorted[k] = values[new_to_old[k]];
-      values.swap(sorted);
+        sorted[k] = this->values[new_to_old[k]];
+      this->values.swap(sorted);
     }
 
     void
     swap(ParticleFieldBase &other) override
     {
-      values.swap(dynamic_cast<ParticleField<T> &>(other).values);
+      this->values.swap(dynamic_cast<ParticleField<T> &>(other).values);
     }
 
     void
     pack(const unsigned int p, std::vector<char> &buffer) const override
     {
-      const char *bytes = reinterpret_cast<const char *>(&values[p]);
+      const char *bytes = reinterpret_cast<const char *>(&this->values[p]);
       buffer.insert(buffer.end(), bytes, bytes + sizeof(T));
     }
 
@@ -192,7 +162,7 @@ namespace dcmpm
                   buffer.data() + position,
                   sizeof(T));
       position += sizeof(T);
-      values.push_back(value);
+      this->values.push_back(value);
     }
 
     std::size_t
@@ -201,20 +171,6 @@ namespace dcmpm
       return sizeof(T);
     }
 
-    unsigned int
-    n_components() const override
-    {
-      return Components<T>::n;
-    }
-
-    double
-    component(const unsigned int p, const unsigned int c) const override
-    {
-      return Components<T>::get(values[p], c);
-    }
-
-    /// One value per particle.
-    std::vector<T> values;
     /// The value of a new particle.
     const T initial;
   };
