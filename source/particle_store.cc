@@ -329,19 +329,6 @@ namespace dcmpm
 
 
   template <int dim>
-  std::size_t
-  ParticleStore<dim>::packed_bytes_per_particle() const
-  {
-    std::size_t bytes = 0;
-    for (const auto &field : fields)
-      if (field->flags & FieldFlags::persistent)
-        bytes += field->value_size();
-    return bytes;
-  }
-
-
-
-  template <int dim>
   void
   ParticleStore<dim>::remove(const std::vector<unsigned int> &indices)
   {

@@ -343,10 +343,6 @@ namespace dcmpm
     std::size_t
     bytes_per_particle() const;
 
-    /// Bytes per particle that pack() writes.
-    std::size_t
-    packed_bytes_per_particle() const;
-
   private:
     /// Build the store from a field list (the references bind to it).
     explicit ParticleStore(
