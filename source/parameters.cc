@@ -136,9 +136,6 @@ namespace dcmpm
   void
   Parameters::parse(ParameterHandler &prm)
   {
-    prm.enter_subsection("Bodies");
-    bodies.resize(prm.get_integer("Number of bodies"));
-    prm.leave_subsection();
     ParameterVisitor visitor(prm, ParameterVisitor::Mode::parse);
     visit(visitor);
 
