@@ -97,7 +97,8 @@ namespace
             const double       distortion,
             const bool         dca,
             std::size_t       &bytes_per_particle,
-            const bool         plastic = false)
+            const bool         plastic   = false,
+            const std::string &threshold = "auto")
   {
     // The J2 case: Johnson-Cook constants scaled to the problem's stresses
     // (about E v / c = 3e3 Pa after many steps, 15 Pa after the quick
@@ -127,7 +128,8 @@ namespace
         << "subsection Mesh\n  set Subdivisions = " << cells
         << "\n  set Random distortion = " << distortion << "\nend\n"
         << "subsection Algorithm\n  set Small mass algorithm = "
-        << (dca ? "distribution coefficients" : "none") << "\nend\n"
+        << (dca ? "distribution coefficients" : "none")
+        << "\n  set Small mass threshold = " << threshold << "\nend\n"
         << "subsection Body 0\n  set Region = box\n"
         << "  set Box lower corner = 0.25, 0.25, 0.25\n"
         << "  set Box upper corner = 0.75, 0.75, 0.75\n"
@@ -584,12 +586,21 @@ namespace
     std::size_t  bytes = 0;
     const Result dca   = run_dcmpm<dim>(cells, steps, distortion, true, bytes);
     const Result plain = run_dcmpm<dim>(cells, steps, distortion, false, bytes);
+    // The paper's fixed threshold: what the automatic one costs (its
+    // stiffness pass over the particles).
+    const Result fixed =
+      run_dcmpm<dim>(cells, steps, distortion, true, bytes, false, "0.04");
     std::cout << name << ": " << cells << "^" << dim << " cells, "
               << static_cast<unsigned long>(dca.particles) << " particles, "
               << steps << " steps\n"
-              << std::setprecision(3) << "  dcmpm (DCA on)        "
+              << std::setprecision(3) << "  dcmpm (DCA on, auto)  "
               << dca.rate() << " particle-steps/s\n";
     print_phases(dca);
+    std::cout << "  dcmpm (DCA, 0.04)     " << fixed.rate()
+              << " particle-steps/s; auto threshold costs " << std::fixed
+              << std::setprecision(1) << 100 * (fixed.rate() / dca.rate() - 1)
+              << " %\n"
+              << std::defaultfloat << std::setprecision(3);
     std::cout << "  dcmpm (DCA off)       " << plain.rate()
               << " particle-steps/s; DCA overhead " << std::fixed
               << std::setprecision(1) << 100 * (plain.rate() / dca.rate() - 1)

@@ -91,7 +91,7 @@ namespace dcmpm
                                const NodeFields<dim>          &nodes,
                                const BackgroundGrid<dim>      &grid,
                                const DistributionCoefficients &coefficients,
-                               const bool                      dca_enabled)
+                               const std::string              &advice)
   {
     const double scale =
       energies.kinetic + energies.internal() + std::abs(energies.external_work);
@@ -144,11 +144,7 @@ namespace dcmpm
             << "; it started at node "
             << static_cast<types::global_dof_index>(candidate[1]) << " at ("
             << position << ") with mass ratio " << candidate[2]
-            << " to its largest neighbour. "
-            << (dca_enabled ?
-                  "Use a smaller time step." :
-                  "Set 'Small mass algorithm = distribution coefficients' or "
-                  "use a smaller time step.");
+            << " to its largest neighbour. " << advice;
     throw InstabilityError(message.str());
   }
 

@@ -10,7 +10,7 @@ namespace dcmpm
                                     const std::vector<char>         &touched,
                                     const std::vector<unsigned int> &offsets,
                                     const std::vector<unsigned int> &indices,
-                                    const double                     threshold,
+                                    const SmallNodeTest             &test,
                                     const bool                       enabled,
                                     const unsigned int n_classified)
   {
@@ -39,10 +39,10 @@ namespace dcmpm
         ratio[l] = node_mass[l] / largest;
         if (node_mass[l] > 0)
           smallest_ratio = std::min(smallest_ratio, ratio[l]);
-        if (!(node_mass[l] < threshold * largest))
+        if (!test.is_small(l, node_mass[l], largest))
           continue;
 
-        // A massless node next to the material is below the threshold too.
+        // A massless node next to the material is small too.
         // Its force is zero unless a particle sits exactly on the far face
         // of its cell (S_l = 0 but grad S_l != 0); giving it a row moves
         // that force instead of losing it, so momentum stays exact. It is
@@ -79,11 +79,13 @@ namespace dcmpm
   void
   DistributionCoefficients::set_ghost_ratios(
     const std::vector<double> &node_mass,
-    const double               threshold,
+    const SmallNodeTest       &test,
     const unsigned int         n_classified)
   {
     for (unsigned int l = n_classified; l < node_mass.size(); ++l)
-      small_flag[l] = (node_mass[l] > 0 && ratio[l] < threshold);
+      small_flag[l] = (node_mass[l] > 0 &&
+                       (test.step_ratio != nullptr ? (*test.step_ratio)[l] > 1 :
+                                                     ratio[l] < test.alpha));
   }
 
 

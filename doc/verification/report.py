@@ -157,9 +157,15 @@ def rel(a, b):
     return abs(a - b) / abs(b)
 
 
-def table(rows):
-    lines = ["| quantity | paper or analytic | dcmpm | error | meets the aim |",
-             "|---|---|---|---|---|"]
+def table(rows, header=False):
+    """A markdown table; the first row is its header when @p header, else
+    the usual quantity / reference / dcmpm / error / aim columns."""
+    if header:
+        head, rows = rows[0], rows[1:]
+    else:
+        head = ["quantity", "paper or analytic", "dcmpm", "error",
+                "meets the aim"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     lines += ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]
     return "\n".join(lines)
 
@@ -523,17 +529,20 @@ cells and leave nodes with mass ratios down to 1e-7.
 """ % (100 * lost, 100 * d_wall))
 
     # ---------------------------------------------------------------- 6
-    ratios, dca, none = [], [], []
-    for f in glob.glob(os.path.join(results, "time_scale_*.txt")):
+    ratios, dca, none, auto = [], [], [], []
+    for f in glob.glob(os.path.join(results, "time_scale_[0-9]*.txt")):
         r = float(re.search(r"time_scale_([0-9.e-]+)\.txt$", f).group(1))
         d, n, _ = stable_steps(results, os.path.basename(f)[:-4])
         ratios.append(r)
         dca.append(d)
         none.append(n)
+        auto.append(stable_step_table(
+            results, "time_scale_auto_%g" % r)["distribution coefficients"][0])
     order = sorted(range(len(ratios)), key=lambda i: ratios[i])
     ratios = [ratios[i] for i in order]
     dca = [dca[i] for i in order]
     none = [none[i] for i in order]
+    auto = [auto[i] for i in order]
     cfl = 0.1 / math.sqrt(1 * (1 - 0.3) / ((1 + 0.3) * (1 - 0.6)) / 1)
     # slope of log(dt) against log(delta) without DCA, delta/h <= 0.02
     small = [i for i, r in enumerate(ratios) if r <= 0.02]
@@ -543,7 +552,10 @@ cells and leave nodes with mass ratios down to 1e-7.
     slope = (sum((a - mx) * (b - my) for a, b in zip(xs, ys)) /
              sum((a - mx) ** 2 for a in xs))
     plt.figure(figsize=(6.5, 4.5))
-    plt.loglog(ratios, [d / cfl for d in dca], "o-", label="with DCA")
+    plt.loglog(ratios, [d / cfl for d in dca], "o-",
+               label="with DCA, alpha = 0.04")
+    plt.loglog(ratios, [a / cfl for a in auto], "^-",
+               label="with DCA, threshold auto")
     plt.loglog(ratios, [n / cfl for n in none], "s-", label="without DCA")
     ref = [none[small[-1]] / cfl * math.sqrt(r / ratios[small[-1]])
            for r in ratios]
@@ -556,14 +568,17 @@ cells and leave nodes with mass ratios down to 1e-7.
     plt.tight_layout()
     plt.savefig(os.path.join(figures, "time_scale.png"), dpi=110)
     plt.close()
-    lines = ["| delta / dx | dt with DCA / (dx/c_p) | dt without / (dx/c_p) "
-             "| ratio |", "|---|---|---|---|"]
-    for r, d, n in zip(ratios, dca, none):
-        lines.append("| %g | %.3f | %.4f | %.1f |" % (r, d / cfl, n / cfl,
-                                                      d / n))
+    lines = ["| delta / dx | dt with DCA, alpha = 0.04 / (dx/c_p) | "
+             "dt with DCA, auto / (dx/c_p) | dt without / (dx/c_p) "
+             "| ratio (0.04) | ratio (auto) |", "|---|---|---|---|---|---|"]
+    for r, d, a, n in zip(ratios, dca, auto, none):
+        lines.append("| %g | %.3f | %.3f | %.4f | %.1f | %.1f |"
+                     % (r, d / cfl, a / cfl, n / cfl, d / n, a / n))
     ok_slope = abs(slope - 0.5) < 0.1
     ok_dca = min(dca) / cfl > 0.15
-    summary.append(("6. Stable step against delta", ok_slope and ok_dca))
+    ok_auto = min(auto) / cfl > 0.5
+    summary.append(("6. Stable step against delta",
+                    ok_slope and ok_dca and ok_auto))
     md.append("""## 6. The time scale of a small-mass node, shown directly
 
 `prm/small_mass_time_scale.prm` with the particle files of
@@ -573,17 +588,20 @@ right-hand row of particles sits a distance delta past the cell boundary
 x = 1, so the nodes on x = 1.1 carry a mass of order delta/dx of their
 neighbours'. For each delta, `dcmpm --find-stable-step` bisects the largest
 stable step (to 1 %%, each trial to t = 10, about 115 CFL-1 steps) with and
-without the distribution coefficients. The step is given in units of the
-CFL-1 step dx / c_p = %.4f.
+without the distribution coefficients, with the paper's alpha = 0.04 and
+with `Small mass threshold = auto` (doc/algorithm.md, "The automatic
+threshold"). The step is given in units of the CFL-1 step dx / c_p = %.4f.
 
 """ % cfl + "\n".join(lines) + """
 
 Without DCA the fitted slope of log(dt) against log(delta) for delta/dx <=
-0.02 is %.3f (the paper's section 5: 1/2) - %s. With DCA the smallest
-stable step over all delta is %.2f dx/c_p - %s (aim: stays near the CFL
-limit).
+0.02 is %.3f (the paper's section 5: 1/2) - %s. With DCA and alpha = 0.04
+the smallest stable step over all delta is %.2f dx/c_p - %s (aim: stays
+near the CFL limit); with the automatic threshold it is %.2f dx/c_p - %s
+(aim: above the CFL-0.5 step for every delta).
 """ % (slope, "meets the aim" if ok_slope else "**misses the aim**",
-       min(dca) / cfl, "meets the aim" if ok_dca else "**misses the aim**"))
+       min(dca) / cfl, "meets the aim" if ok_dca else "**misses the aim**",
+       min(auto) / cfl, "meets the aim" if ok_auto else "**misses the aim**"))
     figure("time_scale.png", "time scale")
     same = [r for r, d, n in zip(ratios, dca, none) if abs(d / n - 1) < 0.02]
     md.append("""Where the two curves coincide (delta/dx = %s) the DCA does not act:
@@ -594,10 +612,101 @@ there is set by them alone; its lowest value, %.2f dx/c_p at the largest
 delta just above the threshold, is the worst case that the choice of
 alpha allows (the paper's remark that alpha = 4 %% permits an 80 %%
 reduction of the step, sqrt(0.04) = 0.2). Below the threshold the DCA
-holds the step at %.2f dx/c_p whatever delta is.
+holds the step at %.2f dx/c_p whatever delta is. The automatic threshold
+closes that gap: it treats a node whenever the trial step exceeds the
+node's own stable step, so the light edge nodes of delta/dx = 0.1 and 0.2
+are treated once the step would need it, and the largest stable step stays
+between %.2f and %.2f dx/c_p for every delta.
 """ % (", ".join("%g" % r for r in same),
        min(d for r, d in zip(ratios, dca) if r in same) / cfl,
-       min(d for r, d in zip(ratios, dca) if r not in same) / cfl))
+       min(d for r, d in zip(ratios, dca) if r not in same) / cfl,
+       min(auto) / cfl, max(auto) / cfl))
+
+    # ---------------------------------------------------------------- 7
+    rows = []
+    T_bar = 4 * 0.5032 / math.sqrt(1e11 / 2.0)
+    _, _, T_disk = disk_constants()
+    ok7 = True
+    for case, names, T_ref in (
+            ("Example 2 bar, dt = 3e-8", ("bar_dca", "bar_auto"), T_bar),
+            ("Example 5 disk, dt = 5e-8", ("disk_dca", "disk_auto"), T_disk)):
+        values = []
+        for name, label in zip(names, ("0.04", "auto")):
+            h = history(results, name)
+            T, _ = period(h["time"], h["probe_displacement_x"])
+            e = (h["total_energy"][-1] - h["total_energy"][0]) / \
+                h["total_energy"][0]
+            values.append((T, e))
+            rows.append([case, label, "%d" % max(h["n_small_nodes"]),
+                         "%.3f %%" % (100 * e),
+                         "%.4f" % (T * 1e6),
+                         "%.2f %%" % (100 * rel(T, T_ref))])
+        (T4, e4), (Ta, ea) = values
+        # The aim: the extra nodes treated cost no accuracy, i.e. the period
+        # error and the energy change are no worse than with 0.04 (to 0.1
+        # percentage points).
+        ok7 = ok7 and (rel(Ta, T_ref) <= rel(T4, T_ref) + 1e-3 and
+                       abs(ea) <= abs(e4) + 1e-3)
+    taylor = []
+    for label in ("0.04", "auto"):
+        h = history(results, "taylor_coarse_" + label)
+        K0 = h["kinetic_energy"][0]
+        balance = (h["kinetic_energy"][-1] + h["strain_energy"][-1] +
+                   h["plastic_work"][-1] - K0) / K0
+        taylor.append(balance)
+        rows.append(["Taylor bar, 0.4 mm cells, CFL 0.5", label,
+                     "%d" % max(h["n_small_nodes"]),
+                     "%.2f %% (K + U + W_p - K0)" % (100 * balance), "-", "-"])
+    L = lambda s: (40.25 + s) * 0.0125
+    for s_ in ("0.001", "0.02", "0.1", "0.25"):
+        T_ref = 4 * L(float(s_)) / math.sqrt(1e11 / 2.0)
+        for label in ("0.04", "auto"):
+            name = "bar_shift_%s_%s" % (s_, label)
+            if status(results, name) != 0:
+                rows.append(["bar, last particle %s dx past, CFL 0.5" % s_,
+                             label, "-", unstable_at(results, name), "-", "-"])
+                continue
+            h = history(results, name)
+            T, _ = period(h["time"], h["probe_displacement_x"])
+            e = (h["total_energy"][-1] - h["total_energy"][0]) / \
+                h["total_energy"][0]
+            rows.append(["bar, last particle %s dx past, CFL 0.5" % s_, label,
+                         "%d" % max(h["n_small_nodes"]), "%.3f %%" % (100 * e),
+                         "%.4f" % (T * 1e6),
+                         "%.2f %%" % (100 * rel(T, T_ref))])
+        ok7 = ok7 and status(results, "bar_shift_%s_auto" % s_) == 0
+    ok7 = ok7 and status(results, "bar_shift_0.1_0.04") == 3
+    summary.append(("7. Automatic threshold", ok7))
+    md.append("""## 7. The automatic threshold against alpha = 0.04
+
+The same runs with the paper's alpha = 0.04 and with `Small mass threshold
+= auto`: the paper's Example 2 bar and Example 5 disk at their steps, and
+the bar with every particle moved so that the last one sits s of a cell
+past the node x = 0.5, at the CFL-0.5 step (`verification/bar_auto_threshold`
+runs the shifted bars in ctest). Energy: the change of K + U - W over the
+run; period: from the probe's zero crossings, against the wave equation
+(4 L / c with L = (40.25 + s) dx for the shifted bars) and the disk's
+fundamental mode.
+
+""" + table([["case", "threshold", "most small nodes", "energy change",
+              "period (us)", "period error"]] + rows, header=True) + """
+
+Aim: every shifted bar stable with `auto`, the s = 0.1 bar unstable with
+0.04 (its light node, 6 %% of its neighbour's mass, is not treated), and
+where both run, no loss of accuracy from the nodes `auto` adds - %s.
+Where both tests treat the same nodes the runs are identical (the paper's
+bar, and the shifted bars at s = 0.001, 0.02 and 0.25).
+
+Not part of the aim, and not as good: on the coarse Taylor bar (section
+"Taylor impact" of materials.md, 0.4 mm cells) `auto` treats more nodes
+(the compressed, partly filled cells at the impact face) and the balance
+of kinetic, stored and plastic energy closes to %.2f %% instead of %.2f %%
+with 0.04. The Gershgorin bound is conservative in 2D (a regular node's
+bound is 0.67 h / c against a stable 0.66 to 0.77 h / c), so at CFL 0.5
+nodes that are only mildly light get treated; the Taylor examples keep
+alpha = 0.04.
+""" % ("meets the aim" if ok7 else "**misses the aim**", 100 * taylor[1],
+       100 * taylor[0]))
 
     # ---------------------------------------------------------------- end
     md.insert(1, "## Summary\n\n| case | every aim met |\n|---|---|\n" +

@@ -6,7 +6,7 @@
 #
 # BUILD_DIR defaults to build-release (configured and built if missing).
 # Results go to doc/verification/results/ (not committed); the figures to
-# doc/verification/figures/. Needs Debian's python3-matplotlib. About four
+# doc/verification/figures/. Needs Debian's python3-matplotlib. About six
 # minutes on two cores.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -86,6 +86,33 @@ for ratio in 0.5 0.2 0.1 0.05 0.02 0.01 0.005 0.002 0.001; do
   $python "$here/time_scale_block.py" $ratio "$out/time_scale_$ratio.particles"
   stable time_scale_$ratio "$prm/small_mass_time_scale.prm" \
     --set "Body 0/Particle file=$out/time_scale_$ratio.particles"
+  stable time_scale_auto_$ratio "$prm/small_mass_time_scale.prm" \
+    --set "Body 0/Particle file=$out/time_scale_$ratio.particles" \
+    --set "Algorithm/Small mass threshold=auto" \
+    --set "Stable step finder/Compare small mass algorithms=false"
+done
+
+echo "7. The automatic threshold against alpha = 0.04"
+auto=(--set "Algorithm/Small mass threshold=auto")
+run bar_auto "$prm/vibrating_bar_1d.prm" "${no_vtu[@]}" "${auto[@]}"
+run disk_auto "$prm/paper_example_5_disk.prm" "${no_vtu[@]}" "${auto[@]}"
+for threshold in auto 0.04; do
+  run taylor_coarse_$threshold "$prm/taylor_impact_copper.prm" "${no_vtu[@]}" \
+    --set "Mesh/Subdivisions=24, 84" --set "Output/Write particle table=false" \
+    --set "Algorithm/Small mass threshold=$threshold"
+done
+cfl=(--set "Simulation/Time step mode=cfl" --set "Simulation/CFL number=0.5")
+for s in 0.001 0.02 0.1 0.25; do
+  # The paper's bar with every particle moved so that the last one sits s
+  # of a cell past the node x = 0.5.
+  $python -c "import sys; s = float(sys.argv[1]); print('\n'.join(
+    '%.17g' % ((s + n / 2) * 0.0125) for n in range(81)))" $s \
+    > "$out/bar_shift_$s.particles"
+  for threshold in auto 0.04; do
+    run bar_shift_${s}_$threshold "$prm/vibrating_bar_1d.prm" "${no_vtu[@]}" \
+      "${cfl[@]}" --set "Body 0/Particle file=$out/bar_shift_$s.particles" \
+      --set "Algorithm/Small mass threshold=$threshold"
+  done
 done
 
 echo "Report"

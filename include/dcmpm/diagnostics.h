@@ -91,7 +91,8 @@ namespace dcmpm
     void
     initialize(const EnergyBalance<dim> &energies);
 
-    /// Throw InstabilityError if the step that led to @p energies blew up.
+    /// Throw InstabilityError if the step that led to @p energies blew up;
+    /// the message ends with @p advice (what the user can change).
     void
     check(const unsigned int              step,
           const double                    time,
@@ -100,7 +101,7 @@ namespace dcmpm
           const NodeFields<dim>          &nodes,
           const BackgroundGrid<dim>      &grid,
           const DistributionCoefficients &coefficients,
-          const bool                      dca_enabled);
+          const std::string              &advice);
 
     /// For Boost serialization (checkpoints).
     template <class Archive>

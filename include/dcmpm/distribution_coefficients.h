@@ -11,15 +11,59 @@ namespace dcmpm
   using namespace dealii;
 
   /**
+   * Which nodes are small: the paper's mass ratio test m_l < alpha
+   * max_{j in N(l)} m_j, or ('Small mass threshold = auto') a node's own
+   * stable step dt_l (NodeTimeSteps) against the step dt taken: small when
+   * dt_l < dt.
+   */
+  struct SmallNodeTest
+  {
+    /// The mass ratio test with threshold @p alpha.
+    SmallNodeTest(const double alpha = 0.04)
+      : alpha(alpha)
+    {}
+
+    /**
+     * The time step test: node l is small when @p step_ratio[l] = dt /
+     * dt_l > 1, dt_l the node's own stable step (NodeTimeSteps).
+     */
+    explicit SmallNodeTest(const std::vector<double> &step_ratio)
+      : step_ratio(&step_ratio)
+    {}
+
+    /// Whether node @p l with mass @p mass, @p largest the largest mass of
+    /// {l} U N(l), is small (for a massless node: whether it is next to
+    /// the material).
+    bool
+    is_small(const unsigned int l,
+             const double       mass,
+             const double       largest) const
+    {
+      if (step_ratio != nullptr)
+        return largest > 0 && (!(mass > 0) || (*step_ratio)[l] > 1);
+      return mass < alpha * largest;
+    }
+
+    /// alpha of the mass ratio test (unused by the time step test).
+    double alpha = 0.04;
+    /// dt / dt_l per node for the time step test; null for the mass ratio
+    /// test.
+    const std::vector<double> *step_ratio = nullptr;
+  };
+
+
+
+  /**
    * The distribution coefficient algorithm (DCA) for small-mass nodes: the
    * paper's section 3 (eq. 18), section 5 (eq. 41) and the weighted velocity
    * of eq. (29).
    *
    * Node l is small when m_l < alpha max_{j in N(l)} m_j, with N(l) the
    * nodes sharing a cell with l (the Q1 sparsity pattern) and alpha the
-   * threshold. For a small node, C_li = sqrt(m_i) / sum_{j in {l} U N(l)}
-   * sqrt(m_j) for i in {l} U N(l); every other row is C_li = delta_li. Each
-   * row sums to one (eq. 23), which is what keeps momentum exact.
+   * threshold, or by the time step test of SmallNodeTest. For a small node,
+   * C_li = sqrt(m_i) / sum_{j in {l} U N(l)} sqrt(m_j) for i in {l} U N(l);
+   * every other row is C_li = delta_li. Each row sums to one (eq. 23), which is
+   * what keeps momentum exact.
    *
    * Only the rows of small nodes are stored, so applying C costs time in
    * proportion to the number of small nodes, which is few.
@@ -28,7 +72,8 @@ namespace dcmpm
   {
   public:
     /**
-     * Classify nodes by @p node_mass and build the rows of the small ones.
+     * Classify nodes by @p node_mass and @p test and build the rows of the
+     * small ones.
      * Only nodes with @p touched set (the nodes of cells holding particles)
      * are looked at: the others have no mass, no force and no particle
      * whose shape functions involve them.
@@ -47,7 +92,7 @@ namespace dcmpm
             const std::vector<char>         &touched,
             const std::vector<unsigned int> &offsets,
             const std::vector<unsigned int> &indices,
-            const double                     threshold,
+            const SmallNodeTest             &test,
             const bool                       enabled,
             const unsigned int n_classified = numbers::invalid_unsigned_int);
 
@@ -60,11 +105,13 @@ namespace dcmpm
 
     /**
      * After the owners' ratios have been copied into mass_ratios(): flag the
-     * ghost nodes l >= @p n_classified that are small.
+     * ghost nodes l >= @p n_classified that are small (the time step test
+     * needs no ratio: the ghosts' masses and stiffness bounds are complete
+     * after the P2G exchange).
      */
     void
     set_ghost_ratios(const std::vector<double> &node_mass,
-                     const double               threshold,
+                     const SmallNodeTest       &test,
                      const unsigned int         n_classified);
 
     /**
@@ -84,8 +131,7 @@ namespace dcmpm
     weight_velocities(const std::vector<Tensor<1, dim>> &velocity,
                       std::vector<Tensor<1, dim>>       &weighted) const;
 
-    /// Nodes with mass below the threshold (whether or not the DCA is
-    /// enabled).
+    /// Nodes found small (whether or not the DCA is enabled).
     unsigned int
     n_small_nodes() const
     {
@@ -125,7 +171,7 @@ namespace dcmpm
     coefficient(const unsigned int l, const unsigned int i) const;
 
   private:
-    /// Nodes with mass below the threshold.
+    /// Nodes found small.
     std::vector<unsigned int> small_nodes;
     /// Nodes with a row of C other than delta: the small nodes and the
     /// massless nodes next to the material, when the DCA is enabled.

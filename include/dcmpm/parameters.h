@@ -146,7 +146,14 @@ namespace dcmpm
   {
     SmallMassAlgorithm small_mass_algorithm =
       SmallMassAlgorithm::distribution_coefficients;
-    /// The paper's alpha: a node is small when m_l < alpha max_{N(l)} m_j.
+    /**
+     * 'Small mass threshold = auto' (the default): a node is small when its
+     * own stable step, 2 sqrt(m_l / K_l) with K_l a bound on the stiffness
+     * its particles give it, is below the step taken (NodeTimeSteps).
+     */
+    bool automatic_small_mass_threshold = true;
+    /// The paper's alpha (a number given for 'Small mass threshold'): a
+    /// node is small when m_l < alpha max_{N(l)} m_j.
     double         small_mass_threshold = 0.04;
     LeavingPolicy  leaving_policy       = LeavingPolicy::error;
     MassMatrixType mass_matrix          = MassMatrixType::lumped;

@@ -8,6 +8,7 @@
 #include <dcmpm/mass_matrix/interface.h>
 #include <dcmpm/material/interface.h>
 #include <dcmpm/node_fields.h>
+#include <dcmpm/node_time_steps.h>
 #include <dcmpm/output.h>
 #include <dcmpm/parameters.h>
 #include <dcmpm/particle_store.h>
@@ -233,8 +234,13 @@ namespace dcmpm
     BoundaryConditions<dim>                                boundary_conditions;
     NodeFields<dim>                                        nodes;
     DistributionCoefficients                               coefficients;
-    std::unique_ptr<MassMatrix::Interface<dim>>            mass_matrix;
-    StepRecord<dim>                                        record;
+    /// The nodes' own stable steps ('Small mass threshold = auto' only).
+    std::unique_ptr<NodeTimeSteps<dim>> node_time_steps;
+    /// BoundaryConditions::constrained_components() of the current mesh
+    /// partition (for node_time_steps).
+    std::vector<unsigned char>                  constrained_components;
+    std::unique_ptr<MassMatrix::Interface<dim>> mass_matrix;
+    StepRecord<dim>                             record;
     /// Initial position of the probe particle.
     Point<dim> probe_origin;
     /// Id of the probe particle; -1: none.
@@ -283,7 +289,7 @@ namespace dcmpm
     /// The DCA's force distribution (eq. 18) when small nodes and their
     /// neighbours lie on different processes.
     void
-    distribute_forces_across_processes();
+    distribute_forces_across_processes(const SmallNodeTest &test);
 
     void
     map_particles_to_grid();

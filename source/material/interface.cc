@@ -28,6 +28,16 @@ namespace dcmpm
 
 
 
+    template <int dim>
+    double
+    Interface<dim>::max_wave_speed(const ParticleStore<dim> &particles,
+                                   const unsigned int        body) const
+    {
+      return max_signal_speed(particles, body);
+    }
+
+
+
     double
     get_required_double(dealii::ParameterHandler &prm,
                         const std::string        &entry,

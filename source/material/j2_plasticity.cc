@@ -289,12 +289,35 @@ namespace dcmpm
     J2Plasticity<dim>::max_signal_speed(const ParticleStore<dim> &particles,
                                         const unsigned int        body) const
     {
-      // The current wave speed, at the particle's J = v rho_0 / m.
-      const double rho0 = integrator.density;
       return max_signal_speed_of(particles, body, [&](const unsigned int p) {
-        return integrator.wave_speed(particles.volume[p] * rho0 /
-                                     particles.mass[p]);
+        return particle_wave_speed(particles, p);
       });
+    }
+
+
+
+    template <int dim>
+    double
+    J2Plasticity<dim>::max_wave_speed(const ParticleStore<dim> &particles,
+                                      const unsigned int        body) const
+    {
+      return max_signal_speed_of(
+        particles,
+        body,
+        [&](const unsigned int p) { return particle_wave_speed(particles, p); },
+        false);
+    }
+
+
+
+    template <int dim>
+    double
+    J2Plasticity<dim>::particle_wave_speed(const ParticleStore<dim> &particles,
+                                           const unsigned int        p) const
+    {
+      // The current wave speed, at the particle's J = v rho_0 / m.
+      return integrator.wave_speed(particles.volume[p] * integrator.density /
+                                   particles.mass[p]);
     }
 
 

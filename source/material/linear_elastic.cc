@@ -57,6 +57,21 @@ namespace dcmpm
 
     template <int dim>
     double
+    LinearElastic<dim>::max_wave_speed(const ParticleStore<dim> &particles,
+                                       const unsigned int        body) const
+    {
+      const double c = wave_speed();
+      return max_signal_speed_of(
+        particles,
+        body,
+        [c](const unsigned int) { return c; },
+        false);
+    }
+
+
+
+    template <int dim>
+    double
     LinearElastic<dim>::update_stresses(const StressUpdateData<dim> &data,
                                         const unsigned int           body,
                                         ParticleStore<dim> &particles) const

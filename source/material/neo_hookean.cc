@@ -78,22 +78,46 @@ namespace dcmpm
     NeoHookean<dim>::max_signal_speed(const ParticleStore<dim> &particles,
                                       const unsigned int        body) const
     {
+      return max_signal_speed_of(particles, body, [&](const unsigned int p) {
+        return particle_wave_speed(particles, p);
+      });
+    }
+
+
+
+    template <int dim>
+    double
+    NeoHookean<dim>::max_wave_speed(const ParticleStore<dim> &particles,
+                                    const unsigned int        body) const
+    {
+      return max_signal_speed_of(
+        particles,
+        body,
+        [&](const unsigned int p) { return particle_wave_speed(particles, p); },
+        false);
+    }
+
+
+
+    template <int dim>
+    double
+    NeoHookean<dim>::particle_wave_speed(const ParticleStore<dim> &particles,
+                                         const unsigned int        p) const
+    {
       // The dilatational modulus of the spatial tangent, lambda (1 - 2 ln J)
       // + 2 mu, with mu scaled by the largest principal stretch squared for
       // the stiffening of b: an upper bound on rho c^2 J.
-      const std::vector<double> &hoop =
-        particles.template field<double>(hoop_stretch_field);
-      return max_signal_speed_of(particles, body, [&](const unsigned int p) {
-        const Tensor<2, 3> F =
-          embed<dim>(particles.deformation_gradient[p], hoop[p]);
-        const SymmetricTensor<2, 3> b =
-          symmetrize(Tensor<2, 3>(F * transpose(F)));
-        const double largest = eigenvalues(b)[0];
-        const double log_J   = std::log(determinant(F));
-        const double modulus = lambda * std::abs(1 - 2 * log_J) +
-                               2 * shear_modulus * std::max(1.0, largest);
-        return std::sqrt(modulus / density);
-      });
+      const double hoop =
+        particles.template field<double>(hoop_stretch_field)[p];
+      const Tensor<2, 3> F =
+        embed<dim>(particles.deformation_gradient[p], hoop);
+      const SymmetricTensor<2, 3> b =
+        symmetrize(Tensor<2, 3>(F * transpose(F)));
+      const double largest = eigenvalues(b)[0];
+      const double log_J   = std::log(determinant(F));
+      const double modulus = lambda * std::abs(1 - 2 * log_J) +
+                             2 * shear_modulus * std::max(1.0, largest);
+      return std::sqrt(modulus / density);
     }
 
 

@@ -104,10 +104,9 @@ namespace dcmpm
   Simulator<dim>::rebuild_node_structures()
   {
     boundary_conditions = BoundaryConditions<dim>(grid, parameters.boundary);
-    mass_matrix->reinit(grid,
-                        boundary_conditions.constrained_components(
-                          grid.n_nodes()),
-                        communicator);
+    constrained_components =
+      boundary_conditions.constrained_components(grid.n_nodes());
+    mass_matrix->reinit(grid, constrained_components, communicator);
     nodes.reinit(grid.n_nodes());
   }
 
@@ -130,13 +129,12 @@ namespace dcmpm
 
   template <int dim>
   void
-  Simulator<dim>::distribute_forces_across_processes()
+  Simulator<dim>::distribute_forces_across_processes(const SmallNodeTest &test)
   {
     // Each process distributes the forces of the small nodes it owns; what
     // that moves onto nodes of other processes is added there.
-    const double threshold = parameters.algorithm.small_mass_threshold;
     grid.update_ghosts(coefficients.mass_ratios().data(), 1);
-    coefficients.set_ghost_ratios(nodes.mass, threshold, grid.n_owned_nodes());
+    coefficients.set_ghost_ratios(nodes.mass, test, grid.n_owned_nodes());
     std::vector<Tensor<1, dim>> change = nodes.internal_force;
     coefficients.distribute_forces(change);
     for (unsigned int i = 0; i < grid.n_nodes(); ++i)
@@ -155,7 +153,8 @@ namespace dcmpm
   template void Simulator<dim>::balance_load();                     \
   template void Simulator<dim>::rebuild_node_structures();          \
   template void Simulator<dim>::sum_particle_sums_over_processes(); \
-  template void Simulator<dim>::distribute_forces_across_processes();
+  template void Simulator<dim>::distribute_forces_across_processes( \
+    const SmallNodeTest &);
   DCMPM_INSTANTIATE(1)
   DCMPM_INSTANTIATE(2)
   DCMPM_INSTANTIATE(3)

@@ -58,9 +58,16 @@ namespace dcmpm
               << " ghost nodes per process), ";
       }
     pcout << mass_matrix->description() << ", ";
+    const AlgorithmParameters &a = parameters.algorithm;
     if (dca)
-      pcout << "distribution coefficients (alpha = "
-            << parameters.algorithm.small_mass_threshold << ")";
+      {
+        pcout << "distribution coefficients (";
+        if (a.automatic_small_mass_threshold)
+          pcout << "small nodes: own stable step below dt";
+        else
+          pcout << "alpha = " << a.small_mass_threshold;
+        pcout << ")";
+      }
     else
       pcout << "no small-mass algorithm";
     pcout << ", end time " << s.end_time << ", dt ";

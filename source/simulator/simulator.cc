@@ -93,6 +93,10 @@ namespace dcmpm
                            Geometry::axisymmetric);
     for (const auto &model : materials)
       model->declare_particle_fields(particles);
+    if (parameters.algorithm.automatic_small_mass_threshold)
+      node_time_steps = std::make_unique<NodeTimeSteps<dim>>(nodes);
+    constrained_components =
+      boundary_conditions.constrained_components(grid.n_nodes());
     timer      = std::make_unique<TimerOutput>(std::cout,
                                           TimerOutput::never,
                                           TimerOutput::wall_times);
@@ -306,6 +310,41 @@ namespace dcmpm
 
 
 
+  namespace
+  {
+    /// 'auto' or a number in [0, 1]: ParameterHandler rejects anything
+    /// else with its own message naming the entry.
+    class AutoOrFraction : public Patterns::PatternBase
+    {
+    public:
+      bool
+      match(const std::string &text) const override
+      {
+        return text == "auto" || fraction.match(text);
+      }
+
+      std::string
+      description(const OutputStyle style = Machine) const override
+      {
+        const std::string number = fraction.description(style);
+        if (style == Machine)
+          return "[auto or " + number.substr(1);
+        return "'auto', or " + number;
+      }
+
+      std::unique_ptr<PatternBase>
+      clone() const override
+      {
+        return std::make_unique<AutoOrFraction>();
+      }
+
+    private:
+      const Patterns::Double fraction{0, 1};
+    };
+  } // namespace
+
+
+
   void
   AlgorithmParameters::visit(ParameterVisitor &v)
   {
@@ -319,12 +358,29 @@ namespace dcmpm
       "nodes to their neighbours in proportion to sqrt(mass) (the paper's "
       "eqs. 18 and 41) and weights the velocities used for the stress "
       "update the same way (eq. 29). 'none' is the original MPM.");
-    v.entry("Small mass threshold",
-            small_mass_threshold,
-            Patterns::Double(0, 1),
-            "The paper's alpha: node l is small when m_l < alpha "
-            "* max_{j in N(l)} m_j, N(l) the nodes sharing a "
-            "cell with l.");
+    std::string threshold = automatic_small_mass_threshold ?
+                              std::string("auto") :
+                              Patterns::Tools::to_string(small_mass_threshold);
+    v.entry(
+      "Small mass threshold",
+      threshold,
+      AutoOrFraction(),
+      "Which nodes the small-mass algorithm treats. 'auto': node l is "
+      "small when its own stable step dt_l = 2 sqrt(m_l / K_l) is below "
+      "the step taken, K_l = sum_p m_p c_p^2 |g_l(x_p)| sum_j |g_j(x_p)| "
+      "(g the shape function gradients, with S/r in axisymmetric runs; c_p "
+      "the dilatational wave speed) bounding the stiffness the particles "
+      "give the node, so every node the step would make unstable is "
+      "treated wherever the particles sit (doc/algorithm.md, 'The "
+      "automatic threshold'). A number alpha in [0, 1]: the paper's "
+      "fixed test, node l is small when m_l < alpha * max_{j in N(l)} "
+      "m_j, N(l) the nodes sharing a cell with l (the paper uses 0.04).");
+    if (!v.declaring())
+      {
+        automatic_small_mass_threshold = (threshold == "auto");
+        if (!automatic_small_mass_threshold)
+          small_mass_threshold = std::stod(threshold);
+      }
     v.selection(
       "Mass matrix",
       mass_matrix,

@@ -50,6 +50,22 @@ namespace dcmpm
     nodes.reinit(grid.n_nodes());
     transfer.evaluate_shape_functions(grid, particles);
     transfer.particles_to_grid(grid, particles, nodes);
+    if (node_time_steps)
+      {
+        // The stiffness bound of every node, from each body's fastest wave
+        // (the same on every process, so that the sums do not depend on
+        // the partition).
+        std::vector<double> local(materials.size()), wave_speed(local.size());
+        for (unsigned int b = 0; b < materials.size(); ++b)
+          local[b] = materials[b]->max_wave_speed(particles, b);
+        Utilities::MPI::max(local, communicator, wave_speed);
+        node_time_steps->add_particle_stiffness(grid,
+                                                transfer,
+                                                particles,
+                                                wave_speed,
+                                                constrained_components,
+                                                nodes);
+      }
     if (n_processes > 1)
       sum_particle_sums_over_processes();
   }
@@ -61,19 +77,24 @@ namespace dcmpm
   Simulator<dim>::apply_distribution_coefficients()
   {
     TimerOutput::Scope t(*timer, "2 distribution coefficients");
-    const double       threshold = parameters.algorithm.small_mass_threshold;
+    // Small nodes: those whose own stable step is below this step's
+    // ('auto'), or the paper's mass ratio test.
+    const SmallNodeTest test =
+      node_time_steps ?
+        SmallNodeTest(node_time_steps->compute_ratios(last_time_step, nodes)) :
+        SmallNodeTest(parameters.algorithm.small_mass_threshold);
     coefficients.compute(nodes.mass,
                          nodes.touched,
                          grid.adjacency_offsets,
                          grid.adjacency_indices,
-                         threshold,
+                         test,
                          parameters.algorithm.small_mass_algorithm ==
                            SmallMassAlgorithm::distribution_coefficients,
                          grid.n_owned_nodes());
     if (n_processes == 1)
       coefficients.distribute_forces(nodes.internal_force);
     else
-      distribute_forces_across_processes();
+      distribute_forces_across_processes(test);
   }
 
 
@@ -248,15 +269,16 @@ namespace dcmpm
   Simulator<dim>::monitor_stability(const double dt)
   {
     energies.evaluate(particles, external_work, communicator);
-    monitor.check(step,
-                  time,
-                  dt,
-                  energies,
-                  nodes,
-                  grid,
-                  coefficients,
-                  parameters.algorithm.small_mass_algorithm ==
-                    SmallMassAlgorithm::distribution_coefficients);
+    const AlgorithmParameters &a = parameters.algorithm;
+    const std::string          advice =
+      a.small_mass_algorithm == SmallMassAlgorithm::none ?
+                 "Set 'Small mass algorithm = distribution coefficients' or use a "
+                 "smaller time step." :
+               a.automatic_small_mass_threshold ?
+                 "Use a smaller time step." :
+                 "Use a smaller time step, or set 'Small mass threshold = auto' so "
+                 "that every node this step makes unstable is treated.";
+    monitor.check(step, time, dt, energies, nodes, grid, coefficients, advice);
   }
 
 

@@ -51,6 +51,8 @@ end
 subsection Algorithm
   set Mass matrix = )" + mass + R"(
   set Small mass algorithm = )" + dca + R"(
+  # the paper's test, which finds the disk's light edge nodes at this step
+  set Small mass threshold = 0.04
 end
 subsection Stability monitor
   # the plain consistent matrix without the DCA grows unstable within these

@@ -39,6 +39,7 @@ subsection Mesh
 end
 subsection Algorithm
   set Mass matrix = consistent
+  set Small mass threshold = 0.04
 end
 subsection Body 0
   set Region = file
@@ -100,6 +101,7 @@ subsection Mesh
 end
 subsection Algorithm
   set Mass matrix = consistent
+  set Small mass threshold = 0.04
 end
 subsection Consistent mass
   set Small mass remedy = )" + remedy + R"(

@@ -82,6 +82,16 @@ namespace dcmpm
                        const unsigned int        body) const = 0;
 
       /**
+       * The largest dilatational wave speed max_p c_p over the particles of
+       * @p body (0 if it has none): with the particle masses it bounds the
+       * stiffness of the nodes ('Small mass threshold = auto'). The default
+       * returns max_signal_speed(), an upper bound.
+       */
+      virtual double
+      max_wave_speed(const ParticleStore<dim> &particles,
+                     const unsigned int        body) const;
+
+      /**
        * Advance the stress of every particle of @p body over the step from
        * the DC-weighted velocity gradient (the paper's eqs. 28-29), together
        * with the kinematic updates every model shares (volume, F): see

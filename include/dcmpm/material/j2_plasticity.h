@@ -164,6 +164,10 @@ namespace dcmpm
                        const unsigned int        body) const override;
 
       double
+      max_wave_speed(const ParticleStore<dim> &particles,
+                     const unsigned int        body) const override;
+
+      double
       update_stresses(const StressUpdateData<dim> &data,
                       const unsigned int           body,
                       ParticleStore<dim>          &particles) const override;
@@ -172,6 +176,11 @@ namespace dcmpm
       J2Integrator integrator;
 
     private:
+      /// The dilatational wave speed of particle @p p at its current J.
+      double
+      particle_wave_speed(const ParticleStore<dim> &particles,
+                          const unsigned int        p) const;
+
       unsigned int plastic_strain_field      = 0;
       unsigned int plastic_strain_rate_field = 0;
       unsigned int temperature_field         = 0;

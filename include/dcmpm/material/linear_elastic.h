@@ -49,6 +49,10 @@ namespace dcmpm
                        const unsigned int        body) const override;
 
       double
+      max_wave_speed(const ParticleStore<dim> &particles,
+                     const unsigned int        body) const override;
+
+      double
       update_stresses(const StressUpdateData<dim> &data,
                       const unsigned int           body,
                       ParticleStore<dim>          &particles) const override;

@@ -54,6 +54,10 @@ namespace dcmpm
                        const unsigned int        body) const override;
 
       double
+      max_wave_speed(const ParticleStore<dim> &particles,
+                     const unsigned int        body) const override;
+
+      double
       update_stresses(const StressUpdateData<dim> &data,
                       const unsigned int           body,
                       ParticleStore<dim>          &particles) const override;
@@ -79,6 +83,11 @@ namespace dcmpm
       }
 
     private:
+      /// The dilatational wave speed bound of particle @p p (from its F).
+      double
+      particle_wave_speed(const ParticleStore<dim> &particles,
+                          const unsigned int        p) const;
+
       unsigned int hoop_stretch_field = 0;
     };
   } // namespace Material

@@ -34,19 +34,23 @@ namespace dcmpm
     /**
      * The loop of every model's max_signal_speed(): max_p (c_p + |u_p|)
      * over the particles p of @p body (0 if it has none), with the
-     * particle's wave speed c_p = @p wave_speed(p).
+     * particle's wave speed c_p = @p wave_speed(p); max_p c_p (for
+     * max_wave_speed()) when @p with_velocity is false.
      */
     template <int dim, typename WaveSpeed>
     inline double
     max_signal_speed_of(const ParticleStore<dim> &particles,
                         const unsigned int        body,
-                        const WaveSpeed          &wave_speed)
+                        const WaveSpeed          &wave_speed,
+                        const bool                with_velocity = true)
     {
       double fastest = 0;
       for (unsigned int p = 0; p < particles.size(); ++p)
         if (particles.body[p] == body)
           fastest =
-            std::max(fastest, wave_speed(p) + particles.velocity[p].norm());
+            std::max(fastest,
+                     wave_speed(p) +
+                       (with_velocity ? particles.velocity[p].norm() : 0.0));
       return fastest;
     }
 
