@@ -97,8 +97,9 @@ namespace
             const double       distortion,
             const bool         dca,
             std::size_t       &bytes_per_particle,
-            const bool         plastic   = false,
-            const std::string &threshold = "auto")
+            const bool         plastic    = false,
+            const std::string &threshold  = "auto",
+            const bool         conduction = false)
   {
     // The J2 case: Johnson-Cook constants scaled to the problem's stresses
     // (about E v / c = 3e3 Pa after many steps, 15 Pa after the quick
@@ -135,7 +136,14 @@ namespace
         << "  set Box upper corner = 0.75, 0.75, 0.75\n"
         << "  set Particles per cell per direction = 2\n"
         << "  set Density = " << density
-        << "\n  set Initial velocity = 0.1 * sin(3.14 * x); 0; 0" << material
+        << "\n  set Initial velocity = 0.1 * sin(3.14 * x); 0; 0"
+        << (conduction ? "\n  subsection Heat\n    set Conductivity = 1e-6"
+                         "\n    set Initial temperature = x\n  end" :
+                         "")
+        << material
+        << (conduction ?
+              "subsection Heat conduction\n  set Enabled = true\nend\n" :
+              "")
         << "subsection Output\n  set Progress = false\nend\n";
     dcmpm::Simulator<dim> simulator(dcmpm::Parameters::read_string(prm.str()));
     bytes_per_particle = simulator.get_particles().bytes_per_particle();
@@ -596,6 +604,21 @@ namespace
               << std::setprecision(3) << "  dcmpm (DCA on, auto)  "
               << dca.rate() << " particle-steps/s\n";
     print_phases(dca);
+    // Heat conduction on top (the same step, one more P2G and G2P pass).
+    std::size_t  heated_bytes = 0;
+    const Result heated       = run_dcmpm<dim>(cells,
+                                         steps,
+                                         distortion,
+                                         true,
+                                         heated_bytes,
+                                         false,
+                                         "auto",
+                                         true);
+    std::cout << "  dcmpm (DCA, conduction) " << heated.rate()
+              << " particle-steps/s; heat conduction costs " << std::fixed
+              << std::setprecision(1) << 100 * (dca.rate() / heated.rate() - 1)
+              << " %\n"
+              << std::defaultfloat << std::setprecision(3);
     std::cout << "  dcmpm (DCA, 0.04)     " << fixed.rate()
               << " particle-steps/s; auto threshold costs " << std::fixed
               << std::setprecision(1) << 100 * (fixed.rate() / dca.rate() - 1)

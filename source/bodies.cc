@@ -594,6 +594,9 @@ namespace dcmpm
             Patterns::Anything(),
             "Constants for the expressions of this body, as "
             "'name=value, name=value'.");
+    v.handler().enter_subsection("Heat");
+    heat.visit(v);
+    v.handler().leave_subsection();
     if (v.declaring())
       Material::declare_parameters(v.handler());
     else

@@ -154,9 +154,11 @@ namespace dcmpm
   History<dim>::History(const std::string  &filename,
                         const bool          probe,
                         const MPI_Comm      communicator,
-                        const std::uint64_t resume_at)
+                        const std::uint64_t resume_at,
+                        const bool          heat)
     : active(Utilities::MPI::this_mpi_process(communicator) == 0)
     , probe(probe)
+    , heat(heat)
   {
     // Process 0 writes; every process learns whether it could.
     std::string message;
@@ -192,6 +194,8 @@ namespace dcmpm
     out << ",mass,smallest_mass_ratio,n_small_nodes,n_particles,dissipation,"
            "cumulative_dissipation,cg_iterations,cg_residual,"
            "staggered_total_energy,plastic_work";
+    if (heat)
+      out << ",total_heat,heat_supplied";
     if (probe)
       for (unsigned int d = 0; d < dim; ++d)
         out << ",probe_displacement_" << axes[d];
@@ -229,6 +233,8 @@ namespace dcmpm
         << record.dissipation << ',' << record.cumulative_dissipation << ','
         << record.cg_iterations << ',' << record.cg_residual << ','
         << record.staggered_total_energy << ',' << energies.plastic_work;
+    if (heat)
+      out << ',' << record.total_heat << ',' << record.heat_supplied;
     if (probe)
       for (unsigned int d = 0; d < dim; ++d)
         out << ',' << record.probe_displacement[d];

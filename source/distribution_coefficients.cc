@@ -90,16 +90,15 @@ namespace dcmpm
 
 
 
-  template <int dim>
+  template <typename Value>
   void
-  DistributionCoefficients::distribute_forces(
-    std::vector<Tensor<1, dim>> &force) const
+  DistributionCoefficients::distribute_forces(std::vector<Value> &force) const
   {
     if (treated_nodes.empty())
       return;
     // f_new = f + sum over treated l of (C_l. - e_l) f_l, with the f_l taken
     // before any of them is moved.
-    std::vector<Tensor<1, dim>> moved(treated_nodes.size());
+    std::vector<Value> moved(treated_nodes.size());
     for (unsigned int k = 0; k < treated_nodes.size(); ++k)
       {
         moved[k]                = force[treated_nodes[k]];
@@ -112,16 +111,16 @@ namespace dcmpm
 
 
 
-  template <int dim>
+  template <typename Value>
   void
   DistributionCoefficients::weight_velocities(
-    const std::vector<Tensor<1, dim>> &velocity,
-    std::vector<Tensor<1, dim>>       &weighted) const
+    const std::vector<Value> &velocity,
+    std::vector<Value>       &weighted) const
   {
     weighted = velocity;
     for (unsigned int k = 0; k < treated_nodes.size(); ++k)
       {
-        Tensor<1, dim> sum;
+        Value sum = Value();
         for (unsigned int e = row_offsets[k]; e < row_offsets[k + 1]; ++e)
           sum += row_values[e] * velocity[row_nodes[e]];
         weighted[treated_nodes[k]] = sum;
@@ -149,25 +148,32 @@ namespace dcmpm
 
 
 
+  // Tensors for the forces and velocities, double for heat flows and
+  // temperatures.
   template void
-  DistributionCoefficients::distribute_forces<1>(
+  DistributionCoefficients::distribute_forces(
     std::vector<Tensor<1, 1>> &) const;
   template void
-  DistributionCoefficients::distribute_forces<2>(
+  DistributionCoefficients::distribute_forces(
     std::vector<Tensor<1, 2>> &) const;
   template void
-  DistributionCoefficients::distribute_forces<3>(
+  DistributionCoefficients::distribute_forces(
     std::vector<Tensor<1, 3>> &) const;
   template void
-  DistributionCoefficients::weight_velocities<1>(
+  DistributionCoefficients::distribute_forces(std::vector<double> &) const;
+  template void
+  DistributionCoefficients::weight_velocities(
     const std::vector<Tensor<1, 1>> &,
     std::vector<Tensor<1, 1>> &) const;
   template void
-  DistributionCoefficients::weight_velocities<2>(
+  DistributionCoefficients::weight_velocities(
     const std::vector<Tensor<1, 2>> &,
     std::vector<Tensor<1, 2>> &) const;
   template void
-  DistributionCoefficients::weight_velocities<3>(
+  DistributionCoefficients::weight_velocities(
     const std::vector<Tensor<1, 3>> &,
     std::vector<Tensor<1, 3>> &) const;
+  template void
+  DistributionCoefficients::weight_velocities(const std::vector<double> &,
+                                              std::vector<double> &) const;
 } // namespace dcmpm

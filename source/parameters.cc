@@ -100,6 +100,7 @@ namespace dcmpm
     visit_subsection(v, "Consistent mass", consistent_mass);
     visit_subsection(v, "Boundary conditions", boundary);
     visit_subsection(v, "Body force", body_force);
+    visit_subsection(v, "Heat conduction", heat_conduction);
 
     unsigned int n_bodies = bodies.size();
     v.handler().enter_subsection("Bodies");

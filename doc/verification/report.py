@@ -75,6 +75,28 @@ def stable_steps(results, name):
     return dca, none, dca / none
 
 
+def stable_step_sweep(results, prefix):
+    """(deltas, dt with DCA, dt without) of the --find-stable-step reports
+    results/PREFIX<delta>.txt, sorted by delta."""
+    found = []
+    for f in glob.glob(os.path.join(results, prefix + "[0-9]*.txt")):
+        r = float(re.search(re.escape(prefix) + r"([0-9.e-]+)\.txt$",
+                            f).group(1))
+        d, n, _ = stable_steps(results, os.path.basename(f)[:-4])
+        found.append((r, d, n))
+    found.sort()
+    return [f[0] for f in found], [f[1] for f in found], [f[2] for f in found]
+
+
+def log_slope(xs, ys, largest_x):
+    """Least-squares slope of log(y) against log(x) for x <= largest_x."""
+    pts = [(math.log(x), math.log(y)) for x, y in zip(xs, ys) if x <= largest_x]
+    mx = sum(p[0] for p in pts) / len(pts)
+    my = sum(p[1] for p in pts) / len(pts)
+    return (sum((a - mx) * (b - my) for a, b in pts) /
+            sum((a - mx) ** 2 for a, _ in pts))
+
+
 def unstable_at(results, name):
     """'unstable at t = ...' from a run's log, or 'stable'."""
     m = re.search(r"Unstable at step \d+ \(t = ([0-9.e+-]+)", log(results, name))
@@ -529,28 +551,13 @@ cells and leave nodes with mass ratios down to 1e-7.
 """ % (100 * lost, 100 * d_wall))
 
     # ---------------------------------------------------------------- 6
-    ratios, dca, none, auto = [], [], [], []
-    for f in glob.glob(os.path.join(results, "time_scale_[0-9]*.txt")):
-        r = float(re.search(r"time_scale_([0-9.e-]+)\.txt$", f).group(1))
-        d, n, _ = stable_steps(results, os.path.basename(f)[:-4])
-        ratios.append(r)
-        dca.append(d)
-        none.append(n)
-        auto.append(stable_step_table(
-            results, "time_scale_auto_%g" % r)["distribution coefficients"][0])
-    order = sorted(range(len(ratios)), key=lambda i: ratios[i])
-    ratios = [ratios[i] for i in order]
-    dca = [dca[i] for i in order]
-    none = [none[i] for i in order]
-    auto = [auto[i] for i in order]
+    ratios, dca, none = stable_step_sweep(results, "time_scale_")
+    auto = [stable_step_table(results, "time_scale_auto_%g" % r)[
+        "distribution coefficients"][0] for r in ratios]
     cfl = 0.1 / math.sqrt(1 * (1 - 0.3) / ((1 + 0.3) * (1 - 0.6)) / 1)
     # slope of log(dt) against log(delta) without DCA, delta/h <= 0.02
     small = [i for i, r in enumerate(ratios) if r <= 0.02]
-    xs = [math.log(ratios[i]) for i in small]
-    ys = [math.log(none[i]) for i in small]
-    mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
-    slope = (sum((a - mx) * (b - my) for a, b in zip(xs, ys)) /
-             sum((a - mx) ** 2 for a in xs))
+    slope = log_slope(ratios, none, 0.02)
     plt.figure(figsize=(6.5, 4.5))
     plt.loglog(ratios, [d / cfl for d in dca], "o-",
                label="with DCA, alpha = 0.04")
@@ -616,7 +623,13 @@ holds the step at %.2f dx/c_p whatever delta is. The automatic threshold
 closes that gap: it treats a node whenever the trial step exceeds the
 node's own stable step, so the light edge nodes of delta/dx = 0.1 and 0.2
 are treated once the step would need it, and the largest stable step stays
-between %.2f and %.2f dx/c_p for every delta.
+between %.2f and %.2f dx/c_p for every delta. Those steps are far above the
+regular lattice's own limit (0.66 dx/c_p at delta/dx = 0.5 without the
+DCA): past about 0.67 dx/c_p the bound finds every node of the block
+small, and the run stays stable because the whole block is smoothed by C,
+not because it is accurate there. What the automatic threshold guarantees
+is the step a run should use: every delta is stable at CFL numbers up to
+the lattice value 0.67 (2D), where only the light edge nodes are treated.
 """ % (", ".join("%g" % r for r in same),
        min(d for r, d in zip(ratios, dca) if r in same) / cfl,
        min(d for r, d in zip(ratios, dca) if r not in same) / cfl,
@@ -707,6 +720,61 @@ nodes that are only mildly light get treated; the Taylor examples keep
 alpha = 0.04.
 """ % ("meets the aim" if ok7 else "**misses the aim**", 100 * taylor[1],
        100 * taylor[0]))
+
+    # ---------------------------------------------------------------- 8
+    ratios, dca, none = stable_step_sweep(results, "heat_time_scale_")
+    full = 2 * 0.2 * (1 / 16) ** 2 / (2 * 0.4)
+    slope = log_slope(ratios, none, 0.02)
+    plt.figure(figsize=(6.5, 4.5))
+    plt.loglog(ratios, [d / full for d in dca], "o-", label="with DCA")
+    plt.loglog(ratios, [n / full for n in none], "s-", label="without DCA")
+    plt.loglog(ratios, [2 * r for r in ratios], "k:",
+               label="2 delta / h: the node's own step 2 H_l / K_l")
+    plt.axhline(1.0, color="gray", lw=0.8)
+    plt.xlabel("delta / h")
+    plt.ylabel("largest stable dt / (rho c h^2 / (2 k))")
+    plt.title("Stable conduction step against the small-node distance")
+    plt.legend(fontsize=8)
+    plt.tight_layout()
+    plt.savefig(os.path.join(figures, "heat_time_scale.png"), dpi=110)
+    plt.close()
+    lines = ["| delta / h | dt with DCA / dt_full | dt without / dt_full | "
+             "ratio |", "|---|---|---|---|"]
+    for r, d, n in zip(ratios, dca, none):
+        lines.append("| %g | %.3f | %.4f | %.1f |" % (r, d / full, n / full,
+                                                      d / n))
+    ok_none = min(none) / full > 1
+    ok_dca = min(dca) / full > 1
+    summary.append(("8. Stable conduction step against delta",
+                    ok_none and ok_dca))
+    md.append("""## 8. Heat conduction next to a node of small heat capacity
+
+`prm/heat_small_capacity.prm`: a 1D bar of 17 particles on 16 cells
+(h = 1/16, rho = 2, c = 0.2, k = 0.4), conduction only, the last particle
+a distance delta past the node x = 0.5; `dcmpm --find-stable-step` with
+and without the distribution coefficients (`auto` threshold), each trial
+40 full-node limits dt_full = rho c h^2 / (2 k) long
+([heat_conduction.md](heat_conduction.md)).
+
+""" + "\n".join(lines) + """
+
+The node past the last particle has its own step 2 H_l / K_l = 2 (delta /
+h) dt_full (the dotted line), but the scheme's step does not follow it:
+without DCA the largest stable step stays at %.2f to %.2f dt_full for every
+delta (log-log slope %.3f for delta/h <= 0.02) - %s (aim, from the
+analysis in heat_conduction.md: no collapse, the step above dt_full). The
+node's temperature is projected from the particles every step and its
+increment reaches them weighted by S_l(x_p), as small as H_l; the
+mechanical step collapses only because the stress update takes the
+gradient of the updated node velocities. So the small heat-capacity
+instability the paper expects (and the issue assumed) does not arise in
+this formulation; the distribution coefficients for heat change the step
+only by smoothing (with them: %.2f dt_full at least - %s; at steps past
+the lattice limit the `auto` test treats every node).
+""" % (min(none) / full, max(none) / full, slope,
+       "meets the aim" if ok_none else "**misses the aim**",
+       min(dca) / full, "meets the aim" if ok_dca else "**misses the aim**"))
+    figure("heat_time_scale.png", "conduction time scale")
 
     # ---------------------------------------------------------------- end
     md.insert(1, "## Summary\n\n| case | every aim met |\n|---|---|\n" +

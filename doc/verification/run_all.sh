@@ -115,5 +115,14 @@ for s in 0.001 0.02 0.1 0.25; do
   done
 done
 
+echo "8. Largest stable conduction step against delta"
+for ratio in 0.25 0.1 0.05 0.02 0.01 0.005 0.002 0.001; do
+  $python -c "import sys; d = float(sys.argv[1]); print('\n'.join(
+    '%.17g' % ((d + n / 2) / 16) for n in range(17)))" $ratio \
+    > "$out/heat_bar_$ratio.particles"
+  stable heat_time_scale_$ratio "$prm/heat_small_capacity.prm" \
+    --set "Body 0/Particle file=$out/heat_bar_$ratio.particles"
+done
+
 echo "Report"
 $python "$here/report.py" "$out" "$here/figures" "$root/doc/verification.md"

@@ -118,18 +118,18 @@ namespace dcmpm
      * Replace the internal forces f by f_i = sum_l C_li f_l (eq. 18: the
      * transpose of C acts on forces).
      */
-    template <int dim>
+    template <typename Value>
     void
-    distribute_forces(std::vector<Tensor<1, dim>> &force) const;
+    distribute_forces(std::vector<Value> &force) const;
 
     /**
      * The DC-weighted velocities of eq. (29): u_hat_l = sum_i C_li u_i. They
      * enter only the velocity gradient of the stress update.
      */
-    template <int dim>
+    template <typename Value>
     void
-    weight_velocities(const std::vector<Tensor<1, dim>> &velocity,
-                      std::vector<Tensor<1, dim>>       &weighted) const;
+    weight_velocities(const std::vector<Value> &velocity,
+                      std::vector<Value>       &weighted) const;
 
     /// Nodes found small (whether or not the DCA is enabled).
     unsigned int

@@ -208,6 +208,44 @@ namespace dcmpm
     visit(ParameterVisitor &visitor);
   };
 
+  /// Subsection "Heat conduction".
+  struct HeatConductionParameters
+  {
+    /// Conduct heat between the particles (HeatConduction).
+    bool enabled = false;
+    /// false: conduction only, no mechanical step.
+    bool mechanics = true;
+    /// Boundary id -> temperature held at the nodes of its faces.
+    std::map<unsigned int, double> fixed_temperature;
+    /// Boundary id -> heat flux into the body per unit area.
+    std::map<unsigned int, double> heat_flux;
+
+    /// Declare or read the entries of this subsection (in the component's
+    /// own file, source/heat_conduction.cc).
+    void
+    visit(ParameterVisitor &visitor);
+  };
+
+  /// Subsection "Body <n>/Heat".
+  struct HeatBodyParameters
+  {
+    /// Thermal conductivity k.
+    double conductivity = 0.0;
+    /// Specific heat c.
+    double specific_heat = 1.0;
+    /// A number, or empty: the material model's (else 0).
+    std::string initial_temperature;
+    /// Heat source per unit volume, in x, y, z, t.
+    std::string source = "0";
+    /// Constants for the source expression.
+    std::string constants;
+
+    /// Declare or read the entries of this subsection (in the component's
+    /// own file, source/heat_conduction.cc).
+    void
+    visit(ParameterVisitor &visitor);
+  };
+
   /// Subsection "Body <n>".
   struct BodyParameters
   {
@@ -232,6 +270,8 @@ namespace dcmpm
     /// dim components separated by ';', in x, y, z.
     std::string initial_velocity = "0; 0; 0";
     std::string constants;
+    /// Subsection "Heat": what heat conduction needs of the body.
+    HeatBodyParameters heat;
 
     /// Declare or read the entries of this subsection (in the component's
     /// own file, source/bodies.cc).
@@ -340,6 +380,7 @@ namespace dcmpm
     AlgorithmParameters         algorithm;
     ConsistentMassParameters    consistent_mass;
     BoundaryParameters          boundary;
+    HeatConductionParameters    heat_conduction;
     BodyForceParameters         body_force;
     std::vector<BodyParameters> bodies;
     OutputParameters            output;

@@ -5,6 +5,7 @@
 #include <dcmpm/boundary_conditions.h>
 #include <dcmpm/diagnostics.h>
 #include <dcmpm/distribution_coefficients.h>
+#include <dcmpm/heat_conduction.h>
 #include <dcmpm/mass_matrix/interface.h>
 #include <dcmpm/material/interface.h>
 #include <dcmpm/node_fields.h>
@@ -147,6 +148,13 @@ namespace dcmpm
       return nodes;
     }
 
+    /// Heat conduction, null unless 'Heat conduction/Enabled'.
+    const HeatConduction<dim> *
+    get_heat_conduction() const
+    {
+      return heat.get();
+    }
+
     /// The distribution coefficients of the last step.
     const DistributionCoefficients &
     get_coefficients() const
@@ -236,6 +244,8 @@ namespace dcmpm
     DistributionCoefficients                               coefficients;
     /// The nodes' own stable steps ('Small mass threshold = auto' only).
     std::unique_ptr<NodeTimeSteps<dim>> node_time_steps;
+    /// Heat conduction ('Heat conduction/Enabled' only).
+    std::unique_ptr<HeatConduction<dim>> heat;
     /// BoundaryConditions::constrained_components() of the current mesh
     /// partition (for node_time_steps).
     std::vector<unsigned char>                  constrained_components;
@@ -270,6 +280,14 @@ namespace dcmpm
 
     double
     compute_time_step() const;
+
+    /// h_min / max_p (c_p + |u_p|) (infinite without mechanics).
+    double
+    mechanical_limit() const;
+
+    /// The bodies' densities (for the conduction limit).
+    std::vector<double>
+    body_densities() const;
 
     /// Send the particles that entered cells of other processes to their
     /// owners; returns whether any particle came or went.

@@ -29,7 +29,8 @@ namespace dcmpm
     History<dim> history(parameters.output.directory + "/history.csv",
                          probe_id >= 0,
                          communicator,
-                         resumed ? progress.history_bytes : 0);
+                         resumed ? progress.history_bytes : 0,
+                         heat != nullptr);
     std::unique_ptr<checkpoint::SignalHandlers> signal_handlers;
     if (parameters.checkpoint.write_on_signal)
       signal_handlers = std::make_unique<checkpoint::SignalHandlers>();
@@ -70,11 +71,20 @@ namespace dcmpm
       }
     else
       pcout << "no small-mass algorithm";
+    if (heat)
+      pcout << ", " << heat->description(grid, body_densities());
     pcout << ", end time " << s.end_time << ", dt ";
     if (s.time_step_mode == TimeStepMode::fixed)
       pcout << s.time_step << " (fixed)\n";
     else
-      pcout << "from CFL number " << s.cfl_number << '\n';
+      {
+        pcout << "from CFL number " << s.cfl_number;
+        if (heat)
+          pcout << " times the smaller of the mechanical limit "
+                << mechanical_limit() << " and the conduction limit "
+                << heat->step_limit(grid, body_densities());
+        pcout << '\n';
+      }
     pcout << "Output in <" << writer->directory() << ">";
     const CheckpointParameters &c = parameters.checkpoint;
     if (c.interval_steps > 0 || c.interval_minutes > 0)
@@ -139,8 +149,10 @@ namespace dcmpm
             else
               pcout << "  K+U-W = ";
             pcout << energies.total()
-                  << "  small nodes = " << coefficients.n_small_nodes()
-                  << std::defaultfloat << "  wall " << std::setprecision(3)
+                  << "  small nodes = " << coefficients.n_small_nodes();
+            if (heat)
+              pcout << "  total heat = " << record.total_heat;
+            pcout << std::defaultfloat << "  wall " << std::setprecision(3)
                   << wall_timer.wall_time() << " s\n";
             while (progress.next_progress <= time * (1 + 1e-12))
               progress.next_progress += 0.1 * s.end_time;

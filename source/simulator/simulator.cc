@@ -97,6 +97,14 @@ namespace dcmpm
       node_time_steps = std::make_unique<NodeTimeSteps<dim>>(nodes);
     constrained_components =
       boundary_conditions.constrained_components(grid.n_nodes());
+    if (parameters.heat_conduction.enabled)
+      {
+        heat = std::make_unique<HeatConduction<dim>>(parameters,
+                                                     particles,
+                                                     nodes,
+                                                     communicator);
+        heat->reinit(grid);
+      }
     timer      = std::make_unique<TimerOutput>(std::cout,
                                           TimerOutput::never,
                                           TimerOutput::wall_times);
@@ -120,12 +128,19 @@ namespace dcmpm
     create_particles(parameters, grid, particles);
     for (unsigned int b = 0; b < materials.size(); ++b)
       materials[b]->initialize_particles(particles, b);
+    if (heat)
+      heat->initialize_particles(particles);
     // p4est's first partition balances cells; balance particles at once.
     if (n_processes > 1 && parameters.parallel.load_balancing_interval > 0)
       balance_load();
     find_probe();
 
     nodes.reinit(grid.n_nodes());
+    if (heat)
+      {
+        heat->reinit(grid);
+        heat->record_initial_range(particles);
+      }
     energies.evaluate(particles, 0.0, communicator);
     monitor.initialize(energies);
     record.staggered_total_energy = energies.total();
@@ -207,13 +222,40 @@ namespace dcmpm
 
   template <int dim>
   double
-  Simulator<dim>::cfl_limit() const
+  Simulator<dim>::mechanical_limit() const
   {
+    if (!parameters.heat_conduction.mechanics)
+      return std::numeric_limits<double>::infinity();
     double fastest = 0;
     for (unsigned int b = 0; b < materials.size(); ++b)
       fastest = std::max(fastest, materials[b]->max_signal_speed(particles, b));
     return grid.minimum_cell_size() /
            Utilities::MPI::max(fastest, communicator);
+  }
+
+
+
+  template <int dim>
+  double
+  Simulator<dim>::cfl_limit() const
+  {
+    // The explicit conduction step: the smaller limit sets the step.
+    const double limit = mechanical_limit();
+    if (heat)
+      return std::min(limit, heat->step_limit(grid, body_densities()));
+    return limit;
+  }
+
+
+
+  template <int dim>
+  std::vector<double>
+  Simulator<dim>::body_densities() const
+  {
+    std::vector<double> densities;
+    for (const BodyParameters &body : parameters.bodies)
+      densities.push_back(body.density);
+    return densities;
   }
 
 
@@ -241,6 +283,11 @@ namespace dcmpm
     record.n_particles   = Utilities::MPI::sum(particles.size(), communicator);
     record.cg_iterations = mass_matrix->last_iterations();
     record.cg_residual   = mass_matrix->last_residual();
+    if (heat)
+      {
+        record.total_heat    = heat->total_heat(particles);
+        record.heat_supplied = heat->heat_supplied();
+      }
     if (probe_id >= 0)
       {
         // The probe lives on one process; the others add zero. Particles

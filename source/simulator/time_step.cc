@@ -24,13 +24,31 @@ namespace dcmpm
     const double dt = compute_time_step();
     last_time_step  = dt;
 
+    const bool mechanics = parameters.heat_conduction.mechanics;
     map_particles_to_grid();
-    apply_distribution_coefficients();
-    compute_node_velocities();
-    update_lagrangian_velocities(dt);
-    update_particles(dt);
-    update_stresses(dt);
-    relocate_particles();
+    if (mechanics)
+      {
+        apply_distribution_coefficients();
+        compute_node_velocities();
+        update_lagrangian_velocities(dt);
+      }
+    if (heat)
+      {
+        TimerOutput::Scope t(*timer, "h heat conduction");
+        heat->compute_temperature_change(dt,
+                                         time,
+                                         grid,
+                                         transfer,
+                                         particles,
+                                         nodes);
+        heat->update_particles(grid, transfer, nodes, particles);
+      }
+    if (mechanics)
+      {
+        update_particles(dt);
+        update_stresses(dt);
+        relocate_particles();
+      }
 
     time += dt;
     ++step;
@@ -50,6 +68,8 @@ namespace dcmpm
     nodes.reinit(grid.n_nodes());
     transfer.evaluate_shape_functions(grid, particles);
     transfer.particles_to_grid(grid, particles, nodes);
+    if (heat)
+      heat->add_particle_sums(grid, transfer, particles, nodes);
     if (node_time_steps)
       {
         // The stiffness bound of every node, from each body's fastest wave
@@ -279,6 +299,12 @@ namespace dcmpm
                  "Use a smaller time step, or set 'Small mass threshold = auto' so "
                  "that every node this step makes unstable is treated.";
     monitor.check(step, time, dt, energies, nodes, grid, coefficients, advice);
+    if (heat)
+      heat->check_stability(particles,
+                            step,
+                            time,
+                            dt,
+                            parameters.stability.energy_growth_tolerance);
   }
 
 

@@ -17,7 +17,10 @@
 #  5. J2 plasticity (the coarse Taylor impact, axisymmetric, its first
 #     20 us): resumed from checkpoint-previous on 1 and on 2 processes ->
 #     the uninterrupted run, plastic strain, temperature and plastic work of
-#     every particle included.
+#     every particle included;
+#  6. heat conduction on the rotating disk (a hot half conducting while it
+#     turns): resumed from checkpoint-previous -> the uninterrupted run,
+#     total heat, supplied heat and every particle temperature included.
 #   restart.sh DCMPM PYTHON SOURCE_DIR
 set -u
 dcmpm=$1
@@ -155,5 +158,16 @@ compare "J2, resumed" taylor taylor_resumed
 mpirun -np 2 "$dcmpm" "$taylor" "${settings[@]}" --set "Checkpoint/Resume from=$work/taylor_resumed2/checkpoint-previous" > taylor_resumed2.out 2>&1
 verdict "J2 run resumed on 2 processes" $?
 compare "J2, resumed on 2 processes" taylor taylor_resumed2
+
+# 6. Heat conduction.
+settings=(--set "Heat conduction/Enabled=true" --set "Body 0/Heat/Conductivity=1"
+  --set "Body 0/Heat/Initial temperature=x > 0.513 ? 2 : 1"
+  --set "Simulation/End time=5" --set "Output/Progress=false")
+"$dcmpm" rotating_disk.prm "${settings[@]}" --set "Output/Directory=$work/heat" > heat.out 2>&1
+verdict "heat conduction reference run" $?
+cp -r heat heat_resumed
+"$dcmpm" rotating_disk.prm "${settings[@]}" --set "Checkpoint/Resume from=$work/heat_resumed/checkpoint-previous" > heat_resumed.out 2>&1
+verdict "heat conduction run resumed (step $(sed -n 's/^step //p' heat/checkpoint-previous/manifest.txt))" $?
+compare "heat conduction, resumed" heat heat_resumed
 
 exit $failures

@@ -1,0 +1,707 @@
+#include <dcmpm/background_grid.h>
+#include <dcmpm/exceptions.h>
+#include <dcmpm/expressions.h>
+#include <dcmpm/heat_conduction.h>
+#include <dcmpm/node_fields.h>
+#include <dcmpm/parameter_visitor.h>
+#include <dcmpm/particle_store.h>
+#include <dcmpm/transfer.h>
+
+#include <deal.II/base/function.h>
+#include <deal.II/base/geometry_info.h>
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/patterns.h>
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/utilities.h>
+
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_q1.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace dcmpm
+{
+  template <int dim>
+  HeatConduction<dim>::HeatConduction(const Parameters   &all,
+                                      ParticleStore<dim> &particles,
+                                      NodeFields<dim>    &nodes,
+                                      const MPI_Comm      communicator)
+    : parameters(all.heat_conduction)
+    , algorithm(all.algorithm)
+    , communicator(communicator)
+    , axisymmetric(all.simulation.geometry == Geometry::axisymmetric)
+  {
+    for (unsigned int b = 0; b < all.bodies.size(); ++b)
+      {
+        const HeatBodyParameters &heat = all.bodies[b].heat;
+        DCMPM_CHECK_INPUT(heat.specific_heat > 0,
+                          "Body " << b
+                                  << "/Heat/Specific heat must be positive "
+                                     "with heat conduction on, not "
+                                  << heat.specific_heat << ".");
+        bodies.push_back(heat);
+        // A source that is the number 0 costs nothing per particle.
+        bool zero = false;
+        try
+          {
+            std::size_t end = 0;
+            zero =
+              (std::stod(heat.source, &end) == 0 &&
+               heat.source.find_first_not_of(" ", end) == std::string::npos);
+          }
+        catch (...)
+          {}
+        if (zero)
+          sources.emplace_back();
+        else
+          {
+            sources.push_back(parse_expression<dim>(heat.source,
+                                                    heat.constants,
+                                                    1,
+                                                    true,
+                                                    "Body " +
+                                                      std::to_string(b) +
+                                                      "/Heat/Heat source"));
+            has_sources = true;
+          }
+      }
+
+    // A material model with a temperature (J2 plasticity) declared the
+    // field already: conduction carries that one.
+    temperature_field = particles.field_index("temperature");
+    if (temperature_field == numbers::invalid_unsigned_int)
+      temperature_field =
+        particles.template declare_field<double>("temperature",
+                                                 FieldKind::scalar,
+                                                 FieldFlags::persistent |
+                                                   FieldFlags::output);
+
+    using namespace NodeFieldFlags;
+    capacity_field = nodes.template declare_field<double>("heat_capacity",
+                                                          particle_sum | output,
+                                                          "node_heat_capacity");
+    energy_field =
+      nodes.template declare_field<double>("thermal_energy", particle_sum);
+    stiffness_field =
+      algorithm.automatic_small_mass_threshold ?
+        nodes.template declare_field<double>("conduction_stiffness",
+                                             particle_sum) :
+        numbers::invalid_unsigned_int;
+    node_temperature_field =
+      nodes.template declare_field<double>("node_temperature",
+                                           output,
+                                           "node_temperature");
+    change_field =
+      nodes.template declare_field<double>("temperature_change", none);
+    flow_field = nodes.template declare_field<double>("heat_flow", none);
+    ratio_field =
+      nodes.template declare_field<double>("conduction_step_ratio", none);
+  }
+
+
+
+  template <int dim>
+  HeatConduction<dim>::~HeatConduction() = default;
+
+
+
+  template <int dim>
+  void
+  HeatConduction<dim>::initialize_particles(ParticleStore<dim> &particles) const
+  {
+    std::vector<double> &T =
+      particles.template field<double>(temperature_field);
+    std::vector<std::unique_ptr<Function<dim, double>>> initial(bodies.size());
+    for (unsigned int b = 0; b < bodies.size(); ++b)
+      if (!bodies[b].initial_temperature.empty())
+        initial[b] = parse_expression<dim>(bodies[b].initial_temperature,
+                                           bodies[b].constants,
+                                           1,
+                                           false,
+                                           "Body " + std::to_string(b) +
+                                             "/Heat/Initial temperature");
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      if (initial[particles.body[p]])
+        {
+          T[p] = initial[particles.body[p]]->value(particles.position[p]);
+          DCMPM_CHECK_INPUT(std::isfinite(T[p]),
+                            "Body " << particles.body[p]
+                                    << "/Heat/Initial temperature is not a "
+                                       "finite number at ("
+                                    << particles.position[p] << ").");
+        }
+  }
+
+
+
+  template <int dim>
+  void
+  HeatConduction<dim>::reinit(const BackgroundGrid<dim> &grid)
+  {
+    fixed_nodes.clear();
+    fixed_values.clear();
+    flux_load.assign(grid.n_nodes(), 0.0);
+    has_flux = !parameters.heat_flux.empty();
+
+    const DoFHandler<dim> &dof_handler = grid.get_dof_handler();
+    MappingQ1<dim>         mapping;
+    FEFaceValues<dim>      face_values(mapping,
+                                  dof_handler.get_fe(),
+                                  QGauss<dim - 1>(2),
+                                  update_values | update_JxW_values |
+                                    update_quadrature_points);
+    std::vector<double>    fixed_value(grid.n_nodes(),
+                                    std::numeric_limits<double>::quiet_NaN());
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      {
+        if (cell->is_artificial() || !cell->at_boundary())
+          continue;
+        const auto &cell_nodes = grid.cell_nodes(cell->active_cell_index());
+        for (const unsigned int f : cell->face_indices())
+          {
+            if (!cell->face(f)->at_boundary())
+              continue;
+            const types::boundary_id id = cell->face(f)->boundary_id();
+            const auto fixed            = parameters.fixed_temperature.find(id);
+            if (fixed != parameters.fixed_temperature.end())
+              for (unsigned int v = 0; v < GeometryInfo<dim>::vertices_per_face;
+                   ++v)
+                fixed_value
+                  [cell_nodes[GeometryInfo<dim>::face_to_cell_vertices(f, v)]] =
+                    fixed->second;
+            const auto flux = parameters.heat_flux.find(id);
+            // The loads of owned cells only: the exchange of the heat flow
+            // adds them up.
+            if (flux == parameters.heat_flux.end() || !cell->is_locally_owned())
+              continue;
+            face_values.reinit(cell, f);
+            for (unsigned int q = 0; q < face_values.n_quadrature_points; ++q)
+              {
+                const double weight =
+                  face_values.JxW(q) *
+                  (axisymmetric ?
+                     2 * numbers::PI * face_values.quadrature_point(q)[0] :
+                     1.0);
+                for (unsigned int i = 0; i < cell_nodes.size(); ++i)
+                  flux_load[cell_nodes[i]] +=
+                    flux->second * face_values.shape_value(i, q) * weight;
+              }
+          }
+      }
+    for (unsigned int i = 0; i < grid.n_nodes(); ++i)
+      if (!std::isnan(fixed_value[i]))
+        {
+          fixed_nodes.push_back(i);
+          fixed_values.push_back(fixed_value[i]);
+        }
+  }
+
+
+
+  template <int dim>
+  double
+  HeatConduction<dim>::step_limit(const BackgroundGrid<dim> &grid,
+                                  const std::vector<double> &densities) const
+  {
+    const double h     = grid.minimum_cell_size();
+    double       limit = std::numeric_limits<double>::infinity();
+    for (unsigned int b = 0; b < bodies.size(); ++b)
+      if (bodies[b].conductivity > 0)
+        limit = std::min(limit,
+                         densities[b] * bodies[b].specific_heat * h * h /
+                           (2 * dim * bodies[b].conductivity));
+    return limit;
+  }
+
+
+
+  template <int dim>
+  void
+  HeatConduction<dim>::add_particle_sums(const BackgroundGrid<dim> &grid,
+                                         const Transfer<dim>       &transfer,
+                                         const ParticleStore<dim>  &particles,
+                                         NodeFields<dim>           &nodes) const
+  {
+    constexpr unsigned int n_v = Transfer<dim>::nodes_per_cell;
+    double *const          capacity =
+      nodes.template field<double>(capacity_field).data();
+    double *const energy = nodes.template field<double>(energy_field).data();
+    double *const stiffness =
+      stiffness_field != numbers::invalid_unsigned_int ?
+        nodes.template field<double>(stiffness_field).data() :
+        nullptr;
+    const double *const T =
+      particles.template field<double>(temperature_field).data();
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      {
+        const auto   &cell_nodes       = grid.cell_nodes(particles.cell[p]);
+        const double *N                = transfer.shape_values(p);
+        const HeatBodyParameters &body = bodies[particles.body[p]];
+        const double              mc   = particles.mass[p] * body.specific_heat;
+        for (unsigned int v = 0; v < n_v; ++v)
+          {
+            capacity[cell_nodes[v]] += mc * N[v];
+            energy[cell_nodes[v]] += mc * T[p] * N[v];
+          }
+        if (stiffness != nullptr)
+          {
+            // Gershgorin for H dT/dt = -K T: |K_lj| <= sum_p v_p k |g_l|
+            // |g_j| (NodeTimeSteps does the same for the stiffness).
+            const Tensor<1, dim> *dN = transfer.shape_gradients(p);
+            double                norm[n_v];
+            double                sum = 0;
+            for (unsigned int v = 0; v < n_v; ++v)
+              {
+                norm[v] = dN[v].norm();
+                sum += norm[v];
+              }
+            const double weight = particles.volume[p] * body.conductivity * sum;
+            for (unsigned int v = 0; v < n_v; ++v)
+              stiffness[cell_nodes[v]] += weight * norm[v];
+          }
+      }
+  }
+
+
+
+  template <int dim>
+  std::vector<double>
+  HeatConduction<dim>::initial_wall_values(
+    const BackgroundGrid<dim> &grid,
+    const Transfer<dim>       &transfer,
+    const ParticleStore<dim>  &particles,
+    const std::vector<double> &projection) const
+  {
+    // Least squares for the wall node alone, the other nodes at their
+    // (lumped) projections: T_l = sum_p w_p S_l (T_p - sum_{j != l} T_j S_j)
+    // / sum_p w_p S_l^2 with w_p = m_p c_p. It reproduces a field the
+    // shape functions can represent (a linear profile) exactly, where the
+    // lumped projection, one-sided at a wall, does not.
+    constexpr unsigned int n_v = Transfer<dim>::nodes_per_cell;
+    std::vector<char>      is_fixed(grid.n_nodes(), 0);
+    for (const unsigned int i : fixed_nodes)
+      is_fixed[i] = 1;
+    std::vector<double>        sums(2 * grid.n_nodes(), 0.0);
+    const std::vector<double> &T =
+      particles.template field<double>(temperature_field);
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      {
+        const auto   &cell_nodes   = grid.cell_nodes(particles.cell[p]);
+        const double *N            = transfer.shape_values(p);
+        double        interpolated = 0;
+        for (unsigned int v = 0; v < n_v; ++v)
+          interpolated += projection[cell_nodes[v]] * N[v];
+        const double w =
+          particles.mass[p] * bodies[particles.body[p]].specific_heat;
+        for (unsigned int v = 0; v < n_v; ++v)
+          if (is_fixed[cell_nodes[v]])
+            {
+              const unsigned int i = cell_nodes[v];
+              const double rest = T[p] - (interpolated - projection[i] * N[v]);
+              sums[2 * i] += w * N[v] * rest;
+              sums[2 * i + 1] += w * N[v] * N[v];
+            }
+      }
+    if (Utilities::MPI::n_mpi_processes(communicator) > 1)
+      grid.sum_over_processes(sums.data(), 2);
+    std::vector<double> values(fixed_nodes.size());
+    for (unsigned int k = 0; k < fixed_nodes.size(); ++k)
+      {
+        const unsigned int i = fixed_nodes[k];
+        values[k] = (sums[2 * i + 1] > 0 ? sums[2 * i] / sums[2 * i + 1] :
+                                           fixed_values[k]);
+      }
+    return values;
+  }
+
+
+
+  template <int dim>
+  void
+  HeatConduction<dim>::compute_temperature_change(
+    const double               dt,
+    const double               time,
+    const BackgroundGrid<dim> &grid,
+    const Transfer<dim>       &transfer,
+    const ParticleStore<dim>  &particles,
+    NodeFields<dim>           &nodes)
+  {
+    constexpr unsigned int n_v     = Transfer<dim>::nodes_per_cell;
+    const unsigned int     n_nodes = grid.n_nodes();
+    const unsigned int     n_owned = grid.n_owned_nodes();
+    const bool parallel = Utilities::MPI::n_mpi_processes(communicator) > 1;
+    const std::vector<double> &H = nodes.template field<double>(capacity_field);
+    const std::vector<double> &E = nodes.template field<double>(energy_field);
+    std::vector<double>       &T =
+      nodes.template field<double>(node_temperature_field);
+    std::vector<double> &dT = nodes.template field<double>(change_field);
+    std::vector<double> &q  = nodes.template field<double>(flow_field);
+
+    // 1. The node temperatures (projection), the boundary values imposed.
+    for (unsigned int i = 0; i < n_nodes; ++i)
+      T[i] = (H[i] > 0 ? E[i] / H[i] : 0.0);
+    // The fixed nodes' values before this step: on the first step the
+    // value the particles near the wall stand for (initial_wall_values()),
+    // then the boundary value itself, so that dT = T_bc - that is the jump
+    // of the boundary value once and zero after (as the velocity
+    // conditions give du = 0): a steady field stays exactly steady.
+    std::vector<double> previous(fixed_nodes.size());
+    if (!started)
+      previous = initial_wall_values(grid, transfer, particles, T);
+    else
+      previous = fixed_values;
+    started = true;
+    for (unsigned int k = 0; k < fixed_nodes.size(); ++k)
+      T[fixed_nodes[k]] = fixed_values[k];
+
+    // 2. Small nodes by their heat capacities.
+    std::vector<double> &ratio = nodes.template field<double>(ratio_field);
+    if (stiffness_field != numbers::invalid_unsigned_int)
+      {
+        const std::vector<double> &K =
+          nodes.template field<double>(stiffness_field);
+        // dt / dt_l with the node's own step dt_l = 2 H_l / K_l.
+        for (unsigned int i = 0; i < n_nodes; ++i)
+          ratio[i] = (H[i] > 0 ? 0.5 * dt * K[i] / H[i] : 0.0);
+      }
+    const SmallNodeTest test =
+      stiffness_field != numbers::invalid_unsigned_int ?
+        SmallNodeTest(ratio) :
+        SmallNodeTest(algorithm.small_mass_threshold);
+    coefficients.compute(H,
+                         nodes.touched,
+                         grid.adjacency_offsets,
+                         grid.adjacency_indices,
+                         test,
+                         algorithm.small_mass_algorithm ==
+                           SmallMassAlgorithm::distribution_coefficients,
+                         n_owned);
+    if (parallel)
+      {
+        grid.update_ghosts(coefficients.mass_ratios().data(), 1);
+        coefficients.set_ghost_ratios(H, test, n_owned);
+      }
+
+    // 3. The C-weighted temperatures (eq. 29 for T) and the heat flow.
+    std::vector<double> weighted;
+    coefficients.weight_velocities(T, weighted);
+    if (parallel)
+      grid.update_ghosts(weighted.data(), 1);
+    // A boundary value holds as given, also at a small node.
+    for (unsigned int k = 0; k < fixed_nodes.size(); ++k)
+      weighted[fixed_nodes[k]] = fixed_values[k];
+    q.assign(n_nodes, 0.0);
+    double         source_heat = 0;
+    Vector<double> value(1);
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      {
+        const auto           &cell_nodes = grid.cell_nodes(particles.cell[p]);
+        const double         *N          = transfer.shape_values(p);
+        const Tensor<1, dim> *dN         = transfer.shape_gradients(p);
+        const unsigned int    b          = particles.body[p];
+        Tensor<1, dim>        gradient;
+        for (unsigned int v = 0; v < n_v; ++v)
+          gradient += weighted[cell_nodes[v]] * dN[v];
+        const Tensor<1, dim> flux =
+          -particles.volume[p] * bodies[b].conductivity * gradient;
+        for (unsigned int v = 0; v < n_v; ++v)
+          q[cell_nodes[v]] += flux * dN[v];
+        if (sources[b])
+          {
+            sources[b]->set_time(time);
+            const double s =
+              particles.volume[p] * sources[b]->value(particles.position[p]);
+            source_heat += s;
+            for (unsigned int v = 0; v < n_v; ++v)
+              q[cell_nodes[v]] += s * N[v];
+          }
+      }
+    // Boundary flux into nodes that carry material (heat into empty space
+    // has nowhere to go).
+    double flux_heat = 0;
+    if (has_flux)
+      for (unsigned int i = 0; i < n_nodes; ++i)
+        if (flux_load[i] != 0 && H[i] > 0)
+          {
+            q[i] += flux_load[i];
+            flux_heat += flux_load[i];
+          }
+    if (parallel)
+      grid.sum_over_processes(q.data(), 1);
+
+    // The DCA moves the heat flow of small nodes to their neighbours (eq.
+    // 18 for heat); each process moves that of its own small nodes.
+    if (!parallel)
+      coefficients.distribute_forces(q);
+    else
+      {
+        std::vector<double> change = q;
+        coefficients.distribute_forces(change);
+        for (unsigned int i = 0; i < n_nodes; ++i)
+          change[i] -= q[i];
+        grid.sum_over_processes(change.data(), 1);
+        for (unsigned int i = 0; i < n_nodes; ++i)
+          q[i] += change[i];
+      }
+
+    // 4. The temperature change.
+    for (unsigned int i = 0; i < n_nodes; ++i)
+      dT[i] = (H[i] > 0 ? dt * q[i] / H[i] : 0.0);
+    double boundary_heat = 0;
+    for (unsigned int k = 0; k < fixed_nodes.size(); ++k)
+      {
+        const unsigned int i = fixed_nodes[k];
+        dT[i]                = (H[i] > 0 ? fixed_values[k] - previous[k] : 0.0);
+        // What the fixed temperature put in: the node's change less the
+        // heat flow it got from its neighbours.
+        if (i < n_owned)
+          boundary_heat += H[i] * dT[i] - dt * q[i];
+      }
+    supplied +=
+      Utilities::MPI::sum(dt * (source_heat + flux_heat) + boundary_heat,
+                          communicator);
+  }
+
+
+
+  template <int dim>
+  void
+  HeatConduction<dim>::update_particles(const BackgroundGrid<dim> &grid,
+                                        const Transfer<dim>       &transfer,
+                                        const NodeFields<dim>     &nodes,
+                                        ParticleStore<dim> &particles) const
+  {
+    constexpr unsigned int     n_v = Transfer<dim>::nodes_per_cell;
+    const std::vector<double> &dT  = nodes.template field<double>(change_field);
+    std::vector<double>       &T =
+      particles.template field<double>(temperature_field);
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      {
+        const auto   &cell_nodes = grid.cell_nodes(particles.cell[p]);
+        const double *N          = transfer.shape_values(p);
+        double        change     = 0;
+        for (unsigned int v = 0; v < n_v; ++v)
+          change += dT[cell_nodes[v]] * N[v];
+        T[p] += change;
+      }
+  }
+
+
+
+  template <int dim>
+  double
+  HeatConduction<dim>::total_heat(const ParticleStore<dim> &particles) const
+  {
+    const std::vector<double> &T =
+      particles.template field<double>(temperature_field);
+    double heat = 0;
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      heat +=
+        particles.mass[p] * bodies[particles.body[p]].specific_heat * T[p];
+    return Utilities::MPI::sum(heat, communicator);
+  }
+
+
+
+  template <int dim>
+  void
+  HeatConduction<dim>::record_initial_range(const ParticleStore<dim> &particles)
+  {
+    const std::vector<double> &T =
+      particles.template field<double>(temperature_field);
+    double low = std::numeric_limits<double>::max(), high = -low;
+    for (const double t : T)
+      {
+        low  = std::min(low, t);
+        high = std::max(high, t);
+      }
+    for (const auto &[id, value] : parameters.fixed_temperature)
+      {
+        low  = std::min(low, value);
+        high = std::max(high, value);
+      }
+    lowest  = Utilities::MPI::min(low, communicator);
+    highest = Utilities::MPI::max(high, communicator);
+  }
+
+
+
+  template <int dim>
+  void
+  HeatConduction<dim>::check_stability(const ParticleStore<dim> &particles,
+                                       const unsigned int        step,
+                                       const double              time,
+                                       const double              dt,
+                                       const double tolerance) const
+  {
+    const std::vector<double> &T =
+      particles.template field<double>(temperature_field);
+    double low = std::numeric_limits<double>::max(), high = -low;
+    bool   finite = true;
+    for (const double t : T)
+      {
+        finite = finite && std::isfinite(t);
+        low    = std::min(low, t);
+        high   = std::max(high, t);
+      }
+    finite = (Utilities::MPI::min(finite ? 1 : 0, communicator) == 1);
+    low    = Utilities::MPI::min(low, communicator);
+    high   = Utilities::MPI::max(high, communicator);
+    const double range = std::max(highest - lowest, 1e-300);
+    // Only conduction alone obeys the maximum principle: material heating
+    // (J2's plastic work), sources and fluxes make new extremes.
+    const bool bounded = parameters.mechanics || has_sources || has_flux ||
+                         (low >= lowest - tolerance * range &&
+                          high <= highest + tolerance * range);
+    if (finite && bounded)
+      return;
+    std::ostringstream message;
+    message << std::setprecision(4) << "Unstable at step " << step
+            << " (t = " << time << ", dt = " << dt << "): ";
+    if (!finite)
+      message << "a particle temperature is not finite";
+    else
+      message << "the temperatures reach [" << low << ", " << high
+              << "], outside the range [" << lowest << ", " << highest
+              << "] of the initial and boundary temperatures that heat "
+                 "conduction keeps";
+    message << ". Use a smaller time step (the conduction limit rho c h^2 / "
+               "(2 dim k) is in the run header).";
+    throw InstabilityError(message.str());
+  }
+
+
+
+  template <int dim>
+  std::string
+  HeatConduction<dim>::description(const BackgroundGrid<dim> &grid,
+                                   const std::vector<double> &densities) const
+  {
+    std::ostringstream text;
+    text << "heat conduction (conduction limit rho c h^2 / (2 dim k) = "
+         << step_limit(grid, densities) << ", " << fixed_nodes.size()
+         << " fixed-temperature nodes here";
+    if (has_flux)
+      text << ", flux boundaries";
+    if (has_sources)
+      text << ", heat sources";
+    text << (parameters.mechanics ? "" : "; conduction only, no mechanics")
+         << ")";
+    return text.str();
+  }
+
+
+
+  template class HeatConduction<1>;
+  template class HeatConduction<2>;
+  template class HeatConduction<3>;
+
+
+
+  namespace
+  {
+    /// "id: value, ..." into a map (the pattern has checked the form).
+    std::map<unsigned int, double>
+    parse_boundary_values(const std::string &text)
+    {
+      std::map<unsigned int, double> values;
+      for (const std::string &pair : Utilities::split_string_list(text, ','))
+        {
+          const std::vector<std::string> key_value =
+            Utilities::split_string_list(pair, ':');
+          values[Utilities::string_to_int(key_value[0])] =
+            Utilities::string_to_double(key_value[1]);
+        }
+      return values;
+    }
+
+    std::string
+    format_boundary_values(const std::map<unsigned int, double> &values)
+    {
+      std::string text;
+      for (const auto &[id, value] : values)
+        text += (text.empty() ? "" : ", ") + std::to_string(id) + ": " +
+                Patterns::Tools::to_string(value);
+      return text;
+    }
+  } // namespace
+
+
+
+  void
+  HeatConductionParameters::visit(ParameterVisitor &v)
+  {
+    v.entry("Enabled",
+            enabled,
+            "Conduct heat between the particles (doc/heat_conduction.md): "
+            "each body's 'Heat' subsection gives its conductivity, specific "
+            "heat, initial temperature and heat source; the particle field "
+            "'temperature' is shared with J2 plasticity's heating. The "
+            "small-mass algorithm and its threshold apply to the node heat "
+            "capacities as to the masses.");
+    v.entry("Mechanics",
+            mechanics,
+            "false: conduction only; the particles keep their positions and "
+            "no stress is computed (for conduction problems and tests).");
+    std::string         fixed = format_boundary_values(fixed_temperature);
+    std::string         flux  = format_boundary_values(heat_flux);
+    const Patterns::Map pattern(Patterns::Integer(0, 255),
+                                Patterns::Double(
+                                  -Patterns::Double::max_double_value));
+    v.entry("Fixed temperature",
+            fixed,
+            pattern,
+            "Temperature per boundary id, e.g. '0: 300, 1: 400': the nodes "
+            "of those faces keep it. Ids listed in neither this nor 'Heat "
+            "flux' are insulated.");
+    v.entry("Heat flux",
+            flux,
+            pattern,
+            "Heat flux into the body per unit area per boundary id, e.g. "
+            "'2: 1e4' (power per area; axisymmetric: per area of the "
+            "surface of revolution), applied to the nodes of those faces "
+            "that carry material.");
+    if (v.declaring())
+      return;
+    fixed_temperature = parse_boundary_values(fixed);
+    heat_flux         = parse_boundary_values(flux);
+  }
+
+
+
+  void
+  HeatBodyParameters::visit(ParameterVisitor &v)
+  {
+    v.entry("Conductivity",
+            conductivity,
+            Patterns::Double(0),
+            "Thermal conductivity k (power / (length temperature)); 0: the "
+            "body does not conduct.");
+    v.entry("Specific heat",
+            specific_heat,
+            Patterns::Double(0),
+            "Specific heat c (energy / (mass temperature)): the particle's "
+            "heat capacity is m_p c. With J2 plasticity give the model's "
+            "own 'Specific heat'.");
+    v.entry("Initial temperature",
+            initial_temperature,
+            Patterns::Anything(),
+            "The body's initial temperature as a function of x, y, z; "
+            "empty: the material model's (J2 plasticity's 'Initial "
+            "temperature'), else 0.");
+    v.entry("Heat source",
+            source,
+            Patterns::Anything(),
+            "Heat source per unit volume (power / volume) as a function of "
+            "x, y, z and t.");
+    v.entry("Constants",
+            constants,
+            Patterns::Anything(),
+            "Constants for the heat source and the initial temperature, "
+            "as 'q0=1e6, ...'.");
+  }
+} // namespace dcmpm

@@ -1,0 +1,192 @@
+// Heat conduction against closed-form solutions:
+//  - 1D: a bar on [0, 1] at T = 0, its end x = 0 held at T = 1 from t = 0
+//    (the far end insulated, 4e-8 of the solution reaches it): T = erfc(x /
+//    (2 sqrt(alpha t))), alpha = k / (rho c), to t = 1/64 (penetration
+//    depth 2 sqrt(alpha t) = 0.25). The mass-weighted RMS error over the
+//    particles at 16, 32 and 64 cells falls at least at first order, and
+//    the rate is printed;
+//  - 2D: the unit square filled with particles at T = 1, its four edges
+//    held at 0: T = sum_{m, n odd} 16 / (pi^2 m n) sin(m pi x) sin(n pi y)
+//    exp(-alpha pi^2 (m^2 + n^2) t). The RMS error over the particles
+//    relative to the RMS of the solution is below 1 % at the three times
+//    where the centre has cooled to about 0.8, 0.5 and 0.2 on a Cartesian
+//    mesh of 32 x 32 cells; on a distorted mesh (interior vertices moved by
+//    up to 0.2 of a cell) it is 7 % at 16 and 4 % at 32 cells at the first
+//    time: first order, not yet the 1 % the Cartesian mesh gives.
+
+#include <dcmpm/simulator.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "../tests.h"
+
+using namespace dcmpm;
+
+namespace
+{
+  // k / (rho c) = 0.4 / (2 * 0.2) = 1
+  const std::string material = R"(
+  set Density = 2
+  subsection Heat
+    set Conductivity = 0.4
+    set Specific heat = 0.2
+    set Initial temperature = )";
+
+  const std::string output = R"(
+subsection Output
+  set Write particles = false
+  set Write grid = false
+  set Progress = false
+end
+)";
+
+
+  template <int dim>
+  double
+  rms_error(const Simulator<dim>                            &simulator,
+            const std::function<double(const Point<dim> &)> &exact,
+            const bool                                       relative)
+  {
+    const auto &particles = simulator.get_particles();
+    const auto &T =
+      particles.template field<double>(particles.field_index("temperature"));
+    double error = 0, norm = 0, mass = 0;
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      {
+        const double e = exact(particles.position[p]);
+        error += particles.mass[p] * (T[p] - e) * (T[p] - e);
+        norm += particles.mass[p] * e * e;
+        mass += particles.mass[p];
+      }
+    return relative ? std::sqrt(error / norm) : std::sqrt(error / mass);
+  }
+} // namespace
+
+
+int
+main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  initlog();
+
+  // 1D erfc
+  const double        end_time = 1.0 / 64;
+  std::vector<double> errors;
+  for (const unsigned int cells : {16u, 32u, 64u})
+    {
+      const std::string text = R"(
+set Dimension = 1
+subsection Simulation
+  set End time = )" + std::to_string(end_time) +
+                               R"(
+  set Time step mode = cfl
+  set CFL number = 0.5
+end
+subsection Mesh
+  set Subdivisions = )" + std::to_string(cells) +
+                               R"(
+end
+subsection Heat conduction
+  set Enabled = true
+  set Mechanics = false
+  set Fixed temperature = 0: 1
+end
+subsection Body 0)" + material +
+                               "0\n  end\nend\n" + output;
+      Simulator<1> simulator(Parameters::read_string(text));
+      while (!simulator.finished())
+        simulator.advance();
+      const double t = simulator.get_time();
+      errors.push_back(rms_error<1>(
+        simulator,
+        [t](const Point<1> &x) { return std::erfc(x[0] / (2 * std::sqrt(t))); },
+        false));
+      std::cout << "1D, " << cells << " cells, " << simulator.get_step()
+                << " steps: RMS error " << errors.back() << std::endl;
+    }
+  const double rate_1 = std::log2(errors[0] / errors[1]);
+  const double rate_2 = std::log2(errors[1] / errors[2]);
+  std::cout << "1D convergence rates " << rate_1 << ", " << rate_2 << std::endl;
+  deallog << "1D erfc: the error falls at least at first order: "
+          << yes_no(rate_1 > 0.9 && rate_2 > 0.9) << std::endl;
+  deallog << "1D erfc: RMS error at 64 cells below 1 % of the wall jump: "
+          << yes_no(errors[2] < 0.01) << std::endl;
+
+  // 2D plate
+  const auto plate = [](const Point<2> &x, const double t) {
+    double T = 0;
+    for (unsigned int m = 1; m < 200; m += 2)
+      for (unsigned int n = 1; n < 200; n += 2)
+        T += 16 / (numbers::PI * numbers::PI * m * n) *
+             std::sin(m * numbers::PI * x[0]) *
+             std::sin(n * numbers::PI * x[1]) *
+             std::exp(-numbers::PI * numbers::PI * (m * m + n * n) * t);
+    return T;
+  };
+  // The centre value is about (16 / pi^2) exp(-2 pi^2 t) for the first
+  // mode: 0.8, 0.5, 0.2 at these times.
+  const std::vector<double> times = {0.0245, 0.0590, 0.1054};
+  // Cartesian 32 x 32 at the three times; distorted (interior vertices
+  // moved by up to 0.2 of a cell) at 16 x 16 and 32 x 32 at the first.
+  std::vector<double> distorted;
+  for (const auto &[cells, distortion] :
+       std::vector<std::pair<std::string, std::string>>{{"32", "0"},
+                                                        {"16", "0.2"},
+                                                        {"32", "0.2"}})
+    {
+      const bool        cartesian = (distortion == "0");
+      const std::string text = R"(
+set Dimension = 2
+subsection Simulation
+  set End time = )" + std::string(cartesian ? "0.1054" : "0.0245") +
+                               R"(
+  set Time step mode = cfl
+  set CFL number = 0.5
+end
+subsection Mesh
+  set Subdivisions = )" + cells +
+                               R"(
+  set Random distortion = )" + distortion +
+                               R"(
+end
+subsection Heat conduction
+  set Enabled = true
+  set Mechanics = false
+  set Fixed temperature = 0: 0, 1: 0, 2: 0, 3: 0
+end
+subsection Body 0)" + material +
+                               "1\n  end\nend\n" + output;
+      Simulator<2> simulator(Parameters::read_string(text));
+      bool         all_within = true;
+      for (const double t_check : times)
+        {
+          if (!cartesian && t_check > times[0])
+            break;
+          while (simulator.get_time() < t_check * (1 - 1e-12) &&
+                 !simulator.finished())
+            simulator.advance();
+          const double t     = simulator.get_time();
+          const double error = rms_error<2>(
+            simulator,
+            [&](const Point<2> &x) { return plate(x, t); },
+            true);
+          std::cout << "2D, " << cells << " cells, distortion " << distortion
+                    << ", t = " << t << ": relative RMS error " << error
+                    << std::endl;
+          all_within = all_within && error < 0.01;
+          if (!cartesian)
+            distorted.push_back(error);
+        }
+      if (cartesian)
+        deallog << "2D plate, Cartesian: within 1 % at three times: "
+                << yes_no(all_within) << std::endl;
+    }
+  // On the distorted mesh the error is larger (4 % at 32 cells, the
+  // largest next to the held edges) and falls at about first order.
+  const double rate = std::log2(distorted[0] / distorted[1]);
+  std::cout << "distorted: rate " << rate << std::endl;
+  deallog << "2D plate, distorted: within 6 % at 32 cells and falling at "
+             "first order or better (rate > 0.7): "
+          << yes_no(distorted[1] < 0.06 && rate > 0.7) << std::endl;
+}
