@@ -170,7 +170,8 @@ namespace dcmpm
                         const ParticleStore<dim>  &particles,
                         const std::vector<double> &projection) const;
 
-    const HeatConductionParameters &parameters;
+    /// A copy: the parameters the simulator was given may be a temporary.
+    const HeatConductionParameters  parameters;
     const AlgorithmParameters       algorithm;
     const MPI_Comm                  communicator;
     const bool                      axisymmetric;

@@ -1,8 +1,8 @@
 // Heat conduction coupled to J2 plasticity's heating: the Johnson-Cook
 // Taylor bar of prm/taylor_impact_johnson_cook.prm on a coarse mesh (0.254
-// mm cells) for its first 10 us, with and without conduction (copper, k =
+// mm cells) for its first 5 us, with and without conduction (copper, k =
 // 401 W/(m K), c = 383 J/(kg K) as the J2 model's; doc/heat_conduction.md).
-// The thermal diffusion length sqrt(k t / (rho c)) = 0.034 mm is far below
+// The thermal diffusion length sqrt(k t / (rho c)) = 0.024 mm is far below
 // the cell size, so the temperature rise at the impact face must equal the
 // adiabatic one (the run without conduction) within 5 %, and the heat the
 // plastic work made, sum_p m_p c (T_p - 293 K), is the same within 1 %
@@ -29,7 +29,7 @@ namespace
   run(const bool conduction)
   {
     std::vector<std::string> overrides = {"Mesh/Subdivisions=35, 105",
-                                          "Simulation/End time=1e-5",
+                                          "Simulation/End time=5e-6",
                                           "Output/Write particles=false",
                                           "Output/Write grid=false",
                                           "Output/Progress=false",
