@@ -395,8 +395,10 @@ namespace dcmpm
     for (unsigned int k = 0; k < fixed_nodes.size(); ++k)
       weighted[fixed_nodes[k]] = fixed_values[k];
     q.assign(n_nodes, 0.0);
-    double         source_heat = 0;
-    Vector<double> value(1);
+    for (const auto &source : sources)
+      if (source)
+        source->set_time(time);
+    double source_heat = 0;
     for (unsigned int p = 0; p < particles.size(); ++p)
       {
         const auto           &cell_nodes = grid.cell_nodes(particles.cell[p]);
@@ -412,7 +414,6 @@ namespace dcmpm
           q[cell_nodes[v]] += flux * dN[v];
         if (sources[b])
           {
-            sources[b]->set_time(time);
             const double s =
               particles.volume[p] * sources[b]->value(particles.position[p]);
             source_heat += s;
