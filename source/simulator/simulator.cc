@@ -64,9 +64,11 @@ namespace dcmpm
 
 
   template <int dim>
-  Simulator<dim>::Simulator(const Parameters &parameters,
+  Simulator<dim>::Simulator(const Parameters &given_parameters,
                             const MPI_Comm    communicator)
-    : parameters(parameters)
+    // Everything below reads the member copy: the argument may be a
+    // temporary, and a plugin keeping a reference to it would dangle.
+    : parameters(given_parameters)
     , communicator(communicator)
     , n_processes(Utilities::MPI::n_mpi_processes(communicator))
     , grid(parameters.mesh, parameters.input_directory, communicator)
