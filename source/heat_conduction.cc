@@ -439,15 +439,9 @@ namespace dcmpm
     if (!parallel)
       coefficients.distribute_forces(q);
     else
-      {
-        std::vector<double> change = q;
-        coefficients.distribute_forces(change);
-        for (unsigned int i = 0; i < n_nodes; ++i)
-          change[i] -= q[i];
+      coefficients.distribute_forces(q, [&](std::vector<double> &change) {
         grid.sum_over_processes(change.data(), 1);
-        for (unsigned int i = 0; i < n_nodes; ++i)
-          q[i] += change[i];
-      }
+      });
 
     // 4. The temperature change.
     for (unsigned int i = 0; i < n_nodes; ++i)

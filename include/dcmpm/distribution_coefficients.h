@@ -123,6 +123,24 @@ namespace dcmpm
     distribute_forces(std::vector<Value> &force) const;
 
     /**
+     * The same in a parallel run: each process moves the values of the
+     * small nodes it owns, and @p add_up (the grid's sum over processes)
+     * adds what was moved onto nodes other processes share.
+     */
+    template <typename Value, typename AddUp>
+    void
+    distribute_forces(std::vector<Value> &force, const AddUp &add_up) const
+    {
+      std::vector<Value> change = force;
+      distribute_forces(change);
+      for (unsigned int i = 0; i < force.size(); ++i)
+        change[i] -= force[i];
+      add_up(change);
+      for (unsigned int i = 0; i < force.size(); ++i)
+        force[i] += change[i];
+    }
+
+    /**
      * The DC-weighted velocities of eq. (29): u_hat_l = sum_i C_li u_i. They
      * enter only the velocity gradient of the stress update.
      */

@@ -137,13 +137,11 @@ namespace dcmpm
     // that moves onto nodes of other processes is added there.
     grid.update_ghosts(coefficients.mass_ratios().data(), 1);
     coefficients.set_ghost_ratios(nodes.mass, test, grid.n_owned_nodes());
-    std::vector<Tensor<1, dim>> change = nodes.internal_force;
-    coefficients.distribute_forces(change);
-    for (unsigned int i = 0; i < grid.n_nodes(); ++i)
-      change[i] -= nodes.internal_force[i];
-    grid.sum_over_processes(&change[0][0], dim);
-    for (unsigned int i = 0; i < grid.n_nodes(); ++i)
-      nodes.internal_force[i] += change[i];
+    coefficients.distribute_forces(nodes.internal_force,
+                                   [&](std::vector<Tensor<1, dim>> &change) {
+                                     grid.sum_over_processes(&change[0][0],
+                                                             dim);
+                                   });
   }
 
 
