@@ -12,6 +12,7 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/patterns.h>
 #include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/utilities.h>
 
 #include <deal.II/dofs/dof_handler.h>
@@ -44,6 +45,38 @@ namespace dcmpm
                                      "with heat conduction on, not "
                                   << heat.specific_heat << ".");
         bodies.push_back(heat);
+        // The conductivity: k I, or the tensor given row by row.
+        Tensor<2, dim>             K;
+        const std::vector<double> &entries = heat.conductivity_tensor;
+        isotropic.push_back(entries.empty());
+        if (entries.empty())
+          K = heat.conductivity * unit_symmetric_tensor<dim>();
+        else
+          {
+            DCMPM_CHECK_INPUT(entries.size() == dim * dim,
+                              "Body " << b << "/Heat/Conductivity tensor needs "
+                                      << dim * dim
+                                      << " numbers (row by row) in " << dim
+                                      << "D, not " << entries.size() << ".");
+            for (unsigned int i = 0; i < dim; ++i)
+              for (unsigned int j = 0; j < dim; ++j)
+                K[i][j] = entries[i * dim + j];
+            DCMPM_CHECK_INPUT((K - transpose(K)).norm() <= 1e-12 * K.norm(),
+                              "Body " << b
+                                      << "/Heat/Conductivity tensor must be "
+                                         "symmetric.");
+          }
+        // Its eigenvalues: the smallest must not be negative (heat flows
+        // down the gradient), the largest sets the step.
+        const auto lambda = eigenvalues(symmetrize(K));
+        DCMPM_CHECK_INPUT(lambda[dim - 1] >= -1e-12 * std::abs(lambda[0]),
+                          "Body " << b
+                                  << "/Heat/Conductivity tensor must be "
+                                     "positive semi-definite; its smallest "
+                                     "eigenvalue is "
+                                  << lambda[dim - 1] << ".");
+        conductivity_tensors.push_back(K);
+        max_conductivity.push_back(lambda[0]);
         // A source that is the number 0 costs nothing per particle.
         bool zero = false;
         try
@@ -100,6 +133,15 @@ namespace dcmpm
     flow_field = nodes.template declare_field<double>("heat_flow", none);
     ratio_field =
       nodes.template declare_field<double>("conduction_step_ratio", none);
+    if (parameters.temperature_gradient == TemperatureGradient::updated)
+      {
+        gradient_field = particles.template declare_field<Tensor<1, dim>>(
+          "temperature_gradient",
+          FieldKind::vector,
+          FieldFlags::persistent);
+        updated_field =
+          nodes.template declare_field<double>("updated_temperature", none);
+      }
   }
 
 
@@ -210,10 +252,10 @@ namespace dcmpm
     const double h     = grid.minimum_cell_size();
     double       limit = std::numeric_limits<double>::infinity();
     for (unsigned int b = 0; b < bodies.size(); ++b)
-      if (bodies[b].conductivity > 0)
+      if (max_conductivity[b] > 0)
         limit = std::min(limit,
                          densities[b] * bodies[b].specific_heat * h * h /
-                           (2 * dim * bodies[b].conductivity));
+                           (2 * dim * max_conductivity[b]));
     return limit;
   }
 
@@ -259,10 +301,114 @@ namespace dcmpm
                 norm[v] = dN[v].norm();
                 sum += norm[v];
               }
-            const double weight = particles.volume[p] * body.conductivity * sum;
+            const double weight =
+              particles.volume[p] * max_conductivity[particles.body[p]] * sum;
             for (unsigned int v = 0; v < n_v; ++v)
               stiffness[cell_nodes[v]] += weight * norm[v];
           }
+      }
+  }
+
+
+
+  template <int dim>
+  void
+  HeatConduction<dim>::fit_linear_temperatures(
+    const BackgroundGrid<dim> &grid,
+    const Transfer<dim>       &transfer,
+    const ParticleStore<dim>  &particles,
+    const std::vector<double> &capacity,
+    std::vector<double>       &T) const
+  {
+    // Per node, with w = m_p c_p S_i(x_p) and d = x_p - x_i: sum w d,
+    // sum w d d^T (upper triangle) and sum w (T_p - T_i) d (about the
+    // lumped value, so that no large mean cancels). With a = H_i and the
+    // lumped T_i = sum w T_p / a, the fit T_i + G . (x - x_bar) has
+    // Cov G = sum w (T_p - T_i) d / a with Cov = sum w d d^T / a - x_bar
+    // x_bar^T the particles' weighted covariance about their centroid
+    // x_bar = sum w d / a, and its value at the node (d = 0) is
+    // T_i - G . x_bar.
+    constexpr unsigned int n_v = Transfer<dim>::nodes_per_cell;
+    constexpr unsigned int n_sym =
+      SymmetricTensor<2, dim>::n_independent_components;
+    constexpr unsigned int n_c = 2 * dim + n_sym;
+    const unsigned int     n   = grid.n_nodes();
+    const double *const    T_p =
+      particles.template field<double>(temperature_field).data();
+    std::vector<double> sums(n_c * n, 0.0);
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      {
+        const auto   &cell_nodes = grid.cell_nodes(particles.cell[p]);
+        const double *N          = transfer.shape_values(p);
+        const double  mc =
+          particles.mass[p] * bodies[particles.body[p]].specific_heat;
+        for (unsigned int v = 0; v < n_v; ++v)
+          {
+            const unsigned int   i = cell_nodes[v];
+            const double         w = mc * N[v];
+            const Tensor<1, dim> d =
+              particles.position[p] - grid.node_position(i);
+            double *const sum = &sums[n_c * i];
+            for (unsigned int a = 0; a < dim; ++a)
+              {
+                sum[a] += w * d[a];
+                sum[dim + a] += w * (T_p[p] - T[i]) * d[a];
+              }
+            for (unsigned int k = 0; k < n_sym; ++k)
+              {
+                const TableIndices<2> ij =
+                  SymmetricTensor<2, dim>::unrolled_to_component_indices(k);
+                sum[2 * dim + k] += w * d[ij[0]] * d[ij[1]];
+              }
+          }
+      }
+    grid.sum_over_processes(sums.data(), n_c);
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        if (!(capacity[i] > 0))
+          continue;
+        const double *const     sum = &sums[n_c * i];
+        Tensor<1, dim>          centroid, cross;
+        SymmetricTensor<2, dim> covariance;
+        for (unsigned int a = 0; a < dim; ++a)
+          centroid[a] = sum[a] / capacity[i];
+        for (unsigned int a = 0; a < dim; ++a)
+          cross[a] = sum[dim + a] / capacity[i];
+        for (unsigned int k = 0; k < n_sym; ++k)
+          covariance.access_raw_entry(k) = sum[2 * dim + k] / capacity[i];
+        // The particles' mean squared distance from the node: the length
+        // scale of the fit (h^2 / 3 and more in a full support).
+        const double spread = trace(covariance);
+        covariance -= symmetrize(outer_product(centroid, centroid));
+        // Particles that do not span dim directions (one particle, a row
+        // of them) fix no gradient: keep the lumped value there, and blend
+        // towards it as the cloud flattens (its variance across below 1e-2
+        // to 1e-3 of the spread), where round-off in the fitted gradient
+        // grows as 1 / lambda_min and the value would depend on the order
+        // of the sums (on the partition). A full support of a regular
+        // arrangement has 0.5 in its interior and 0.13 at a wall.
+        const auto   lambda   = eigenvalues(covariance);
+        const double flatness = lambda[dim - 1] / spread;
+        if (!(flatness > 1e-3))
+          continue;
+        const double shape = std::min(1.0, (flatness - 1e-3) / (1e-2 - 1e-3));
+        // The node's leverage M = x_bar . Cov^-1 x_bar, its squared
+        // distance from the particles' centroid in units of their spread:
+        // |G . x_bar| <= sqrt(M) times the particles' standard deviation
+        // of T about the fit. At a node amid its particles M is small; at
+        // a wall node of a regular arrangement 3, at a corner 6 (up to 7
+        // on the distorted meshes of the tests). Beyond max_leverage the
+        // fit would extrapolate far from its data (a few particles near a
+        // line after they moved, M in the hundreds, which made a spinning
+        // disk unstable): scale the correction back to what M =
+        // max_leverage allows, so that the node value stays within three
+        // spreads of the particles' values.
+        constexpr double              max_leverage = 9;
+        const SymmetricTensor<2, dim> inverse      = invert(covariance);
+        const double leverage = centroid * (inverse * centroid);
+        const double scale =
+          leverage > max_leverage ? std::sqrt(max_leverage / leverage) : 1.0;
+        T[i] -= shape * scale * ((inverse * cross) * centroid);
       }
   }
 
@@ -344,12 +490,15 @@ namespace dcmpm
     // 1. The node temperatures (projection), the boundary values imposed.
     for (unsigned int i = 0; i < n_nodes; ++i)
       T[i] = (H[i] > 0 ? E[i] / H[i] : 0.0);
+    if (parameters.temperature_projection == TemperatureProjection::linear)
+      fit_linear_temperatures(grid, transfer, particles, H, T);
     // The fixed nodes' values before this step: on the first step the
     // value the particles near the wall stand for (initial_wall_values()),
     // then the boundary value itself, so that dT = T_bc - that is the jump
     // of the boundary value once and zero after (as the velocity
     // conditions give du = 0): a steady field stays exactly steady.
     std::vector<double> previous(fixed_nodes.size());
+    const bool          started_before = started;
     if (!started)
       previous = initial_wall_values(grid, transfer, particles, T);
     else
@@ -394,6 +543,11 @@ namespace dcmpm
     // A boundary value holds as given, also at a small node.
     for (unsigned int k = 0; k < fixed_nodes.size(); ++k)
       weighted[fixed_nodes[k]] = fixed_values[k];
+    // The particles' own gradients after the first step (updated form).
+    const std::vector<Tensor<1, dim>> *const carried =
+      (gradient_field != numbers::invalid_unsigned_int && started_before) ?
+        &particles.template field<Tensor<1, dim>>(gradient_field) :
+        nullptr;
     q.assign(n_nodes, 0.0);
     for (const auto &source : sources)
       if (source)
@@ -406,10 +560,15 @@ namespace dcmpm
         const Tensor<1, dim> *dN         = transfer.shape_gradients(p);
         const unsigned int    b          = particles.body[p];
         Tensor<1, dim>        gradient;
-        for (unsigned int v = 0; v < n_v; ++v)
-          gradient += weighted[cell_nodes[v]] * dN[v];
+        if (carried)
+          gradient = (*carried)[p];
+        else
+          for (unsigned int v = 0; v < n_v; ++v)
+            gradient += weighted[cell_nodes[v]] * dN[v];
         const Tensor<1, dim> flux =
-          -particles.volume[p] * bodies[b].conductivity * gradient;
+          isotropic[b] ?
+            -particles.volume[p] * bodies[b].conductivity * gradient :
+            -particles.volume[p] * (conductivity_tensors[b] * gradient);
         for (unsigned int v = 0; v < n_v; ++v)
           q[cell_nodes[v]] += flux * dN[v];
         if (sources[b])
@@ -459,6 +618,23 @@ namespace dcmpm
     supplied +=
       Utilities::MPI::sum(dt * (source_heat + flux_heat) + boundary_heat,
                           communicator);
+
+    // 5. (updated form) The C-weighted updated temperatures T^L = T + dT
+    // the particles take their next gradient from (eq. 29 with T^L for
+    // u^L), the boundary values as given.
+    if (updated_field != numbers::invalid_unsigned_int)
+      {
+        std::vector<double> updated(n_nodes);
+        for (unsigned int i = 0; i < n_nodes; ++i)
+          updated[i] = T[i] + dT[i];
+        std::vector<double> &weighted_updated =
+          nodes.template field<double>(updated_field);
+        coefficients.weight_velocities(updated, weighted_updated);
+        if (parallel)
+          grid.update_ghosts(weighted_updated.data(), 1);
+        for (unsigned int k = 0; k < fixed_nodes.size(); ++k)
+          weighted_updated[fixed_nodes[k]] = fixed_values[k];
+      }
   }
 
 
@@ -482,6 +658,21 @@ namespace dcmpm
         for (unsigned int v = 0; v < n_v; ++v)
           change += dT[cell_nodes[v]] * N[v];
         T[p] += change;
+      }
+    if (gradient_field == numbers::invalid_unsigned_int)
+      return;
+    const std::vector<double> &updated =
+      nodes.template field<double>(updated_field);
+    std::vector<Tensor<1, dim>> &gradient =
+      particles.template field<Tensor<1, dim>>(gradient_field);
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      {
+        const auto           &cell_nodes = grid.cell_nodes(particles.cell[p]);
+        const Tensor<1, dim> *dN         = transfer.shape_gradients(p);
+        Tensor<1, dim>        g;
+        for (unsigned int v = 0; v < n_v; ++v)
+          g += updated[cell_nodes[v]] * dN[v];
+        gradient[p] = g;
       }
   }
 
@@ -642,6 +833,30 @@ namespace dcmpm
             mechanics,
             "false: conduction only; the particles keep their positions and "
             "no stress is computed (for conduction problems and tests).");
+    v.selection(
+      "Temperature gradient",
+      temperature_gradient,
+      {{"projected", TemperatureGradient::projected},
+       {"updated", TemperatureGradient::updated}},
+      "Where the temperature gradient of the heat flow comes from. "
+      "projected: the node temperatures projected from the particles this "
+      "step (stable whatever the node heat capacities). updated: carried by "
+      "the particles and updated at the end of a step from the C-weighted "
+      "updated node temperatures, as the stress is from the updated "
+      "velocities: the form in which a node of small heat capacity limits "
+      "the step without the small-mass algorithm (doc/heat_conduction.md).");
+    v.selection(
+      "Temperature projection",
+      temperature_projection,
+      {{"lumped", TemperatureProjection::lumped},
+       {"linear", TemperatureProjection::linear}},
+      "How the node temperatures come from the particles. lumped: "
+      "sum_p m_p c_p T_p S_i / H_i (as the velocity, eq. 13). linear: the "
+      "value at the node of the S_i-weighted linear least-squares fit to "
+      "the particles around it, which is exact for linear fields on any "
+      "mesh; the lumped value is biased by the gradient times the offset "
+      "of the particles' centroid from the node, an error of first order "
+      "on distorted meshes (doc/heat_conduction.md).");
     std::string         fixed = format_boundary_values(fixed_temperature);
     std::string         flux  = format_boundary_values(heat_flux);
     const Patterns::Map pattern(Patterns::Integer(0, 255),
@@ -676,6 +891,13 @@ namespace dcmpm
             Patterns::Double(0),
             "Thermal conductivity k (power / (length temperature)); 0: the "
             "body does not conduct.");
+    v.entry("Conductivity tensor",
+            conductivity_tensor,
+            Patterns::List(Patterns::Double(), 0, 9),
+            "Empty: isotropic, k I with the 'Conductivity' above. Else the "
+            "anisotropic conductivity tensor, dim x dim numbers row by row "
+            "(symmetric, positive semi-definite), e.g. '2, 0, 0, 0.5' in 2D; "
+            "'Conductivity' is then not used.");
     v.entry("Specific heat",
             specific_heat,
             Patterns::Double(0),

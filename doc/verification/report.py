@@ -723,11 +723,19 @@ alpha = 0.04.
 
     # ---------------------------------------------------------------- 8
     ratios, dca, none = stable_step_sweep(results, "heat_time_scale_")
+    u_ratios, u_dca, u_none = stable_step_sweep(results, "heat_updated_")
     full = 2 * 0.2 * (1 / 16) ** 2 / (2 * 0.4)
     slope = log_slope(ratios, none, 0.02)
+    u_slope = log_slope(u_ratios, u_none, 0.02)
     plt.figure(figsize=(6.5, 4.5))
-    plt.loglog(ratios, [d / full for d in dca], "o-", label="with DCA")
-    plt.loglog(ratios, [n / full for n in none], "s-", label="without DCA")
+    plt.loglog(ratios, [d / full for d in dca], "o-",
+               label="projected gradient, with DCA")
+    plt.loglog(ratios, [n / full for n in none], "s-",
+               label="projected gradient, without DCA")
+    plt.loglog(u_ratios, [d / full for d in u_dca], "^-",
+               label="updated gradient, with DCA")
+    plt.loglog(u_ratios, [n / full for n in u_none], "v-",
+               label="updated gradient, without DCA")
     plt.loglog(ratios, [2 * r for r in ratios], "k:",
                label="2 delta / h: the node's own step 2 H_l / K_l")
     plt.axhline(1.0, color="gray", lw=0.8)
@@ -738,42 +746,55 @@ alpha = 0.04.
     plt.tight_layout()
     plt.savefig(os.path.join(figures, "heat_time_scale.png"), dpi=110)
     plt.close()
-    lines = ["| delta / h | dt with DCA / dt_full | dt without / dt_full | "
-             "ratio |", "|---|---|---|---|"]
-    for r, d, n in zip(ratios, dca, none):
-        lines.append("| %g | %.3f | %.4f | %.1f |" % (r, d / full, n / full,
-                                                      d / n))
+    lines = ["| delta / h | projected, with DCA | projected, without | "
+             "updated, with DCA | updated, without | updated: with / "
+             "without |", "|---|---|---|---|---|---|"]
+    for r, d, n, ud, un in zip(ratios, dca, none, u_dca, u_none):
+        lines.append("| %g | %.3f | %.3f | %.3f | %.4f | %.0f |" %
+                     (r, d / full, n / full, ud / full, un / full, ud / un))
     ok_none = min(none) / full > 1
     ok_dca = min(dca) / full > 1
+    # The updated form: without DCA the step falls with delta (slope near
+    # 1), with it the step stays within a factor 2 of dt_full.
+    ok_u_none = min(u_none) / full < 1 and u_slope > 0.8
+    ok_u_dca = min(u_dca) / full > 0.5
     summary.append(("8. Stable conduction step against delta",
-                    ok_none and ok_dca))
+                    ok_none and ok_dca and ok_u_none and ok_u_dca))
     md.append("""## 8. Heat conduction next to a node of small heat capacity
 
 `prm/heat_small_capacity.prm`: a 1D bar of 17 particles on 16 cells
 (h = 1/16, rho = 2, c = 0.2, k = 0.4), conduction only, the last particle
 a distance delta past the node x = 0.5; `dcmpm --find-stable-step` with
 and without the distribution coefficients (`auto` threshold), each trial
-40 full-node limits dt_full = rho c h^2 / (2 k) long
-([heat_conduction.md](heat_conduction.md)).
+40 full-node limits dt_full = rho c h^2 / (2 k) long, for both forms of
+the temperature gradient (`Heat conduction/Temperature gradient`,
+[heat_conduction.md](heat_conduction.md)). Steps in units of dt_full.
 
 """ + "\n".join(lines) + """
 
 The node past the last particle has its own step 2 H_l / K_l = 2 (delta /
-h) dt_full (the dotted line), but the scheme's step does not follow it:
-without DCA the largest stable step stays at %.2f to %.2f dt_full for every
-delta (log-log slope %.3f for delta/h <= 0.02) - %s (aim, from the
-analysis in heat_conduction.md: no collapse, the step above dt_full). The
-node's temperature is projected from the particles every step and its
-increment reaches them weighted by S_l(x_p), as small as H_l; the
-mechanical step collapses only because the stress update takes the
-gradient of the updated node velocities. So the small heat-capacity
-instability the paper expects (and the issue assumed) does not arise in
-this formulation; the distribution coefficients for heat change the step
-only by smoothing (with them: %.2f dt_full at least - %s; at steps past
-the lattice limit the `auto` test treats every node).
+h) dt_full (the dotted line).
+
+- **projected** (the default: the gradient from the node temperatures
+  projected from the particles this step): without DCA the largest stable
+  step stays at %.2f to %.2f dt_full for every delta (log-log slope %.3f
+  for delta/h <= 0.02) - %s (aim: no collapse, above dt_full). The node's
+  increment reaches its particle weighted by S_l(x_p), as small as H_l.
+  With DCA: %.2f dt_full at least - %s.
+- **updated** (the particles carry grad T and update it from the
+  C-weighted updated node temperatures T + dT, as the stress is updated
+  from the updated velocities): without DCA the step follows the small
+  node's own step, down to %.4f dt_full at delta/h = %g (slope %.2f) -
+  %s (aim: below dt_full, slope near 1); with DCA it stays at %.2f dt_full
+  or more - %s (aim: within a factor 2 of dt_full). This is the collapse
+  the paper expects for an energy equation and its cure, carried over.
 """ % (min(none) / full, max(none) / full, slope,
        "meets the aim" if ok_none else "**misses the aim**",
-       min(dca) / full, "meets the aim" if ok_dca else "**misses the aim**"))
+       min(dca) / full, "meets the aim" if ok_dca else "**misses the aim**",
+       min(u_none) / full, u_ratios[0], u_slope,
+       "meets the aim" if ok_u_none else "**misses the aim**",
+       min(u_dca) / full,
+       "meets the aim" if ok_u_dca else "**misses the aim**"))
     figure("heat_time_scale.png", "conduction time scale")
 
     # ---------------------------------------------------------------- end

@@ -122,6 +122,11 @@ for ratio in 0.25 0.1 0.05 0.02 0.01 0.005 0.002 0.001; do
     > "$out/heat_bar_$ratio.particles"
   stable heat_time_scale_$ratio "$prm/heat_small_capacity.prm" \
     --set "Body 0/Particle file=$out/heat_bar_$ratio.particles"
+  # The same with the gradient carried by the particles and updated from
+  # the updated node temperatures (the analogue of the stress update).
+  stable heat_updated_$ratio "$prm/heat_small_capacity.prm" \
+    --set "Body 0/Particle file=$out/heat_bar_$ratio.particles" \
+    --set "Heat conduction/Temperature gradient=updated"
 done
 
 echo "Report"

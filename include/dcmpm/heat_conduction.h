@@ -46,6 +46,12 @@ namespace dcmpm
    *  4. the node temperature change dT_i = dt q_i / H_i, or T_bc - T_i at
    *     nodes of fixed-temperature boundaries;
    *  5. G2P: T_p += sum_i dT_i S_i(x_p) (as eq. 10 updates the velocity).
+   * With `Temperature gradient = updated` the particles carry grad T_p: step
+   * 3 uses it and step 5 replaces it by sum_i T_hat^L_i grad S_i(x_p), the
+   * C-weighted updated node temperatures T^L = T + dT, as the stress is
+   * updated from the C-weighted updated velocities (eq. 28/29). That form
+   * has the small-node instability of the mechanical step without the DCA;
+   * the projected one does not (doc/heat_conduction.md).
    * Because the S_i sum to one and the rows of C sum to one, sum_i q_i is
    * the heat put in through sources and flux boundaries only: with insulated
    * boundaries the total heat sum_p m_p c_p T_p is conserved to round-off.
@@ -163,6 +169,20 @@ namespace dcmpm
     }
 
   private:
+    /**
+     * TemperatureProjection::linear: replace the lumped projections @p T
+     * by the values at the nodes of the S_i-weighted linear least-squares
+     * fits, T_i - G_i . (x_bar_i - x_i) with x_bar_i the S_i-weighted
+     * centroid of the particles and G_i the fitted gradient (the lumped
+     * value where the particles around a node do not span dim directions).
+     */
+    void
+    fit_linear_temperatures(const BackgroundGrid<dim> &grid,
+                            const Transfer<dim>       &transfer,
+                            const ParticleStore<dim>  &particles,
+                            const std::vector<double> &capacity,
+                            std::vector<double>       &T) const;
+
     /// The fixed nodes' values the particles stand for at the start.
     std::vector<double>
     initial_wall_values(const BackgroundGrid<dim> &grid,
@@ -176,17 +196,27 @@ namespace dcmpm
     const MPI_Comm                  communicator;
     const bool                      axisymmetric;
     std::vector<HeatBodyParameters> bodies;
+    /// Per body: the conductivity tensor (row by row), whether it is k I,
+    /// and its largest eigenvalue (for the step limit and the auto
+    /// threshold).
+    std::vector<Tensor<2, dim>> conductivity_tensors;
+    std::vector<bool>           isotropic;
+    std::vector<double>         max_conductivity;
     /// Per body, the source expression (null where it is zero).
     std::vector<std::unique_ptr<dealii::Function<dim, double>>> sources;
-    bool                     has_sources = false;
-    unsigned int             temperature_field;
-    unsigned int             capacity_field;
-    unsigned int             energy_field;
-    unsigned int             stiffness_field;
-    unsigned int             node_temperature_field;
-    unsigned int             change_field;
-    unsigned int             flow_field;
-    unsigned int             ratio_field;
+    bool         has_sources = false;
+    unsigned int temperature_field;
+    unsigned int capacity_field;
+    unsigned int energy_field;
+    unsigned int stiffness_field;
+    unsigned int node_temperature_field;
+    unsigned int change_field;
+    unsigned int flow_field;
+    unsigned int ratio_field;
+    /// With TemperatureGradient::updated: the particles' grad T and the
+    /// C-weighted updated node temperatures it is computed from.
+    unsigned int             gradient_field = numbers::invalid_unsigned_int;
+    unsigned int             updated_field  = numbers::invalid_unsigned_int;
     DistributionCoefficients coefficients;
     /// Nodes of fixed-temperature boundaries and their temperatures.
     std::vector<unsigned int> fixed_nodes;

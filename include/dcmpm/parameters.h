@@ -209,6 +209,27 @@ namespace dcmpm
   };
 
   /// Subsection "Heat conduction".
+  /// Where the temperature gradient of a conduction step comes from.
+  enum class TemperatureGradient
+  {
+    /// From the node temperatures projected from the particles this step.
+    projected,
+    /// Carried by the particles, updated at the end of a step from the
+    /// updated node temperatures T + dT (as the stress is updated from the
+    /// updated velocities).
+    updated
+  };
+
+  /// How the node temperatures are projected from the particles.
+  enum class TemperatureProjection
+  {
+    /// T_i = sum_p m_p c_p T_p S_i / H_i (the form of eq. 13).
+    lumped,
+    /// The value at the node of the S_i-weighted linear least-squares fit
+    /// to the particles around it: exact for linear fields on any mesh.
+    linear
+  };
+
   struct HeatConductionParameters
   {
     /// Conduct heat between the particles (HeatConduction).
@@ -219,6 +240,11 @@ namespace dcmpm
     std::map<unsigned int, double> fixed_temperature;
     /// Boundary id -> heat flux into the body per unit area.
     std::map<unsigned int, double> heat_flux;
+    /// Where the gradient that gives the heat flow comes from.
+    TemperatureGradient temperature_gradient = TemperatureGradient::projected;
+    /// How the node temperatures come from the particles.
+    TemperatureProjection temperature_projection =
+      TemperatureProjection::linear;
 
     /// Declare or read the entries of this subsection (in the component's
     /// own file, source/heat_conduction.cc).
@@ -231,6 +257,9 @@ namespace dcmpm
   {
     /// Thermal conductivity k.
     double conductivity = 0.0;
+    /// Empty (isotropic: k), or the dim x dim conductivity tensor row by
+    /// row (symmetric, positive semi-definite).
+    std::vector<double> conductivity_tensor;
     /// Specific heat c.
     double specific_heat = 1.0;
     /// A number, or empty: the material model's (else 0).

@@ -101,6 +101,20 @@ namespace dcmpm
       boundary_conditions.constrained_components(grid.n_nodes());
     if (parameters.heat_conduction.enabled)
       {
+        // One specific heat per body: the heat a material model makes of
+        // its dissipation is the heat conduction counts and moves.
+        for (unsigned int b = 0; b < materials.size(); ++b)
+          {
+            const double model  = materials[b]->specific_heat();
+            const double heat_c = parameters.bodies[b].heat.specific_heat;
+            DCMPM_CHECK_INPUT(model == 0 ||
+                                std::abs(model - heat_c) <= 1e-12 * model,
+                              "Body " << b << "/Heat/Specific heat (" << heat_c
+                                      << ") differs from the material "
+                                         "model's Specific heat ("
+                                      << model
+                                      << "): give both the same value.");
+          }
         heat = std::make_unique<HeatConduction<dim>>(parameters,
                                                      particles,
                                                      nodes,

@@ -13,12 +13,24 @@
 //  - a 1D bar, insulated but for a heat flux q into its end x = 0, gains
 //    exactly q t (the flux loads sum to q; heat_supplied books it), and a
 //    uniform source s in an insulated bar heats every particle by s t /
-//    (rho c), to 1e-12.
+//    (rho c), to 1e-12;
+//  - conservation as above with the carried gradient ('Temperature
+//    gradient = updated') and with a full anisotropic conductivity tensor;
+//  - on a distorted 2D mesh the linear profile T = x between x = 0 and
+//    x = 1 held at 0 and 1 stays exact (1e-12) with the linear fit of the
+//    node temperatures (the default), and not with the lumped projection
+//    (off by more than 1e-3): the lumped value is biased by the offset of
+//    the particles' centroid from the node;
+//  - with the conductivity tensor diag(0.8, 0.2) the mode sin(pi x)
+//    sin(pi y) on the unit square held at 0 decays at the rate pi^2 (k_xx
+//    + k_yy) / (rho c), within 1 % RMS at t = 0.02; a non-symmetric tensor
+//    is refused.
 
 #include <dcmpm/simulator.h>
 
 #include <cmath>
 #include <iostream>
+#include <regex>
 
 #include "../tests.h"
 
@@ -28,7 +40,10 @@ namespace
 {
   template <int dim>
   std::string
-  ball_case(const std::string &algorithm, const bool mechanics)
+  ball_case(const std::string &algorithm,
+            const bool         mechanics,
+            const std::string &extra_heat      = "",
+            const std::string &extra_body_heat = "")
   {
     const std::string lo = dim == 1 ? "0" : dim == 2 ? "0, 0" : "0, 0, 0";
     const std::string hi = dim == 1 ? "1" : dim == 2 ? "1, 1" : "1, 1, 1";
@@ -59,7 +74,7 @@ end
 subsection Heat conduction
   set Enabled = true
   set Mechanics = )" +
-           (mechanics ? "true" : "false") + R"(
+           (mechanics ? "true" : "false") + "\n" + extra_heat + R"(
 end
 subsection Body 0
   set Region = sphere
@@ -77,6 +92,8 @@ subsection Body 0
     set Conductivity = 0.3
     set Specific heat = 1.5
     set Initial temperature = 1 + 4 * x * x + (x > 0.6 ? 2 : 0)
+)" + extra_body_heat +
+           R"(
   end
 end
 subsection Output
@@ -90,11 +107,15 @@ end
 
   template <int dim>
   void
-  check_conservation(const std::string &algorithm, const bool mechanics)
+  check_conservation(const std::string &algorithm,
+                     const bool         mechanics,
+                     const std::string &variant         = "",
+                     const std::string &extra_heat      = "",
+                     const std::string &extra_body_heat = "")
   {
-    Simulator<dim> simulator(
-      Parameters::read_string(ball_case<dim>(algorithm, mechanics)));
-    const double initial =
+    Simulator<dim> simulator(Parameters::read_string(
+      ball_case<dim>(algorithm, mechanics, extra_heat, extra_body_heat)));
+    const double   initial =
       simulator.get_heat_conduction()->total_heat(simulator.get_particles());
     double       largest = 0;
     unsigned int n_small = 0;
@@ -109,12 +130,12 @@ end
           n_small,
           simulator.get_heat_conduction()->get_coefficients().n_small_nodes());
       }
-    std::cout << dim << "D, " << algorithm
+    std::cout << dim << "D, " << algorithm << variant
               << (mechanics ? ", with mechanics" : "") << ": "
               << simulator.get_step() << " steps, largest heat change "
               << largest << ", most small heat-capacity nodes " << n_small
               << std::endl;
-    deallog << dim << "D, " << algorithm
+    deallog << dim << "D, " << algorithm << variant
             << (mechanics ? ", with mechanics" : ", conduction only")
             << ": total heat to 1e-12: " << yes_no(largest < 1e-12)
             << std::endl;
@@ -135,6 +156,25 @@ main(int argc, char **argv)
       check_conservation<3>(algorithm, false);
     }
   check_conservation<2>("distribution coefficients", true);
+  check_conservation<2>("distribution coefficients",
+                        false,
+                        ", carried gradient",
+                        "  set Temperature gradient = updated\n");
+  check_conservation<3>("none",
+                        true,
+                        ", carried gradient",
+                        "  set Temperature gradient = updated\n");
+  check_conservation<2>("distribution coefficients",
+                        false,
+                        ", anisotropic",
+                        "",
+                        "    set Conductivity tensor = 0.5, 0.2, 0.2, 0.1\n");
+  check_conservation<3>("distribution coefficients",
+                        false,
+                        ", anisotropic",
+                        "",
+                        "    set Conductivity tensor = 0.5, 0.2, 0, 0.2, 0.3, "
+                        "0.1, 0, 0.1, 0.4\n");
 
   // The steady linear profile between two fixed temperatures.
   {
@@ -188,6 +228,142 @@ end
             << yes_no(std::abs(simulator.get_time_step() / (0.9 * limit) - 1) <
                       1e-12)
             << std::endl;
+  }
+
+  // The linear profile on a distorted mesh: the linear fit against the
+  // lumped projection.
+  for (const std::string projection : {"linear", "lumped"})
+    {
+      const std::string text = R"(
+set Dimension = 2
+subsection Simulation
+  set End time = 100
+  set Time step mode = cfl
+  set CFL number = 0.9
+  set Maximum number of steps = 100
+end
+subsection Mesh
+  set Subdivisions = 8
+  set Random distortion = 0.25
+end
+subsection Heat conduction
+  set Enabled = true
+  set Mechanics = false
+  set Fixed temperature = 0: 0, 1: 1
+  set Temperature projection = )" +
+                               projection +
+                               R"(
+end
+subsection Body 0
+  set Density = 2
+  subsection Heat
+    set Conductivity = 0.5
+    set Specific heat = 3
+    set Initial temperature = x
+  end
+end
+subsection Output
+  set Write particles = false
+  set Write grid = false
+  set Progress = false
+end
+)";
+      Simulator<2> simulator(Parameters::read_string(text));
+      while (!simulator.finished())
+        simulator.advance();
+      const auto &particles = simulator.get_particles();
+      const auto &T =
+        particles.template field<double>(particles.field_index("temperature"));
+      double largest = 0;
+      for (unsigned int p = 0; p < particles.size(); ++p)
+        largest = std::max(largest, std::abs(T[p] - particles.position[p][0]));
+      std::cout << "distorted mesh, " << projection
+                << " projection: largest error of the linear profile "
+                << largest << " after " << simulator.get_step() << " steps"
+                << std::endl;
+      if (projection == "linear")
+        deallog << "2D distorted mesh, linear fit: the linear profile exact "
+                   "to 1e-12 after 100 steps: "
+                << yes_no(largest < 1e-12 && simulator.get_step() == 100)
+                << std::endl;
+      else
+        deallog << "2D distorted mesh, lumped projection: the linear profile "
+                   "moves off by more than 1e-3: "
+                << yes_no(largest > 1e-3) << std::endl;
+    }
+
+  // An anisotropic conductivity: the decay of sin(pi x) sin(pi y).
+  {
+    const std::string text = R"(
+set Dimension = 2
+subsection Simulation
+  set End time = 0.02
+  set Time step mode = cfl
+  set CFL number = 0.5
+end
+subsection Mesh
+  set Subdivisions = 24
+end
+subsection Heat conduction
+  set Enabled = true
+  set Mechanics = false
+  set Fixed temperature = 0: 0, 1: 0, 2: 0, 3: 0
+end
+subsection Body 0
+  set Density = 2
+  subsection Heat
+    set Conductivity tensor = 0.8, 0, 0, 0.2
+    set Specific heat = 0.2
+    set Initial temperature = sin(pi * x) * sin(pi * y)
+  end
+end
+subsection Output
+  set Write particles = false
+  set Write grid = false
+  set Progress = false
+end
+)";
+    Simulator<2>      simulator(Parameters::read_string(text));
+    while (!simulator.finished())
+      simulator.advance();
+    const double t = simulator.get_time();
+    // rho c = 0.4: the rate pi^2 (0.8 + 0.2) / 0.4.
+    const double decay =
+      std::exp(-numbers::PI * numbers::PI * (0.8 + 0.2) / 0.4 * t);
+    const auto &particles = simulator.get_particles();
+    const auto &T =
+      particles.template field<double>(particles.field_index("temperature"));
+    double error = 0, norm = 0;
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      {
+        const Point<2> &x = particles.position[p];
+        const double    exact =
+          decay * std::sin(numbers::PI * x[0]) * std::sin(numbers::PI * x[1]);
+        error += (T[p] - exact) * (T[p] - exact);
+        norm += exact * exact;
+      }
+    std::cout << "anisotropic decay: relative RMS error "
+              << std::sqrt(error / norm) << " at t = " << t << ", factor "
+              << decay << std::endl;
+    deallog << "conductivity diag(0.8, 0.2): sin(pi x) sin(pi y) decays at "
+               "pi^2 (k_xx + k_yy) / (rho c) within 1 %: "
+            << yes_no(std::sqrt(error / norm) < 0.01) << std::endl;
+    try
+      {
+        Simulator<2> refused(Parameters::read_string(
+          std::regex_replace(text,
+                             std::regex("0.8, 0, 0, 0.2"),
+                             "0.8, 0.1, 0, 0.2")));
+        deallog << "a non-symmetric tensor is refused: no" << std::endl;
+      }
+    catch (const std::exception &error)
+      {
+        std::cout << error.what() << std::endl;
+        deallog << "a non-symmetric tensor is refused: "
+                << yes_no(std::string(error.what()).find("symmetric") !=
+                          std::string::npos)
+                << std::endl;
+      }
   }
 
   // A flux into one end, and a uniform source.

@@ -10,14 +10,20 @@
 //    exp(-alpha pi^2 (m^2 + n^2) t). The RMS error over the particles
 //    relative to the RMS of the solution is below 1 % at the three times
 //    where the centre has cooled to about 0.8, 0.5 and 0.2 on a Cartesian
-//    mesh of 32 x 32 cells; on a distorted mesh (interior vertices moved by
-//    up to 0.2 of a cell) it is 7 % at 16 and 4 % at 32 cells at the first
-//    time: first order, not yet the 1 % the Cartesian mesh gives.
+//    mesh of 32 x 32 cells, and on a distorted mesh (interior vertices moved
+//    by up to 0.2 of a cell) at 32 x 32, with the node temperatures from
+//    the linear fit (the default 'Temperature projection = linear'); there
+//    the error falls at second order from 16 to 32 cells at the first
+//    time (rate > 1.8). With the lumped projection the distorted mesh
+//    gives an error of first order (about 4 % at 32 cells): the lumped
+//    value is off by the gradient times the offset of the particles'
+//    centroid from the node (doc/heat_conduction.md).
 
 #include <dcmpm/simulator.h>
 
 #include <cmath>
 #include <iostream>
+#include <map>
 
 #include "../tests.h"
 
@@ -127,19 +133,26 @@ subsection Body 0)" + material +
   // The centre value is about (16 / pi^2) exp(-2 pi^2 t) for the first
   // mode: 0.8, 0.5, 0.2 at these times.
   const std::vector<double> times = {0.0245, 0.0590, 0.1054};
-  // Cartesian 32 x 32 at the three times; distorted (interior vertices
-  // moved by up to 0.2 of a cell) at 16 x 16 and 32 x 32 at the first.
-  std::vector<double> distorted;
-  for (const auto &[cells, distortion] :
-       std::vector<std::pair<std::string, std::string>>{{"32", "0"},
-                                                        {"16", "0.2"},
-                                                        {"32", "0.2"}})
+  // Cartesian 32 x 32 and distorted (interior vertices moved by up to 0.2
+  // of a cell) 32 x 32 at the three times, the linear fit; distorted 16 x 16
+  // with it and 32 x 32 with the lumped projection at the first.
+  struct Case
+  {
+    std::string cells, distortion, projection;
+    bool        all_times;
+  };
+  std::map<std::string, double> first_time;
+  for (const Case &run : std::vector<Case>{{"32", "0", "linear", true},
+                                           {"16", "0.2", "linear", false},
+                                           {"32", "0.2", "linear", true},
+                                           {"32", "0.2", "lumped", false}})
     {
-      const bool        cartesian = (distortion == "0");
+      const std::string &cells = run.cells, &distortion = run.distortion;
+      const bool         cartesian = (distortion == "0");
       const std::string text = R"(
 set Dimension = 2
 subsection Simulation
-  set End time = )" + std::string(cartesian ? "0.1054" : "0.0245") +
+  set End time = )" + std::string(run.all_times ? "0.1054" : "0.0245") +
                                R"(
   set Time step mode = cfl
   set CFL number = 0.5
@@ -154,6 +167,9 @@ subsection Heat conduction
   set Enabled = true
   set Mechanics = false
   set Fixed temperature = 0: 0, 1: 0, 2: 0, 3: 0
+  set Temperature projection = )" +
+                               run.projection +
+                               R"(
 end
 subsection Body 0)" + material +
                                "1\n  end\nend\n" + output;
@@ -161,7 +177,7 @@ subsection Body 0)" + material +
       bool         all_within = true;
       for (const double t_check : times)
         {
-          if (!cartesian && t_check > times[0])
+          if (!run.all_times && t_check > times[0])
             break;
           while (simulator.get_time() < t_check * (1 - 1e-12) &&
                  !simulator.finished())
@@ -172,21 +188,28 @@ subsection Body 0)" + material +
             [&](const Point<2> &x) { return plate(x, t); },
             true);
           std::cout << "2D, " << cells << " cells, distortion " << distortion
-                    << ", t = " << t << ": relative RMS error " << error
-                    << std::endl;
+                    << ", " << run.projection << " projection, t = " << t
+                    << ": relative RMS error " << error << std::endl;
           all_within = all_within && error < 0.01;
-          if (!cartesian)
-            distorted.push_back(error);
+          if (t_check == times[0])
+            first_time[cells + " " + distortion + " " + run.projection] = error;
         }
-      if (cartesian)
-        deallog << "2D plate, Cartesian: within 1 % at three times: "
-                << yes_no(all_within) << std::endl;
+      if (run.all_times)
+        deallog << "2D plate, " << (cartesian ? "Cartesian" : "distorted")
+                << " " << cells << " x " << cells
+                << ": within 1 % at three times: " << yes_no(all_within)
+                << std::endl;
     }
-  // On the distorted mesh the error is larger (4 % at 32 cells, the
-  // largest next to the held edges) and falls at about first order.
-  const double rate = std::log2(distorted[0] / distorted[1]);
-  std::cout << "distorted: rate " << rate << std::endl;
-  deallog << "2D plate, distorted: within 6 % at 32 cells and falling at "
-             "first order or better (rate > 0.7): "
-          << yes_no(distorted[1] < 0.06 && rate > 0.7) << std::endl;
+  const double rate =
+    std::log2(first_time["16 0.2 linear"] / first_time["32 0.2 linear"]);
+  std::cout << "distorted, linear fit: rate " << rate << std::endl;
+  deallog << "2D plate, distorted: the error falls at second order from 16 "
+             "to 32 cells (rate > 1.8): "
+          << yes_no(rate > 1.8) << std::endl;
+  deallog << "2D plate, distorted 32 x 32: the lumped projection is off by "
+             "more than 2 %, 5x the linear fit's error: "
+          << yes_no(first_time["32 0.2 lumped"] > 0.02 &&
+                    first_time["32 0.2 lumped"] >
+                      5 * first_time["32 0.2 linear"])
+          << std::endl;
 }

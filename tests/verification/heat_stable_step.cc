@@ -6,17 +6,19 @@
 // 40 full-node limits long, bisection to 2 %. The full-node limit is
 // dt_full = rho c h^2 / (2 k) (the lumped 1D lattice).
 // The node past the last particle has its own step 2 H_l / K_l =
-// 2 (delta / h) dt_full, but the step of the scheme does not collapse with
-// it: the node's temperature is projected from the particles at every step
-// (here it is the last particle's own temperature), and its increment
-// dt q_l / H_l reaches that particle weighted by S_l(x_p) = delta / h, as
-// small as H_l, so the particle sees a change of order dt k / (rho c h^2)
-// (doc/heat_conduction.md). The mechanical step collapses because the
-// stress update takes the gradient of the updated node velocities, which
-// weights the small node's increment by grad S_l instead. So:
-//  - without the distribution coefficients the largest stable step stays
-//    above dt_full for every delta / h from 0.25 down to 0.001;
-//  - with them as well.
+// 2 (delta / h) dt_full. Two forms of the scheme:
+//  - 'Temperature gradient = projected' (the default): the gradient comes
+//    from the node temperatures projected from the particles at every step,
+//    and the small node's increment dt q_l / H_l reaches its particle
+//    weighted by S_l(x_p) = delta / h, as small as H_l: the step does not
+//    collapse, with or without the distribution coefficients (above dt_full
+//    for every delta);
+//  - 'updated': the particles carry grad T, updated from the updated node
+//    temperatures T + dT as the stress is from the updated velocities, which
+//    weights the small node's increment by grad S_l: without the DCA the
+//    step falls with delta (below dt_full, and by more than 10x from
+//    delta / h = 0.25 to 0.001), with it the step stays within a factor 2
+//    of dt_full for every delta: the paper's result carried over to heat.
 
 #include <dcmpm/stable_step.h>
 
@@ -25,6 +27,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 
 #include "../tests.h"
 
@@ -37,10 +40,13 @@ main(int argc, char **argv)
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   initlog();
 
-  const double        h = 1.0 / 16, rho = 2, c = 0.2, k = 0.4;
-  const double        full = rho * c * h * h / (2 * k);
-  std::vector<double> with_dca, without;
-  for (const double delta : {0.25, 0.05, 0.01, 0.001})
+  const double h = 1.0 / 16, rho = 2, c = 0.2, k = 0.4;
+  const double full = rho * c * h * h / (2 * k);
+  // [gradient form][algorithm] -> the largest stable step / dt_full per
+  // delta.
+  std::map<std::string, std::map<std::string, std::vector<double>>> steps;
+  const std::vector<double> deltas = {0.25, 0.05, 0.01, 0.001};
+  for (const double delta : deltas)
     {
       const std::string file = std::filesystem::current_path().string() +
                                "/bar_" + std::to_string(delta) + ".txt";
@@ -50,14 +56,16 @@ main(int argc, char **argv)
         for (unsigned int n = 0; n <= 16; ++n)
           out << (delta + n / 2.0) * h << '\n';
       }
-      for (const std::string algorithm : {"distribution coefficients", "none"})
-        {
-          std::ostringstream text;
-          text << std::setprecision(17) << R"(
+      for (const std::string gradient : {"projected", "updated"})
+        for (const std::string algorithm :
+             {"distribution coefficients", "none"})
+          {
+            std::ostringstream text;
+            text << std::setprecision(17) << R"(
 set Dimension = 1
 subsection Simulation
   set End time = )"
-               << 40 * full << R"(
+                 << 40 * full << R"(
   set Time step mode = fixed
 end
 subsection Mesh
@@ -65,18 +73,20 @@ subsection Mesh
 end
 subsection Algorithm
   set Small mass algorithm = )"
-               << algorithm << R"(
+                 << algorithm << R"(
 end
 subsection Heat conduction
   set Enabled = true
   set Mechanics = false
+  set Temperature gradient = )"
+                 << gradient << R"(
 end
 subsection Body 0
   set Region = file
   set Particle file = )"
-               << file << R"(
+                 << file << R"(
   set Particle volume = )"
-               << h / 2 << R"(
+                 << h / 2 << R"(
   set Density = 2
   subsection Heat
     set Conductivity = 0.4
@@ -87,9 +97,9 @@ end
 subsection Stable step finder
   set Relative tolerance = 0.02
   set Lower bound = )"
-               << 0.5 * delta * full << R"(
+                 << 0.1 * delta * full << R"(
   set Upper bound = )"
-               << 4 * full << R"(
+                 << 4 * full << R"(
 end
 subsection Output
   set Write particles = false
@@ -97,19 +107,39 @@ subsection Output
   set Progress = false
 end
 )";
-          const StableStepResult result =
-            find_largest_stable_step(Parameters::read_string(text.str()));
-          (algorithm == "none" ? without : with_dca)
-            .push_back(result.largest_stable / full);
-        }
-      std::cout << "delta / h = " << delta << ": largest stable step / dt_full "
-                << with_dca.back() << " with DCA, " << without.back()
+            const StableStepResult result =
+              find_largest_stable_step(Parameters::read_string(text.str()));
+            steps[gradient][algorithm].push_back(result.largest_stable / full);
+          }
+      std::cout << "delta / h = " << delta
+                << ": largest stable step / dt_full, projected: "
+                << steps["projected"]["distribution coefficients"].back()
+                << " with DCA, " << steps["projected"]["none"].back()
+                << " without; updated: "
+                << steps["updated"]["distribution coefficients"].back()
+                << " with DCA, " << steps["updated"]["none"].back()
                 << " without" << std::endl;
     }
-  deallog << "without DCA the step stays above dt_full for every delta: "
-          << yes_no(*std::min_element(without.begin(), without.end()) > 1)
+  const auto smallest = [](const std::vector<double> &values) {
+    return *std::min_element(values.begin(), values.end());
+  };
+  deallog << "projected, without DCA: the step stays above dt_full for "
+             "every delta: "
+          << yes_no(smallest(steps["projected"]["none"]) > 1) << std::endl;
+  deallog << "projected, with DCA: the step stays above dt_full for every "
+             "delta: "
+          << yes_no(smallest(steps["projected"]["distribution coefficients"]) >
+                    1)
           << std::endl;
-  deallog << "with DCA the step stays above dt_full for every delta: "
-          << yes_no(*std::min_element(with_dca.begin(), with_dca.end()) > 1)
+  const std::vector<double> &updated_without = steps["updated"]["none"];
+  deallog << "updated, without DCA: the step falls below dt_full and by more "
+             "than 10x from delta / h = 0.25 to 0.001: "
+          << yes_no(smallest(updated_without) < 1 &&
+                    updated_without.front() > 10 * updated_without.back())
+          << std::endl;
+  deallog << "updated, with DCA: the step stays within a factor 2 of dt_full "
+             "for every delta: "
+          << yes_no(smallest(steps["updated"]["distribution coefficients"]) >
+                    0.5)
           << std::endl;
 }

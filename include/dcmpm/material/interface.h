@@ -92,6 +92,20 @@ namespace dcmpm
                      const unsigned int        body) const;
 
       /**
+       * The specific heat with which the model turns the energy it
+       * dissipates into its particles' temperature (J2 plasticity's
+       * adiabatic heating); 0 where the model heats nothing. With heat
+       * conduction on the simulator requires the body's Heat/Specific heat
+       * to equal it, so that the heat a model puts in is the heat that
+       * conduction then counts.
+       */
+      virtual double
+      specific_heat() const
+      {
+        return 0;
+      }
+
+      /**
        * Advance the stress of every particle of @p body over the step from
        * the DC-weighted velocity gradient (the paper's eqs. 28-29), together
        * with the kinematic updates every model shares (volume, F): see

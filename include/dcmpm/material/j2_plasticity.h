@@ -168,6 +168,12 @@ namespace dcmpm
                      const unsigned int        body) const override;
 
       double
+      specific_heat() const override
+      {
+        return integrator.specific_heat;
+      }
+
+      double
       update_stresses(const StressUpdateData<dim> &data,
                       const unsigned int           body,
                       ParticleStore<dim>          &particles) const override;
