@@ -66,17 +66,35 @@ namespace dcmpm
                                       << "/Heat/Conductivity tensor must be "
                                          "symmetric.");
           }
-        // Its eigenvalues: the smallest must not be negative (heat flows
-        // down the gradient), the largest sets the step.
-        const auto lambda = eigenvalues(symmetrize(K));
-        DCMPM_CHECK_INPUT(lambda[dim - 1] >= -1e-12 * std::abs(lambda[0]),
+        // Positive semi-definite (heat flows down the gradient): every
+        // principal minor >= 0 (no eigenvalue solver: deal.II's 2D one
+        // asserts on a round-off negative discriminant of k I).
+        const double tolerance = 1e-12 * K.norm() * K.norm();
+        bool         definite  = true;
+        for (unsigned int i = 0; i < dim; ++i)
+          {
+            definite = definite && K[i][i] >= 0;
+            for (unsigned int j = i + 1; j < dim; ++j)
+              definite =
+                definite && K[i][i] * K[j][j] - K[i][j] * K[j][i] >= -tolerance;
+          }
+        definite = definite && determinant(K) >= -tolerance * K.norm();
+        DCMPM_CHECK_INPUT(definite,
                           "Body " << b
                                   << "/Heat/Conductivity tensor must be "
-                                     "positive semi-definite; its smallest "
-                                     "eigenvalue is "
-                                  << lambda[dim - 1] << ".");
+                                     "positive semi-definite.");
+        // The step limit and the auto threshold take a bound on the
+        // largest eigenvalue: Gershgorin's (exact for a diagonal tensor).
+        double largest = 0;
+        for (unsigned int i = 0; i < dim; ++i)
+          {
+            double row = 0;
+            for (unsigned int j = 0; j < dim; ++j)
+              row += std::abs(K[i][j]);
+            largest = std::max(largest, row);
+          }
+        max_conductivity.push_back(largest);
         conductivity_tensors.push_back(K);
-        max_conductivity.push_back(lambda[0]);
         // A source that is the number 0 costs nothing per particle.
         bool zero = false;
         try
@@ -383,12 +401,17 @@ namespace dcmpm
         // Particles that do not span dim directions (one particle, a row
         // of them) fix no gradient: keep the lumped value there, and blend
         // towards it as the cloud flattens (its variance across below 1e-2
-        // to 1e-3 of the spread), where round-off in the fitted gradient
-        // grows as 1 / lambda_min and the value would depend on the order
-        // of the sums (on the partition). A full support of a regular
-        // arrangement has 0.5 in its interior and 0.13 at a wall.
-        const auto   lambda   = eigenvalues(covariance);
-        const double flatness = lambda[dim - 1] / spread;
+        // to 1e-3 of the spread, by the bound below), where round-off in
+        // the fitted gradient
+        // grows as 1 / lambda_min and the value would depend on the
+        // order of the sums (on the partition). A full support of a
+        // regular arrangement has 0.25 (2D) in its interior and 0.1 at a
+        // wall.
+        // det(Cov) / tr(Cov)^(dim - 1) bounds the smallest variance from
+        // below (within a factor dim^(dim - 1) for a round cloud) without
+        // an eigenvalue solver.
+        const double flatness = determinant(covariance) /
+                                (std::pow(trace(covariance), dim - 1) * spread);
         if (!(flatness > 1e-3))
           continue;
         const double shape = std::min(1.0, (flatness - 1e-3) / (1e-2 - 1e-3));

@@ -3,7 +3,8 @@
 // h = 1/16 with particles at (delta / h + n / 2) h, n = 0..16, so the node
 // past the last one gets the heat capacity m_p c delta / h; conduction
 // only, a step in the initial temperature to excite every mode, each trial
-// 40 full-node limits long, bisection to 2 %. The full-node limit is
+// 20 full-node limits long, bisection to 5 % (doc/verification.md case 8
+// runs 8 distances, 40 limits, 2 %). The full-node limit is
 // dt_full = rho c h^2 / (2 k) (the lumped 1D lattice).
 // The node past the last particle has its own step 2 H_l / K_l =
 // 2 (delta / h) dt_full. Two forms of the scheme:
@@ -45,7 +46,7 @@ main(int argc, char **argv)
   // [gradient form][algorithm] -> the largest stable step / dt_full per
   // delta.
   std::map<std::string, std::map<std::string, std::vector<double>>> steps;
-  const std::vector<double> deltas = {0.25, 0.05, 0.01, 0.001};
+  const std::vector<double> deltas = {0.25, 0.01, 0.001};
   for (const double delta : deltas)
     {
       const std::string file = std::filesystem::current_path().string() +
@@ -65,7 +66,7 @@ main(int argc, char **argv)
 set Dimension = 1
 subsection Simulation
   set End time = )"
-                 << 40 * full << R"(
+                 << 20 * full << R"(
   set Time step mode = fixed
 end
 subsection Mesh
@@ -95,7 +96,7 @@ subsection Body 0
   end
 end
 subsection Stable step finder
-  set Relative tolerance = 0.02
+  set Relative tolerance = 0.05
   set Lower bound = )"
                  << 0.1 * delta * full << R"(
   set Upper bound = )"
