@@ -747,8 +747,15 @@ namespace dcmpm
             // which for small cells far from the origin is larger: there
             // the iteration stalls at that level, which counts as
             // converged too.
+            // Newton converges quadratically: with the contraction
+            // estimate K = size / previous_size^2 the error left after this
+            // step is about K size^2, so once that is below 1e-16 (round-off
+            // in these units) the next iteration would change nothing
+            // (this saves the last of the usual four iterations).
             const double size = step.norm();
             if (size < 1e-12 ||
+                (iteration > 0 && size < 1e-4 &&
+                 size * size * size < 1e-16 * previous_size * previous_size) ||
                 (iteration > 1 && size > 0.5 * previous_size && size < 1e-8))
               {
                 converged = true;
