@@ -169,20 +169,6 @@ namespace dcmpm
     }
 
   private:
-    /**
-     * TemperatureProjection::linear: replace the lumped projections @p T
-     * by the values at the nodes of the S_i-weighted linear least-squares
-     * fits, T_i - G_i . (x_bar_i - x_i) with x_bar_i the S_i-weighted
-     * centroid of the particles and G_i the fitted gradient (the lumped
-     * value where the particles around a node do not span dim directions).
-     */
-    void
-    fit_linear_temperatures(const BackgroundGrid<dim> &grid,
-                            const Transfer<dim>       &transfer,
-                            const ParticleStore<dim>  &particles,
-                            const std::vector<double> &capacity,
-                            std::vector<double>       &T) const;
-
     /// The fixed nodes' values the particles stand for at the start.
     std::vector<double>
     initial_wall_values(const BackgroundGrid<dim> &grid,
