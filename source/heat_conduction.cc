@@ -46,6 +46,7 @@ namespace dcmpm
                                      "with heat conduction on, not "
                                   << heat.specific_heat << ".");
         bodies.push_back(heat);
+        specific_heats.push_back(heat.specific_heat);
         // The conductivity: k I, or the tensor given row by row.
         Tensor<2, dim>             K;
         const std::vector<double> &entries = heat.conductivity_tensor;
@@ -408,9 +409,6 @@ namespace dcmpm
       T[i] = (H[i] > 0 ? E[i] / H[i] : 0.0);
     if (parameters.temperature_projection == TemperatureProjection::linear)
       {
-        std::vector<double> specific_heats;
-        for (const HeatBodyParameters &body : bodies)
-          specific_heats.push_back(body.specific_heat);
         fit_linear_temperatures(grid,
                                 transfer,
                                 particles,
@@ -464,18 +462,22 @@ namespace dcmpm
       }
 
     // 3. The C-weighted temperatures (eq. 29 for T) and the heat flow.
-    std::vector<double> weighted;
-    coefficients.weight_velocities(T, weighted);
-    if (parallel)
-      grid.update_ghosts(weighted.data(), 1);
-    // A boundary value holds as given, also at a small node.
-    for (unsigned int k = 0; k < fixed_nodes.size(); ++k)
-      weighted[fixed_nodes[k]] = fixed_values[k];
-    // The particles' own gradients after the first step (updated form).
+    // The particles' own gradients after the first step (updated form);
+    // otherwise the gradient of the C-weighted node temperatures.
     const std::vector<Tensor<1, dim>> *const carried =
       (gradient_field != numbers::invalid_unsigned_int && started_before) ?
         &particles.template field<Tensor<1, dim>>(gradient_field) :
         nullptr;
+    std::vector<double> weighted;
+    if (!carried)
+      {
+        coefficients.weight_velocities(T, weighted);
+        if (parallel)
+          grid.update_ghosts(weighted.data(), 1);
+        // A boundary value holds as given, also at a small node.
+        for (unsigned int k = 0; k < fixed_nodes.size(); ++k)
+          weighted[fixed_nodes[k]] = fixed_values[k];
+      }
     q.assign(n_nodes, 0.0);
     for (const auto &source : sources)
       if (source)

@@ -182,6 +182,8 @@ namespace dcmpm
     const MPI_Comm                  communicator;
     const bool                      axisymmetric;
     std::vector<HeatBodyParameters> bodies;
+    /// Per body, its specific heat c (for the linear fit's weights).
+    std::vector<double> specific_heats;
     /// Per body: the conductivity tensor (row by row), whether it is k I,
     /// and its largest eigenvalue (for the step limit and the auto
     /// threshold).
