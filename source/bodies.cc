@@ -597,6 +597,9 @@ namespace dcmpm
     v.handler().enter_subsection("Heat");
     heat.visit(v);
     v.handler().leave_subsection();
+    v.handler().enter_subsection("Contact");
+    contact.visit(v);
+    v.handler().leave_subsection();
     if (v.declaring())
       Material::declare_parameters(v.handler());
     else

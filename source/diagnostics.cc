@@ -155,10 +155,12 @@ namespace dcmpm
                         const bool          probe,
                         const MPI_Comm      communicator,
                         const std::uint64_t resume_at,
-                        const bool          heat)
+                        const bool          heat,
+                        const bool          contact)
     : active(Utilities::MPI::this_mpi_process(communicator) == 0)
     , probe(probe)
     , heat(heat)
+    , contact(contact)
   {
     // Process 0 writes; every process learns whether it could.
     std::string message;
@@ -196,6 +198,12 @@ namespace dcmpm
            "staggered_total_energy,plastic_work";
     if (heat)
       out << ",total_heat,heat_supplied";
+    if (contact)
+      {
+        out << ",n_contact_nodes";
+        for (unsigned int d = 0; d < dim; ++d)
+          out << ",rigid_force_" << axes[d];
+      }
     if (probe)
       for (unsigned int d = 0; d < dim; ++d)
         out << ",probe_displacement_" << axes[d];
@@ -235,6 +243,12 @@ namespace dcmpm
         << record.staggered_total_energy << ',' << energies.plastic_work;
     if (heat)
       out << ',' << record.total_heat << ',' << record.heat_supplied;
+    if (contact)
+      {
+        out << ',' << record.n_contact_nodes;
+        for (unsigned int d = 0; d < dim; ++d)
+          out << ',' << record.rigid_force[d];
+      }
     if (probe)
       for (unsigned int d = 0; d < dim; ++d)
         out << ',' << record.probe_displacement[d];

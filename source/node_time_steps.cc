@@ -28,32 +28,38 @@ namespace dcmpm
     const ParticleStore<dim>         &particles,
     const std::vector<double>        &wave_speed,
     const std::vector<unsigned char> &constrained,
-    NodeFields<dim>                  &nodes) const
+    NodeFields<dim>                  &nodes,
+    const std::vector<unsigned int>  *subset) const
   {
     constexpr unsigned int n_v = Transfer<dim>::nodes_per_cell;
     double *const          stiffness =
       nodes.template field<double>(stiffness_field).data();
     const bool axisymmetric = transfer.is_axisymmetric();
-    for (unsigned int p = 0; p < particles.size(); ++p)
-      {
-        const auto           &cell_nodes = grid.cell_nodes(particles.cell[p]);
-        const double         *N          = transfer.shape_values(p);
-        const Tensor<1, dim> *dN         = transfer.shape_gradients(p);
-        const double          c          = wave_speed[particles.body[p]];
-        const double inverse_radius = axisymmetric ? 1 / transfer.radius(p) : 0;
-        double       norm[n_v];
-        double       sum = 0;
-        for (unsigned int v = 0; v < n_v; ++v)
-          {
-            const double hoop =
-              (constrained[cell_nodes[v]] & 1) ? 0.0 : N[v] * inverse_radius;
-            norm[v] = std::sqrt(dN[v].norm_square() + hoop * hoop);
-            sum += norm[v];
-          }
-        const double weight = particles.mass[p] * c * c * sum;
-        for (unsigned int v = 0; v < n_v; ++v)
-          stiffness[cell_nodes[v]] += weight * norm[v];
-      }
+    const auto add_particle = [&](const unsigned int p) {
+      const auto           &cell_nodes = grid.cell_nodes(particles.cell[p]);
+      const double         *N          = transfer.shape_values(p);
+      const Tensor<1, dim> *dN         = transfer.shape_gradients(p);
+      const double          c          = wave_speed[particles.body[p]];
+      const double inverse_radius = axisymmetric ? 1 / transfer.radius(p) : 0;
+      double       norm[n_v];
+      double       sum = 0;
+      for (unsigned int v = 0; v < n_v; ++v)
+        {
+          const double hoop =
+            (constrained[cell_nodes[v]] & 1) ? 0.0 : N[v] * inverse_radius;
+          norm[v] = std::sqrt(dN[v].norm_square() + hoop * hoop);
+          sum += norm[v];
+        }
+      const double weight = particles.mass[p] * c * c * sum;
+      for (unsigned int v = 0; v < n_v; ++v)
+        stiffness[cell_nodes[v]] += weight * norm[v];
+    };
+    if (subset != nullptr)
+      for (const unsigned int p : *subset)
+        add_particle(p);
+    else
+      for (unsigned int p = 0; p < particles.size(); ++p)
+        add_particle(p);
   }
 
 

@@ -101,6 +101,7 @@ namespace dcmpm
     visit_subsection(v, "Boundary conditions", boundary);
     visit_subsection(v, "Body force", body_force);
     visit_subsection(v, "Heat conduction", heat_conduction);
+    visit_subsection(v, "Contact", contact);
 
     unsigned int n_bodies = bodies.size();
     v.handler().enter_subsection("Bodies");

@@ -11,6 +11,7 @@ add_subdirectory(unit)
 add_subdirectory(runs)
 add_subdirectory(verification)
 add_subdirectory(parallel)
+add_subdirectory(contact)
 
 # Errors under MPI: reported once, the right exit code on every process, no
 # hang (a script, since the harness compares output files only).

@@ -147,6 +147,11 @@ namespace dcmpm
     double       cg_residual   = 0;
     /// Displacement of the probe particle, if there is one.
     Tensor<1, dim> probe_displacement;
+    /// Contact: the force the rigid bodies exerted on the others in this
+    /// step, and the nodes where a contact correction acted. Values of one
+    /// step, recomputed by every step: not part of a checkpoint.
+    Tensor<1, dim> rigid_force;
+    unsigned int   n_contact_nodes = 0;
 
     /// For Boost serialization (checkpoints).
     template <class Archive>
@@ -176,7 +181,8 @@ namespace dcmpm
             const bool          probe,
             const MPI_Comm      communicator = MPI_COMM_SELF,
             const std::uint64_t resume_at    = 0,
-            const bool          heat         = false);
+            const bool          heat         = false,
+            const bool          contact      = false);
 
     /// The size of the file so far (on process 0; 0 elsewhere).
     std::uint64_t
@@ -196,6 +202,8 @@ namespace dcmpm
     bool          probe;
     /// Columns total_heat and heat_supplied (heat conduction on).
     bool heat;
+    /// Columns n_contact_nodes, rigid_force_x, ... (a contact model on).
+    bool contact;
   };
 } // namespace dcmpm
 

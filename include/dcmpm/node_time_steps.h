@@ -59,12 +59,14 @@ namespace dcmpm
      * the axis u_r = 0, and S / r there would be large for no stiffness.
      */
     void
-    add_particle_stiffness(const BackgroundGrid<dim>        &grid,
-                           const Transfer<dim>              &transfer,
-                           const ParticleStore<dim>         &particles,
-                           const std::vector<double>        &wave_speed,
-                           const std::vector<unsigned char> &constrained,
-                           NodeFields<dim>                  &nodes) const;
+    add_particle_stiffness(
+      const BackgroundGrid<dim>        &grid,
+      const Transfer<dim>              &transfer,
+      const ParticleStore<dim>         &particles,
+      const std::vector<double>        &wave_speed,
+      const std::vector<unsigned char> &constrained,
+      NodeFields<dim>                  &nodes,
+      const std::vector<unsigned int>  *subset = nullptr) const;
 
     /**
      * After the P2G exchange: dt / dt_l = dt sqrt(K_l / m_l) / 2 at every

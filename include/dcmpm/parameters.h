@@ -275,6 +275,48 @@ namespace dcmpm
     visit(ParameterVisitor &visitor);
   };
 
+  /// How the velocity fields of the bodies interact (subsection "Contact").
+  enum class ContactModel
+  {
+    /// One velocity field for all bodies: bodies that share nodes stick.
+    none,
+    /// A field per body (or group); fields slide freely and separate.
+    frictionless,
+    /// As frictionless, with Coulomb friction.
+    friction
+  };
+
+  /// Subsection "Contact" (entries in source/contact.cc).
+  struct ContactParameters
+  {
+    ContactModel model = ContactModel::none;
+    /// Coulomb coefficient mu ('friction' only).
+    double friction_coefficient = 0.0;
+    /// Separation below which two fields at a node touch, in cell sizes.
+    double contact_distance = 0;
+
+    /// Declare or read the entries of this subsection (in the component's
+    /// own file, source/contact.cc).
+    void
+    visit(ParameterVisitor &visitor);
+  };
+
+  /// Subsection "Body <n>/Contact".
+  struct ContactBodyParameters
+  {
+    /// Empty: a field of its own; else bodies with the same name share one.
+    std::string group;
+    /// A rigid body: its particles move with the prescribed velocity.
+    bool rigid = false;
+    /// The rigid velocity, dim components separated by ';', in t.
+    std::string velocity = "0; 0; 0";
+
+    /// Declare or read the entries of this subsection (in the component's
+    /// own file, source/contact.cc).
+    void
+    visit(ParameterVisitor &visitor);
+  };
+
   /// Subsection "Body <n>".
   struct BodyParameters
   {
@@ -301,6 +343,8 @@ namespace dcmpm
     std::string constants;
     /// Subsection "Heat": what heat conduction needs of the body.
     HeatBodyParameters heat;
+    /// Subsection "Contact": the body's velocity field.
+    ContactBodyParameters contact;
 
     /// Declare or read the entries of this subsection (in the component's
     /// own file, source/bodies.cc).
@@ -410,6 +454,7 @@ namespace dcmpm
     ConsistentMassParameters    consistent_mass;
     BoundaryParameters          boundary;
     HeatConductionParameters    heat_conduction;
+    ContactParameters           contact;
     BodyForceParameters         body_force;
     std::vector<BodyParameters> bodies;
     OutputParameters            output;

@@ -3,6 +3,7 @@
 
 #include <dcmpm/background_grid.h>
 #include <dcmpm/boundary_conditions.h>
+#include <dcmpm/contact.h>
 #include <dcmpm/diagnostics.h>
 #include <dcmpm/distribution_coefficients.h>
 #include <dcmpm/heat_conduction.h>
@@ -155,6 +156,13 @@ namespace dcmpm
       return heat.get();
     }
 
+    /// The velocity fields of contact ('Contact/Model'), null for 'none'.
+    const Contact<dim> *
+    get_contact() const
+    {
+      return contact.get();
+    }
+
     /// The distribution coefficients of the last step.
     const DistributionCoefficients &
     get_coefficients() const
@@ -246,6 +254,8 @@ namespace dcmpm
     std::unique_ptr<NodeTimeSteps<dim>> node_time_steps;
     /// Heat conduction ('Heat conduction/Enabled' only).
     std::unique_ptr<HeatConduction<dim>> heat;
+    /// A velocity field per body and their contact ('Contact/Model').
+    std::unique_ptr<Contact<dim>> contact;
     /// BoundaryConditions::constrained_components() of the current mesh
     /// partition (for node_time_steps).
     std::vector<unsigned char>                  constrained_components;
@@ -304,10 +314,17 @@ namespace dcmpm
     void
     sum_particle_sums_over_processes();
 
-    /// The DCA's force distribution (eq. 18) when small nodes and their
-    /// neighbours lie on different processes.
+    /// The DCA's force distribution (eq. 18) of @p dca with the masses of
+    /// @p field when small nodes and their neighbours lie on different
+    /// processes.
     void
-    distribute_forces_across_processes(const SmallNodeTest &test);
+    distribute_forces_across_processes(const SmallNodeTest      &test,
+                                       DistributionCoefficients &dca,
+                                       NodeFields<dim>          &field);
+
+    /// Each body's fastest wave speed, the same on every process.
+    std::vector<double>
+    body_wave_speeds() const;
 
     void
     map_particles_to_grid();

@@ -40,12 +40,14 @@ namespace dcmpm
     /**
      * P2G: the lumped mass m_i (eq. 7), the momentum sum_p m_p u_p S_i
      * (eq. 13) and the internal force -sum_p v_p sigma_p grad S_i (eq. 5).
-     * @p nodes must be zero on entry.
+     * @p nodes must be zero on entry. With @p subset, only those
+     * particles (one velocity field of a contact run).
      */
     void
-    particles_to_grid(const BackgroundGrid<dim> &grid,
-                      const ParticleStore<dim>  &particles,
-                      NodeFields<dim>           &nodes) const;
+    particles_to_grid(const BackgroundGrid<dim>       &grid,
+                      const ParticleStore<dim>        &particles,
+                      NodeFields<dim>                 &nodes,
+                      const std::vector<unsigned int> *subset = nullptr) const;
 
     /// The particle sums of G2P that the energy bookkeeping needs.
     struct KineticSums
@@ -60,13 +62,18 @@ namespace dcmpm
      * G2P: u_p += sum_i (u_i^L - u_i^n) S_i(x_p^n) (eq. 10) and
      * x_p += dt/2 sum_i (u_i^L + u_i^n) S_i(x_p^n) (eq. 11): positions move
      * with the unweighted velocities. Returns the sums the energy
-     * bookkeeping needs.
+     * bookkeeping needs. With @p subset, only those particles; with
+     * @p position_velocity, the positions move with it in place of u_i^n
+     * (a contact field's corrected u^n).
      */
     KineticSums
-    grid_to_particles(const BackgroundGrid<dim> &grid,
-                      const NodeFields<dim>     &nodes,
-                      const double               dt,
-                      ParticleStore<dim>        &particles) const;
+    grid_to_particles(
+      const BackgroundGrid<dim>         &grid,
+      const NodeFields<dim>             &nodes,
+      const double                       dt,
+      ParticleStore<dim>                &particles,
+      const std::vector<unsigned int>   *subset            = nullptr,
+      const std::vector<Tensor<1, dim>> *position_velocity = nullptr) const;
 
     /// S_i(x_p) for particle @p p (nodes_per_cell values).
     const double *

@@ -125,23 +125,35 @@ namespace dcmpm
     nodes.pack_particle_sums(buffer, grid.n_nodes());
     grid.sum_over_processes(buffer.data(), nodes.n_particle_sum_components());
     nodes.unpack_particle_sums(buffer, grid.n_nodes());
+    // The velocity fields of contact: one exchange per field.
+    if (contact)
+      for (unsigned int k = 0; k < contact->n_fields(); ++k)
+        {
+          NodeFields<dim> &field = contact->field(k);
+          field.pack_particle_sums(buffer, grid.n_nodes());
+          grid.sum_over_processes(buffer.data(),
+                                  field.n_particle_sum_components());
+          field.unpack_particle_sums(buffer, grid.n_nodes());
+        }
   }
 
 
 
   template <int dim>
   void
-  Simulator<dim>::distribute_forces_across_processes(const SmallNodeTest &test)
+  Simulator<dim>::distribute_forces_across_processes(
+    const SmallNodeTest      &test,
+    DistributionCoefficients &dca,
+    NodeFields<dim>          &field)
   {
     // Each process distributes the forces of the small nodes it owns; what
     // that moves onto nodes of other processes is added there.
-    grid.update_ghosts(coefficients.mass_ratios().data(), 1);
-    coefficients.set_ghost_ratios(nodes.mass, test, grid.n_owned_nodes());
-    coefficients.distribute_forces(nodes.internal_force,
-                                   [&](std::vector<Tensor<1, dim>> &change) {
-                                     grid.sum_over_processes(&change[0][0],
-                                                             dim);
-                                   });
+    grid.update_ghosts(dca.mass_ratios().data(), 1);
+    dca.set_ghost_ratios(field.mass, test, grid.n_owned_nodes());
+    dca.distribute_forces(field.internal_force,
+                          [&](std::vector<Tensor<1, dim>> &change) {
+                            grid.sum_over_processes(&change[0][0], dim);
+                          });
   }
 
 
@@ -154,7 +166,9 @@ namespace dcmpm
   template void Simulator<dim>::rebuild_node_structures();          \
   template void Simulator<dim>::sum_particle_sums_over_processes(); \
   template void Simulator<dim>::distribute_forces_across_processes( \
-    const SmallNodeTest &);
+    const SmallNodeTest &,                                          \
+    DistributionCoefficients &,                                     \
+    NodeFields<dim> &);
   DCMPM_INSTANTIATE(1)
   DCMPM_INSTANTIATE(2)
   DCMPM_INSTANTIATE(3)

@@ -30,7 +30,8 @@ namespace dcmpm
                          probe_id >= 0,
                          communicator,
                          resumed ? progress.history_bytes : 0,
-                         heat != nullptr);
+                         heat != nullptr,
+                         contact != nullptr);
     std::unique_ptr<checkpoint::SignalHandlers> signal_handlers;
     if (parameters.checkpoint.write_on_signal)
       signal_handlers = std::make_unique<checkpoint::SignalHandlers>();

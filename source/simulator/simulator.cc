@@ -97,6 +97,15 @@ namespace dcmpm
       model->declare_particle_fields(particles);
     if (parameters.algorithm.automatic_small_mass_threshold)
       node_time_steps = std::make_unique<NodeTimeSteps<dim>>(nodes);
+    for (unsigned int b = 0; b < parameters.bodies.size(); ++b)
+      DCMPM_CHECK_INPUT(!parameters.bodies[b].contact.rigid ||
+                          parameters.contact.model != ContactModel::none,
+                        "Body " << b
+                                << "/Contact/Rigid = true needs a contact "
+                                   "model: set 'Contact/Model = "
+                                   "frictionless' or 'friction'.");
+    if (parameters.contact.model != ContactModel::none)
+      contact = std::make_unique<Contact<dim>>(parameters, nodes);
     constrained_components =
       boundary_conditions.constrained_components(grid.n_nodes());
     if (parameters.heat_conduction.enabled)
@@ -144,6 +153,8 @@ namespace dcmpm
     create_particles(parameters, grid, particles);
     for (unsigned int b = 0; b < materials.size(); ++b)
       materials[b]->initialize_particles(particles, b);
+    if (contact)
+      contact->initialize_particles(particles);
     if (heat)
       heat->initialize_particles(particles);
     // p4est's first partition balances cells; balance particles at once.
@@ -244,7 +255,16 @@ namespace dcmpm
       return std::numeric_limits<double>::infinity();
     double fastest = 0;
     for (unsigned int b = 0; b < materials.size(); ++b)
-      fastest = std::max(fastest, materials[b]->max_signal_speed(particles, b));
+      if (contact && contact->is_rigid(contact->field_of_body(b)))
+        {
+          // A rigid body carries no wave: only its speed counts.
+          for (unsigned int p = 0; p < particles.size(); ++p)
+            if (particles.body[p] == b)
+              fastest = std::max(fastest, particles.velocity[p].norm());
+        }
+      else
+        fastest =
+          std::max(fastest, materials[b]->max_signal_speed(particles, b));
     return grid.minimum_cell_size() /
            Utilities::MPI::max(fastest, communicator);
   }
@@ -292,10 +312,28 @@ namespace dcmpm
   void
   Simulator<dim>::update_record()
   {
-    record.smallest_mass_ratio =
-      Utilities::MPI::min(coefficients.smallest_mass_ratio(), communicator);
-    record.n_small_nodes =
-      Utilities::MPI::sum(coefficients.n_small_nodes(), communicator);
+    // With contact: the small nodes of the deformable fields, which the
+    // DCA treats (the total field's are not used).
+    double       smallest = coefficients.smallest_mass_ratio();
+    unsigned int n_small  = coefficients.n_small_nodes();
+    if (contact)
+      {
+        smallest = 1;
+        n_small  = 0;
+        for (unsigned int k = 0; k < contact->n_fields(); ++k)
+          if (!contact->is_rigid(k))
+            {
+              const DistributionCoefficients &dca = contact->coefficients(k);
+              smallest = std::min(smallest, dca.smallest_mass_ratio());
+              n_small += dca.n_small_nodes();
+            }
+        record.n_contact_nodes =
+          Utilities::MPI::sum(contact->n_contact_nodes(), communicator);
+        record.rigid_force =
+          Utilities::MPI::sum(contact->reaction_force(), communicator);
+      }
+    record.smallest_mass_ratio = Utilities::MPI::min(smallest, communicator);
+    record.n_small_nodes       = Utilities::MPI::sum(n_small, communicator);
     record.n_particles   = Utilities::MPI::sum(particles.size(), communicator);
     record.cg_iterations = mass_matrix->last_iterations();
     record.cg_residual   = mass_matrix->last_residual();

@@ -70,22 +70,22 @@ namespace dcmpm
     transfer.particles_to_grid(grid, particles, nodes);
     if (heat)
       heat->add_particle_sums(grid, transfer, particles, nodes);
+    // The stiffness bound of every node, from each body's fastest wave.
+    const std::vector<double> wave_speed =
+      node_time_steps ? body_wave_speeds() : std::vector<double>();
     if (node_time_steps)
-      {
-        // The stiffness bound of every node, from each body's fastest wave
-        // (the same on every process, so that the sums do not depend on
-        // the partition).
-        std::vector<double> local(materials.size()), wave_speed(local.size());
-        for (unsigned int b = 0; b < materials.size(); ++b)
-          local[b] = materials[b]->max_wave_speed(particles, b);
-        Utilities::MPI::max(local, communicator, wave_speed);
-        node_time_steps->add_particle_stiffness(grid,
-                                                transfer,
-                                                particles,
-                                                wave_speed,
-                                                constrained_components,
-                                                nodes);
-      }
+      node_time_steps->add_particle_stiffness(grid,
+                                              transfer,
+                                              particles,
+                                              wave_speed,
+                                              constrained_components,
+                                              nodes);
+    if (contact)
+      contact->map_particles_to_grid(grid,
+                                     transfer,
+                                     particles,
+                                     wave_speed,
+                                     constrained_components);
     if (n_processes > 1)
       sum_particle_sums_over_processes();
   }
@@ -114,7 +114,50 @@ namespace dcmpm
     if (n_processes == 1)
       coefficients.distribute_forces(nodes.internal_force);
     else
-      distribute_forces_across_processes(test);
+      distribute_forces_across_processes(test, coefficients, nodes);
+
+    // Contact: the DCA of every deformable field with its own node masses
+    // (eq. 18 per field), before the contact correction.
+    if (contact)
+      for (unsigned int k = 0; k < contact->n_fields(); ++k)
+        if (!contact->is_rigid(k))
+          {
+            NodeFields<dim>          &field = contact->field(k);
+            DistributionCoefficients &dca   = contact->coefficients(k);
+            const SmallNodeTest       field_test =
+              contact->time_steps(k) ?
+                      SmallNodeTest(
+                  contact->time_steps(k)->compute_ratios(last_time_step,
+                                                         field)) :
+                      SmallNodeTest(parameters.algorithm.small_mass_threshold);
+            dca.compute(field.mass,
+                        field.touched,
+                        grid.adjacency_offsets,
+                        grid.adjacency_indices,
+                        field_test,
+                        parameters.algorithm.small_mass_algorithm ==
+                          SmallMassAlgorithm::distribution_coefficients,
+                        grid.n_owned_nodes());
+            if (n_processes == 1)
+              dca.distribute_forces(field.internal_force);
+            else
+              distribute_forces_across_processes(field_test, dca, field);
+          }
+  }
+
+
+
+  template <int dim>
+  std::vector<double>
+  Simulator<dim>::body_wave_speeds() const
+  {
+    // The same on every process, so that the node sums do not depend on
+    // the partition.
+    std::vector<double> local(materials.size()), wave_speed(local.size());
+    for (unsigned int b = 0; b < materials.size(); ++b)
+      local[b] = materials[b]->max_wave_speed(particles, b);
+    Utilities::MPI::max(local, communicator, wave_speed);
+    return wave_speed;
   }
 
 
@@ -147,6 +190,8 @@ namespace dcmpm
                 nodes.external_force[i][d] = nodes.mass[i] * b[d];
             }
       }
+    if (contact)
+      contact->compute_node_velocities(boundary_conditions, time, nodes);
   }
 
 
@@ -156,8 +201,20 @@ namespace dcmpm
   Simulator<dim>::update_lagrangian_velocities(const double dt)
   {
     TimerOutput::Scope t(*timer, "4 mass solve: Lagrangian velocities");
-    mass_matrix->solve_lagrangian_velocities(nodes, dt);
-    boundary_conditions.apply(nodes.lagrangian_velocity);
+    if (contact)
+      // Per field, then the contact correction; the total field gets the
+      // centre-of-mass velocities.
+      external_work += Utilities::MPI::sum(
+        contact->update_lagrangian_velocities(boundary_conditions,
+                                              time,
+                                              dt,
+                                              nodes),
+        communicator);
+    else
+      {
+        mass_matrix->solve_lagrangian_velocities(nodes, dt);
+        boundary_conditions.apply(nodes.lagrangian_velocity);
+      }
 
     // Work of the body forces over the step with the mid-step velocity
     // (the third term of eq. 32), over the owned nodes of every process.
@@ -176,7 +233,10 @@ namespace dcmpm
   Simulator<dim>::update_particles(const double dt)
   {
     TimerOutput::Scope t(*timer, "5 grid to particles");
-    auto sums = transfer.grid_to_particles(grid, nodes, dt, particles);
+    auto               sums =
+      contact ?
+                      contact->grid_to_particles(grid, transfer, time, dt, particles) :
+                      transfer.grid_to_particles(grid, nodes, dt, particles);
     if (n_processes > 1)
       {
         double local[2] = {sums.change_squared, sums.old_times_new};
@@ -203,8 +263,10 @@ namespace dcmpm
       nodes.velocity_change[i] =
         nodes.lagrangian_velocity[i] - nodes.velocity[i];
     record.dissipation =
-      0.5 * (mass_matrix->energy_norm(nodes.velocity_change, nodes.mass) -
-             sums.change_squared);
+      0.5 *
+      ((contact ? contact->energy_norm_of_change(grid) :
+                  mass_matrix->energy_norm(nodes.velocity_change, nodes.mass)) -
+       sums.change_squared);
     record.cumulative_dissipation += record.dissipation;
   }
 
@@ -215,6 +277,33 @@ namespace dcmpm
   Simulator<dim>::update_stresses(const double dt)
   {
     TimerOutput::Scope t(*timer, "6 stress update");
+    if (contact)
+      {
+        // Each body from its own field's DC-weighted velocities; rigid
+        // bodies keep their stress.
+        for (unsigned int k = 0; k < contact->n_fields(); ++k)
+          {
+            if (contact->is_rigid(k))
+              continue;
+            NodeFields<dim> &field = contact->field(k);
+            contact->coefficients(k).weight_velocities(
+              field.lagrangian_velocity,
+              field.weighted_velocity);
+            if (n_processes > 1)
+              grid.update_ghosts(&field.weighted_velocity[0][0], dim);
+            const Material::StressUpdateData<dim> data{
+              grid,
+              transfer,
+              field,
+              dt,
+              transfer.is_axisymmetric(),
+              false};
+            for (unsigned int b = 0; b < materials.size(); ++b)
+              if (contact->field_of_body(b) == k)
+                materials[b]->update_stresses(data, b, particles);
+          }
+        return;
+      }
     coefficients.weight_velocities(nodes.lagrangian_velocity,
                                    nodes.weighted_velocity);
     // The owners weighted their nodes; the ghost copies follow.
@@ -315,7 +404,8 @@ namespace dcmpm
   template void Simulator<dim>::advance();                                  \
   template void Simulator<dim>::map_particles_to_grid();                    \
   template void Simulator<dim>::apply_distribution_coefficients();          \
-  template void Simulator<dim>::compute_node_velocities();                  \
+  template std::vector<double> Simulator<dim>::body_wave_speeds() const;    \
+  template void                Simulator<dim>::compute_node_velocities();   \
   template void Simulator<dim>::update_lagrangian_velocities(const double); \
   template void Simulator<dim>::update_particles(const double);             \
   template void Simulator<dim>::update_stresses(const double);              \

@@ -1,0 +1,81 @@
+// Checkpoints of a contact run: the block sliding on the rigid plane of
+// prm/contact_inclined_block.prm (Coulomb friction, a rigid field), 40
+// steps with a checkpoint every 10. A run resumed from the checkpoint of
+// step 20 ends in exactly the state of the uninterrupted one (particles,
+// energies, the rigid body's reaction force of the last step): the
+// velocity fields are rebuilt from the particles every step, so the
+// particles and the body-to-field map are the whole state.
+
+#include <dcmpm/simulator.h>
+
+#include <filesystem>
+
+#include "../tests.h"
+
+using namespace dcmpm;
+namespace fs = std::filesystem;
+
+namespace
+{
+  double
+  difference(const ParticleStore<2> &a, const ParticleStore<2> &b)
+  {
+    if (a.size() != b.size())
+      return 1e300;
+    double largest = 0;
+    for (unsigned int p = 0; p < a.size(); ++p)
+      largest = std::max({largest,
+                          a.position[p].distance(b.position[p]),
+                          (a.velocity[p] - b.velocity[p]).norm(),
+                          (a.stress[p] - b.stress[p]).norm()});
+    return largest;
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  initlog();
+
+  const std::string file = SOURCE_DIR "/../../prm/contact_inclined_block.prm";
+  const std::vector<std::string> settings = {
+    "Simulation/Maximum number of steps=40",
+    "Output/Directory=" + fs::absolute("results-contact").string(),
+    "Output/Overwrite=true",
+    "Output/Progress=false",
+    "Output/Write particles=false",
+    "Output/Write grid=false",
+    "Checkpoint/Interval (steps)=10"};
+  Simulator<2> reference(Parameters::read_file(file, settings));
+  reference.run();
+
+  fs::remove_all("results-resumed");
+  fs::copy("results-contact", "results-resumed", fs::copy_options::recursive);
+  std::vector<std::string> resume = settings;
+  resume.push_back("Output/Directory=" +
+                   fs::absolute("results-resumed").string());
+  resume.push_back(
+    "Checkpoint/Resume from=" +
+    fs::absolute("results-resumed/checkpoint-previous").string());
+  Simulator<2> resumed(Parameters::read_file(file, resume));
+  deallog << "resumed at step 20: "
+          << yes_no(resumed.is_resumed() && resumed.get_step() == 20)
+          << std::endl;
+  resumed.run();
+  const double state =
+    difference(reference.get_particles(), resumed.get_particles());
+  const double energy =
+    std::abs(reference.get_energies().total() - resumed.get_energies().total());
+  const double force = (reference.get_step_record().rigid_force -
+                        resumed.get_step_record().rigid_force)
+                         .norm();
+  std::cout << "particle difference " << state << ", energy difference "
+            << energy << ", force difference " << force << ", force "
+            << reference.get_step_record().rigid_force << std::endl;
+  deallog << "the resumed run ends in the same state (exactly): "
+          << yes_no(resumed.get_step() == 40 && state == 0 && energy == 0 &&
+                    force == 0 &&
+                    reference.get_step_record().rigid_force.norm() > 0)
+          << std::endl;
+}

@@ -1,0 +1,127 @@
+// Two elastic disks colliding head-on along their line of centres
+// (prm/contact_two_disks.prm: E = 1e5, v / c = 0.01, a 40 x 20 mesh), up to
+// t = 1.2, with frictionless contact and with one velocity field ('none'):
+//  - contact: the total momentum stays zero (1e-12 of one disk's
+//    momentum): the corrections of the two fields are equal and opposite;
+//    the disks meet (at the nodes both reach, up to two cells apart: the
+//    centres come closer than 0.4 + 2 h) and rebound; the contact never pulls:
+//    disk 0's momentum along the line of centres never grows (no step adds
+//    1e-12 of its initial value); no energy is created;
+//  - disk 0 leaves with the speed of an elastic collision of equal masses,
+//    0.1, within 10 %: measured 0.915 (the single field: 0.952); the
+//    energy lost is the lumped-mass dissipation of the waves the impact
+//    starts and the node-wise correction, perfectly plastic where it acts
+//    (doc/contact.md): not the 2 % the elastic solution would allow;
+//  - one field: the disks pull on each other across their common nodes
+//    while they separate (disk 0's momentum along the line grows by more
+//    than 0.1 % of its initial value in all), which contact removes.
+// Measured numbers go to stdout.
+
+#include <dcmpm/simulator.h>
+
+#include <iostream>
+
+#include "../tests.h"
+
+using namespace dcmpm;
+
+namespace
+{
+  // Mass-weighted centre and velocity of body b.
+  std::pair<Point<2>, Tensor<1, 2>>
+  centre_and_velocity(const ParticleStore<2> &particles, const unsigned int b)
+  {
+    Point<2>     x;
+    Tensor<1, 2> u;
+    double       m = 0;
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      if (particles.body[p] == b)
+        {
+          x += particles.mass[p] * particles.position[p];
+          u += particles.mass[p] * particles.velocity[p];
+          m += particles.mass[p];
+        }
+    return {x / m, u / m};
+  }
+
+  struct Result
+  {
+    double       largest_momentum = 0;
+    double       pull             = 0;
+    double       largest_pull     = 0;
+    double       closest          = 1;
+    Tensor<1, 2> u0;
+    double       energy_ratio      = 0;
+    unsigned int max_contact_nodes = 0;
+    double       disk_momentum     = 0;
+  };
+
+  Result
+  run(const std::string &model)
+  {
+    Simulator<2> simulator(
+      Parameters::read_file(SOURCE_DIR "/../../prm/contact_two_disks.prm",
+                            {"Contact/Model=" + model,
+                             "Output/Write particles=false",
+                             "Output/Write grid=false"}));
+    Result             r;
+    const double       e0 = simulator.get_energies().total();
+    const Tensor<1, 2> e({1, 0});
+    double p_old = centre_and_velocity(simulator.get_particles(), 0).second *
+                   e * 0.5 * simulator.get_energies().mass;
+    r.disk_momentum = p_old;
+    while (!simulator.finished())
+      {
+        simulator.advance();
+        r.largest_momentum  = std::max(r.largest_momentum,
+                                      simulator.get_energies().momentum.norm());
+        const auto [x0, u0] = centre_and_velocity(simulator.get_particles(), 0);
+        const auto [x1, u1] = centre_and_velocity(simulator.get_particles(), 1);
+        (void)u1;
+        r.closest      = std::min(r.closest, x0.distance(x1));
+        const double p = u0 * e * 0.5 * simulator.get_energies().mass;
+        r.pull += std::max(0.0, p - p_old);
+        r.largest_pull = std::max(r.largest_pull, p - p_old);
+        p_old          = p;
+        r.u0           = u0;
+        r.max_contact_nodes =
+          std::max(r.max_contact_nodes,
+                   simulator.get_step_record().n_contact_nodes);
+      }
+    r.energy_ratio = simulator.get_energies().total() / e0;
+    std::cout << model << ": largest |p| / disk momentum "
+              << r.largest_momentum / r.disk_momentum << ", closest "
+              << r.closest << ", final u0 " << r.u0 << ", pull / p0 "
+              << r.pull / r.disk_momentum << ", largest step pull / p0 "
+              << r.largest_pull / r.disk_momentum << ", energy ratio "
+              << r.energy_ratio << ", most contact nodes "
+              << r.max_contact_nodes << std::endl;
+    return r;
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  initlog();
+
+  const Result       c       = run("frictionless");
+  const Tensor<1, 2> rebound = Tensor<1, 2>({-0.1, 0});
+  const double       speed   = rebound.norm();
+  deallog << "contact: total momentum stays zero (1e-12): "
+          << yes_no(c.largest_momentum < 1e-12 * c.disk_momentum) << std::endl;
+  // Fields meet at the nodes both reach: up to two cells (0.1) apart.
+  deallog << "contact: the disks meet (centres closer than 0.4 + 2 h): "
+          << yes_no(c.closest < 0.5 && c.max_contact_nodes > 0) << std::endl;
+  deallog << "contact: disk 0 leaves at -0.1 within 10 %: "
+          << yes_no((c.u0 - rebound).norm() < 0.10 * speed) << std::endl;
+  deallog << "contact: never pulls (no step adds 1e-12 of p0): "
+          << yes_no(c.largest_pull <= 1e-12 * c.disk_momentum) << std::endl;
+  deallog << "contact: no energy is created (1e-6): "
+          << yes_no(c.energy_ratio < 1 + 1e-6) << std::endl;
+
+  const Result s = run("none");
+  deallog << "one field: the disks pull on each other (> 0.1 % of p0): "
+          << yes_no(s.pull > 0.001 * s.disk_momentum) << std::endl;
+}
