@@ -506,14 +506,14 @@ namespace dcmpm
         // u^L included (each field's particles carry exactly the field's
         // momentum); the positions move with the corrected u^n.
         const NodeFields<dim> &f = *fields[k];
-        const auto             field_sums = transfer.grid_to_particles(
-          grid,
-          f,
-          dt,
-          particles,
-          &particle_lists[k],
-          &f.template field<Tensor<1, dim>>(
-            f.field_index("corrected_velocity")));
+        const auto             field_sums =
+          transfer.grid_to_particles(grid,
+                                     f,
+                                     dt,
+                                     particles,
+                                     &particle_lists[k],
+                                     &f.template field<Tensor<1, dim>>(
+                                       f.field_index("corrected_velocity")));
         sums.change_squared += field_sums.change_squared;
         sums.old_times_new += field_sums.old_times_new;
       }

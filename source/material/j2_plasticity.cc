@@ -315,9 +315,17 @@ namespace dcmpm
     J2Plasticity<dim>::particle_wave_speed(const ParticleStore<dim> &particles,
                                            const unsigned int        p) const
     {
-      // The current wave speed, at the particle's J = v rho_0 / m.
-      return integrator.wave_speed(particles.volume[p] * integrator.density /
-                                   particles.mass[p]);
+      // The current wave speed, at the particle's J = v rho_0 / m. A fully
+      // damaged particle carries no tension: expanded (J > 1) it is a
+      // fragment cloud whose pressure stays zero, not a solid whose
+      // tension modulus J K_0 grows with J (in Example 3 the plate's spall
+      // reached J = 58 and cut the CFL step a hundredfold); its wave speed
+      // is that at J = 1.
+      double J = particles.volume[p] * integrator.density / particles.mass[p];
+      if (integrator.damage.enabled &&
+          particles.template field<double>(damage_field)[p] >= 1)
+        J = std::min(J, 1.0);
+      return integrator.wave_speed(J);
     }
 
 

@@ -1,0 +1,59 @@
+#!/bin/bash
+# The paper's Example 3 (doc/example_3.md): prm/paper_example_3_rod.prm
+#  - with the DCA at the CFL-0.5 step on two meshes (0.5 and 0.25 mm),
+#  - without the DCA at the same step (the stability monitor stops it),
+#  - without the DCA at fixed steps of 1/2, 1/4, 1/8 of the CFL-0.5 step
+#    to 70 us (the largest that gets there),
+#  - the coarse case on 2 MPI processes (wall time),
+# then doc/example_3/report.py for the plots and the position table.
+#   doc/example_3/run.sh BUILD_DIR [WORK_DIR]
+# (about 15 minutes on two cores with a Release build).
+set -eu
+build=$(cd "$1" && pwd)
+work=${2:-$PWD/example-3-runs}
+here=$(cd "$(dirname "$0")" && pwd)
+prm=$here/../../prm/paper_example_3_rod.prm
+mkdir -p "$work"
+cd "$work"
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+run() { # NAME [--set ...]...: run, keep the log, print the summary line
+  local name=$1
+  shift
+  local status=0
+  local start=$(date +%s.%N) end
+  "$build/dcmpm" "$prm" --set "Output/Directory=$work/$name" \
+    --set "Output/Write particles=false" --set "Output/Write grid=false" \
+    --overwrite "$@" > "$name.log" 2>&1 || status=$?
+  end=$(date +%s.%N)
+  echo "$name: exit $status, wall $(awk "BEGIN { print $end - $start }") s;" \
+    "$(grep -E '^(Finished|dcmpm: unstable)' "$name.log" | cut -c1-160)"
+}
+tables="Output/Output interval=2e-6"
+# ONLY_SHORT=1: skip the two long runs (kept from an earlier call).
+if [ -z "${ONLY_SHORT:-}" ]; then
+  run coarse --set "$tables"
+  run fine --set "$tables" --set "Mesh/Subdivisions=120, 440"
+  run coarse_without_dca --set "Algorithm/Small mass algorithm=none" \
+    --set "Output/Output interval=0"
+fi
+# Fixed steps of 1/2, 1/4, ... of the first CFL-0.5 step (history.csv of
+# the coarse run), to 70 us, until one gets there.
+dt=$(awk -F, 'NR == 3 { print $3 }' coarse/history.csv)
+for k in 2 4 8; do
+  name=coarse_without_dca_dt_over_$k
+  run $name --set "Algorithm/Small mass algorithm=none" \
+    --set "Output/Output interval=0" --set "Simulation/Time step mode=fixed" \
+    --set "Simulation/Time step=$(awk "BEGIN { print $dt / $k }")"
+  grep -q '^Finished' $name.log && break
+done
+start=$(date +%s.%N)
+mpirun -np 2 "$build/dcmpm" "$prm" --set "Output/Directory=$work/coarse_2" \
+  --set "Output/Write particles=false" --set "Output/Write grid=false" \
+  --set "Output/Output interval=0" --overwrite > coarse_2.log 2>&1
+echo "coarse on 2 processes: wall $(awk "BEGIN { print $(date +%s.%N) - $start }") s;" \
+  "$(grep -E '^Finished' coarse_2.log | cut -c1-160)"
+/usr/bin/python3 "$here/report.py" "$work" "cells 0.5 mm=$work/coarse" \
+  "cells 0.25 mm=$work/fine" > positions.csv
+echo "smallest node-mass ratio (coarse, with DCA):" \
+  "$(awk -F, 'NR > 1 { if (m == "" || $11 < m) m = $11 } END { print m }' coarse/history.csv)"
+echo "positions: $work/positions.csv; plots: $work/example_3_*.png"
