@@ -192,6 +192,51 @@ def table(rows, header=False):
     return "\n".join(lines)
 
 
+def example_3_section(positions_csv):
+    """Section 9 from doc/example_3/positions.csv (written by
+    doc/example_3/run.sh, not by run_all.sh: the runs take 15 minutes):
+    returns (aims met, markdown)."""
+    with open(positions_csv) as f:
+        rows = [r for r in csv.reader(f)]
+    header, rows = rows[0], [[float(x) for x in r] for r in rows[1:]]
+    coarse_nose, coarse_tail, fine_nose, fine_tail, tate_nose, tate_tail = (
+        [r[k] for r in rows] for k in range(1, 7))
+    t = [r[0] for r in rows]
+    before = [k for k in range(len(t)) if t[k] <= 50]
+    mesh = max(max(abs(coarse_nose[k] - fine_nose[k]),
+                   abs(coarse_tail[k] - fine_tail[k])) for k in before)
+    model = max(max(abs(coarse_nose[k] - tate_nose[k]),
+                    abs(coarse_tail[k] - tate_tail[k])) for k in before)
+    ok = mesh < 1.0 and model < 2.5
+    lines = table([["t (us)", "nose 0.5 mm", "nose 0.25 mm", "nose Tate",
+                    "tail 0.5 mm", "tail 0.25 mm", "tail Tate"]] +
+                  [["%g" % t[k], "%.2f" % coarse_nose[k],
+                    "%.2f" % fine_nose[k], "%.2f" % tate_nose[k],
+                    "%.2f" % coarse_tail[k], "%.2f" % fine_tail[k],
+                    "%.2f" % tate_tail[k]]
+                   for k in range(0, len(t), 5)], header=True)
+    md = """## 9. Paper Example 3: a tungsten rod into armor steel
+
+`prm/paper_example_3_rod.prm`, run by `doc/example_3/run.sh` (its
+choices, sources, the runs without the DCA and the wall times:
+[example_3.md](example_3.md)): a tungsten alloy rod, 50 mm long, 5 mm
+across, at 1.7 km/s into 49.5 mm of 4340 steel, axisymmetric, a velocity
+field per body with frictionless contact, cells of 0.5 and 0.25 mm, to
+70 us. Nose and tail (z in mm, the plate between 0 and 49.5) against the
+Alekseevskii-Tate model (`doc/example_3/tate.py`):
+
+""" + lines + """
+
+Up to 50 us (before the rod's remnant leaves the plate's back) the two
+meshes differ by at most %.2f mm (aim: below 1 mm) and the coarse run
+from the model by at most %.2f mm (aim: below 2.5 mm) - %s.
+
+![nose and tail](example_3/figures/example_3_positions.png)
+![deformed rod and plate](example_3/figures/example_3_deformed.png)
+""" % (mesh, model, "meets the aims" if ok else "**misses the aims**")
+    return ok, md
+
+
 def main(results, figures, markdown):
     os.makedirs(figures, exist_ok=True)
     fig_rel = os.path.relpath(figures, os.path.dirname(markdown))
@@ -797,6 +842,13 @@ h) dt_full (the dotted line).
        "meets the aim" if ok_u_dca else "**misses the aim**"))
     figure("heat_time_scale.png", "conduction time scale")
 
+    # --------------------------------------------------------- example 3
+    ok9, md9 = example_3_section(os.path.join(
+        os.path.dirname(os.path.abspath(__file__)), "..", "example_3",
+        "positions.csv"))
+    summary.append(("9. Example 3, rod into armor steel", ok9))
+    md.append(md9)
+
     # ---------------------------------------------------------------- end
     md.insert(1, "## Summary\n\n| case | every aim met |\n|---|---|\n" +
               "\n".join("| %s | %s |" % (name, yes(ok))
@@ -810,7 +862,10 @@ unstable run without), `disk_period` (two periods with and without DCA),
 `time_scale_block` (the stable step at two distances, with and without
 DCA), `bar_stable_step` (the finder's ratio on the bar), and
 `axisymmetric_ring` (hoop-stress rate and ring volumes of the
-axisymmetric formulation against closed-form values).
+axisymmetric formulation against closed-form values); in tests/contact/,
+`example_3_short` (the first 20 us of Example 3: the nose speed against
+the Alekseevskii-Tate balance) and the contact checks of
+[contact.md](contact.md).
 """)
     with open(markdown, "w") as out:
         out.write("\n".join(md))
