@@ -3,7 +3,7 @@
 #  - with the DCA at the CFL-0.5 step on two meshes (0.5 and 0.25 mm),
 #  - without the DCA at the same step (the stability monitor stops it),
 #  - without the DCA at fixed steps of 1/2, 1/4, 1/8 of the CFL-0.5 step
-#    to 70 us (the largest that gets there),
+#    to 70 us (the largest that gets there; its positions are plotted),
 #  - the coarse case on 2 MPI processes (wall time),
 # then doc/example_3/report.py for the plots and the position table.
 #   doc/example_3/run.sh BUILD_DIR [WORK_DIR]
@@ -36,15 +36,19 @@ if [ -z "${ONLY_SHORT:-}" ]; then
   run coarse_without_dca --set "Algorithm/Small mass algorithm=none" \
     --set "Output/Output interval=0"
 fi
-# Fixed steps of 1/2, 1/4, ... of the first CFL-0.5 step (history.csv of
-# the coarse run), to 70 us, until one gets there.
+# Fixed steps of 1/2, 1/4, ... of the CFL-0.5 step at step 10 (the second
+# row of the coarse run's history.csv), to 70 us, until one gets there.
 dt=$(awk -F, 'NR == 3 { print $3 }' coarse/history.csv)
+stable=""
 for k in 2 4 8; do
   name=coarse_without_dca_dt_over_$k
-  run $name --set "Algorithm/Small mass algorithm=none" \
-    --set "Output/Output interval=0" --set "Simulation/Time step mode=fixed" \
+  run $name --set "Algorithm/Small mass algorithm=none" --set "$tables" \
+    --set "Simulation/Time step mode=fixed" \
     --set "Simulation/Time step=$(awk "BEGIN { print $dt / $k }")"
-  grep -q '^Finished' $name.log && break
+  if grep -q '^Finished' $name.log; then
+    stable="no DCA, dt over $k=$work/$name"
+    break
+  fi
 done
 start=$(date +%s.%N)
 mpirun -np 2 "$build/dcmpm" "$prm" --set "Output/Directory=$work/coarse_2" \
@@ -53,7 +57,7 @@ mpirun -np 2 "$build/dcmpm" "$prm" --set "Output/Directory=$work/coarse_2" \
 echo "coarse on 2 processes: wall $(awk "BEGIN { print $(date +%s.%N) - $start }") s;" \
   "$(grep -E '^Finished' coarse_2.log | cut -c1-160)"
 /usr/bin/python3 "$here/report.py" "$work" "cells 0.5 mm=$work/coarse" \
-  "cells 0.25 mm=$work/fine" > positions.csv
+  "cells 0.25 mm=$work/fine" ${stable:+"$stable"} > positions.csv
 echo "smallest node-mass ratio (coarse, with DCA):" \
   "$(awk -F, 'NR > 1 { if (m == "" || $11 < m) m = $11 } END { print m }' coarse/history.csv)"
 echo "positions: $work/positions.csv; plots: $work/example_3_*.png"

@@ -198,9 +198,11 @@ def example_3_section(positions_csv):
     returns (aims met, markdown)."""
     with open(positions_csv) as f:
         rows = [r for r in csv.reader(f)]
-    header, rows = rows[0], [[float(x) for x in r] for r in rows[1:]]
+    rows = [[float(x) if x else float("nan") for x in r] for r in rows[1:]]
+    # Columns: time, then nose and tail of each run (coarse, fine, maybe
+    # the run without the DCA), the model's last.
     coarse_nose, coarse_tail, fine_nose, fine_tail, tate_nose, tate_tail = (
-        [r[k] for r in rows] for k in range(1, 7))
+        [r[k] for r in rows] for k in (1, 2, 3, 4, -2, -1))
     t = [r[0] for r in rows]
     before = [k for k in range(len(t)) if t[k] <= 50]
     mesh = max(max(abs(coarse_nose[k] - fine_nose[k]),

@@ -21,29 +21,13 @@
 
 #include <iostream>
 
+#include "../body_motion.h"
 #include "../tests.h"
 
 using namespace dcmpm;
 
 namespace
 {
-  // Mass-weighted centre and velocity of body b.
-  std::pair<Point<2>, Tensor<1, 2>>
-  centre_and_velocity(const ParticleStore<2> &particles, const unsigned int b)
-  {
-    Point<2>     x;
-    Tensor<1, 2> u;
-    double       m = 0;
-    for (unsigned int p = 0; p < particles.size(); ++p)
-      if (particles.body[p] == b)
-        {
-          x += particles.mass[p] * particles.position[p];
-          u += particles.mass[p] * particles.velocity[p];
-          m += particles.mass[p];
-        }
-    return {x / m, u / m};
-  }
-
   struct Result
   {
     double       largest_momentum = 0;
