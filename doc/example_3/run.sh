@@ -46,7 +46,7 @@ for k in 2 4 8; do
     --set "Simulation/Time step mode=fixed" \
     --set "Simulation/Time step=$(awk "BEGIN { print $dt / $k }")"
   if grep -q '^Finished' $name.log; then
-    stable="no DCA, dt over $k=$work/$name"
+    stable="no DCA at dt over $k=$work/$name"
     break
   fi
 done
