@@ -99,7 +99,8 @@ namespace
             std::size_t       &bytes_per_particle,
             const bool         plastic    = false,
             const std::string &threshold  = "auto",
-            const bool         conduction = false)
+            const bool         conduction = false,
+            const bool         contact    = false)
   {
     // The J2 case: Johnson-Cook constants scaled to the problem's stresses
     // (about E v / c = 3e3 Pa after many steps, 15 Pa after the quick
@@ -133,15 +134,27 @@ namespace
         << "\n  set Small mass threshold = " << threshold << "\nend\n"
         << "subsection Body 0\n  set Region = box\n"
         << "  set Box lower corner = 0.25, 0.25, 0.25\n"
-        << "  set Box upper corner = 0.75, 0.75, 0.75\n"
+        << "  set Box upper corner = " << (contact ? "0.5" : "0.75")
+        << ", 0.75, 0.75\n"
         << "  set Particles per cell per direction = 2\n"
         << "  set Density = " << density
         << "\n  set Initial velocity = 0.1 * sin(3.14 * x); 0; 0"
         << (conduction ? "\n  subsection Heat\n    set Conductivity = 1e-6"
                          "\n    set Initial temperature = x\n  end" :
                          "")
-        << material
-        << (conduction ?
+        << material;
+    // The contact case: the same block as two bodies meeting at x = 0.5,
+    // a velocity field each, frictionless contact.
+    if (contact)
+      prm << "subsection Contact\n  set Model = frictionless\nend\n"
+          << "subsection Bodies\n  set Number of bodies = 2\nend\n"
+          << "subsection Body 1\n  set Region = box\n"
+          << "  set Box lower corner = 0.5, 0.25, 0.25\n"
+          << "  set Box upper corner = 0.75, 0.75, 0.75\n"
+          << "  set Particles per cell per direction = 2\n"
+          << "  set Density = " << density
+          << "\n  set Initial velocity = 0.1 * sin(3.14 * x); 0; 0" << material;
+    prm << (conduction ?
               "subsection Heat conduction\n  set Enabled = true\nend\n" :
               "")
         << "subsection Output\n  set Progress = false\nend\n";
@@ -618,6 +631,22 @@ namespace
               << " particle-steps/s; heat conduction costs " << std::fixed
               << std::setprecision(1) << 100 * (dca.rate() / heated.rate() - 1)
               << " %\n"
+              << std::defaultfloat << std::setprecision(3);
+    // Contact on top: two bodies, a velocity field each.
+    std::size_t  contact_bytes = 0;
+    const Result touching      = run_dcmpm<dim>(cells,
+                                           steps,
+                                           distortion,
+                                           true,
+                                           contact_bytes,
+                                           false,
+                                           "auto",
+                                           false,
+                                           true);
+    std::cout << "  dcmpm (DCA, contact)  " << touching.rate()
+              << " particle-steps/s; two fields and contact cost " << std::fixed
+              << std::setprecision(1)
+              << 100 * (dca.rate() / touching.rate() - 1) << " %\n"
               << std::defaultfloat << std::setprecision(3);
     std::cout << "  dcmpm (DCA, 0.04)     " << fixed.rate()
               << " particle-steps/s; auto threshold costs " << std::fixed
