@@ -72,10 +72,11 @@ namespace dcmpm
     const bool automatic = parameters.algorithm.automatic_small_mass_threshold;
     for (unsigned int k = 0; k < fields.size(); ++k)
       {
-        // The second field of the mass gradients sum_p m_p grad S_i and the
-        // corrected u^n (positions move with it; the particle velocity
-        // increment is taken from the uncorrected one, so that each
-        // particle receives the whole contact impulse of its field).
+        // Beyond the core fields: the mass gradient sum_p m_p grad S_i (the
+        // normals), the moment below, and the corrected u^n (the positions
+        // move with it; the particle velocity increment is taken from the
+        // uncorrected one, so that each particle receives the whole
+        // contact impulse of its field).
         gradient_field.push_back(
           fields[k]->template declare_field<Tensor<1, dim>>(
             "mass_gradient",
