@@ -67,25 +67,45 @@ namespace dcmpm
     TimerOutput::Scope t(*timer, "1 particles to grid");
     nodes.reinit(grid.n_nodes());
     transfer.evaluate_shape_functions(grid, particles);
-    transfer.particles_to_grid(grid, particles, nodes);
-    if (heat)
-      heat->add_particle_sums(grid, transfer, particles, nodes);
     // The stiffness bound of every node, from each body's fastest wave.
     const std::vector<double> wave_speed =
       node_time_steps ? body_wave_speeds() : std::vector<double>();
-    if (node_time_steps)
-      node_time_steps->add_particle_stiffness(grid,
-                                              transfer,
-                                              particles,
-                                              wave_speed,
-                                              constrained_components,
-                                              nodes);
     if (contact)
-      contact->map_particles_to_grid(grid,
-                                     transfer,
-                                     particles,
-                                     wave_speed,
-                                     constrained_components);
+      {
+        // P2G per field; the total field is their sum (no second pass
+        // over the particles). Its own small-node test is not used with
+        // contact (the fields' are), so it gets no stiffness bounds.
+        contact->map_particles_to_grid(grid,
+                                       transfer,
+                                       particles,
+                                       wave_speed,
+                                       constrained_components);
+        for (unsigned int k = 0; k < contact->n_fields(); ++k)
+          {
+            const NodeFields<dim> &field = contact->field(k);
+            for (unsigned int i = 0; i < grid.n_nodes(); ++i)
+              if (field.touched[i])
+                {
+                  nodes.mass[i] += field.mass[i];
+                  nodes.touched[i] = 1;
+                  nodes.momentum[i] += field.momentum[i];
+                  nodes.internal_force[i] += field.internal_force[i];
+                }
+          }
+      }
+    else
+      {
+        transfer.particles_to_grid(grid, particles, nodes);
+        if (node_time_steps)
+          node_time_steps->add_particle_stiffness(grid,
+                                                  transfer,
+                                                  particles,
+                                                  wave_speed,
+                                                  constrained_components,
+                                                  nodes);
+      }
+    if (heat)
+      heat->add_particle_sums(grid, transfer, particles, nodes);
     if (n_processes > 1)
       sum_particle_sums_over_processes();
   }
