@@ -115,9 +115,8 @@ namespace dcmpm
           u_mean += N[v] * (uL + u_position[i]);
         }
       sums.change_squared += particles.mass[p] * du.norm_square();
-      sums.old_times_new +=
-        particles.mass[p] *
-        (particles.velocity[p] * (particles.velocity[p] + du));
+      sums.old_times_new += particles.mass[p] * (particles.velocity[p] *
+                                                 (particles.velocity[p] + du));
       particles.velocity[p] += du;
       particles.position[p] += (0.5 * dt) * u_mean;
     };
