@@ -20,6 +20,20 @@ if(DCMPM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Release builds are compiled for the machine that builds them (AVX2/AVX-512
+# where it has them: wider vector registers for the particle loops).
+# -ffp-contract=off keeps a * b + c from becoming a fused multiply-add, so
+# the results stay bitwise those of a portable (or Debug) build. Turn off
+# for binaries that must run on other machines.
+option(DCMPM_NATIVE "Release: compile with -march=native" ON)
+if(DCMPM_NATIVE AND CMAKE_BUILD_TYPE STREQUAL "Release")
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native DCMPM_HAVE_MARCH_NATIVE)
+  if(DCMPM_HAVE_MARCH_NATIVE)
+    add_compile_options(-march=native -ffp-contract=off)
+  endif()
+endif()
+
 # The library: everything but main.cc, so that tests and benchmarks link it.
 file(GLOB_RECURSE DCMPM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/*.cc)
 list(REMOVE_ITEM DCMPM_SOURCES ${CMAKE_SOURCE_DIR}/source/main.cc)

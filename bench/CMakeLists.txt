@@ -2,11 +2,12 @@
 # deal.II ParticleHandler implementation (see doc/performance.md). Build it
 # in Release: cmake -DCMAKE_BUILD_TYPE=Release.
 add_executable(dcmpm_bench ${CMAKE_CURRENT_SOURCE_DIR}/dcmpm_bench.cc
-                           ${CMAKE_CURRENT_SOURCE_DIR}/hand_written_native.cc)
+                           ${CMAKE_CURRENT_SOURCE_DIR}/plain_array_limit.cc)
 deal_ii_setup_target(dcmpm_bench)
 target_link_libraries(dcmpm_bench dcmpm_lib)
-# The plain-array limit: the same loop as the one dcmpm_bench.cc compiles
-# with deal.II's flags, compiled as well as this compiler can for this
-# machine (the option comes after deal.II's -O2 and wins).
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/hand_written_native.cc
+# The plain-array limit (plain_array_limit.h: structure of arrays, weights
+# on the fly, two fused particle passes), compiled as well as this
+# compiler can for this machine (the option comes after deal.II's -O2 and
+# wins).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/plain_array_limit.cc
   PROPERTIES COMPILE_OPTIONS "-O3;-march=native")

@@ -1,10 +1,11 @@
 // dcmpm_bench: the cost of a dcmpm time step, side by side with two
 // references run by the same executable on the same problems:
-//  1. a minimal hand-written loop of the same arithmetic (structure of
-//     arrays, linear hat functions on a uniform grid, no mesh library, no
-//     DCA; bench/hand_written.h), compiled once with deal.II's flags as
-//     dcmpm is and once with -O3 -march=native: the plain-array limit for
-//     this step;
+//  1. hand-written loops of the same arithmetic (linear hat functions on a
+//     uniform grid, no mesh library, no DCA): a straightforward one
+//     compiled with deal.II's flags as dcmpm is (bench/hand_written.h) and
+//     the plain-array limit, written for speed and compiled with -O3
+//     -march=native (bench/plain_array_limit.h), also without the spin
+//     term and F as issue 18 measured it;
 //  2. the same step on deal.II's Particles::ParticleHandler with
 //     FEPointEvaluation, written the way deal.II's tutorials would.
 // Problems (doc/performance.md): elastic, E = 1e6, nu = 0.3, rho = 1000,
@@ -13,7 +14,9 @@
 // 2^dim particles per cell; the 2D problem on a perturbed mesh; and the
 // Cartesian problems with J2 plasticity and Johnson-Cook hardening.
 //
-//   dcmpm_bench [quick]     ("quick": a tenth of the steps, for a smoke test)
+//   dcmpm_bench [quick] [2d] [3d] [perturbed] [plastic]
+//   ("quick": a tenth of the steps, for a smoke test; the problems named,
+//   all when none is)
 
 #include <dcmpm/particle_store.h>
 #include <dcmpm/simulator.h>
@@ -37,8 +40,10 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <set>
 
 #include "hand_written.h"
+#include "plain_array_limit.h"
 
 using namespace dealii;
 
@@ -62,6 +67,8 @@ namespace
     /// Of the J2 runs: the fraction of particles with eps_p > 0 at the end.
     double                        yielded_fraction = 0;
     std::map<std::string, double> phases;
+    /// Of the hand-written loops: sum_p |x_p| + |u_p| after the last step.
+    double checksum = 0;
     /// Wall time from the parameter text to a simulator ready to step
     /// (mesh, DoFs, the grid's caches, the particles).
     double setup_seconds = 0;
@@ -195,6 +202,7 @@ namespace
         loop.step(time_step(cells));
         result.add_step(timer.wall_time(), loop.size());
       }
+    result.checksum = loop.checksum();
     return result;
   }
 
@@ -480,17 +488,42 @@ namespace
                   << " bytes/particle); dcmpm / hand-written = " << std::fixed
                   << std::setprecision(2) << dca.rate() / hand.rate() << '\n'
                   << std::defaultfloat << std::setprecision(3);
-        // The same loop compiled with -O3 -march=native: the limit.
-        Result native;
+        // The plain-array limit, with dcmpm's arithmetic (it must compute
+        // the hand-written loop's step: the checksums agree) and without
+        // the spin term and F.
+        Result limit, lower;
         for (const double seconds :
-             bench::native_step_seconds<dim>(cells, steps))
-          native.add_step(seconds, hand.particles);
-        std::cout << "  plain-array limit     " << native.rate()
-                  << " particle-steps/s (the hand-written loop, -O3 "
-                     "-march=native); dcmpm / limit = "
-                  << std::fixed << std::setprecision(2)
-                  << dca.rate() / native.rate() << '\n'
-                  << std::defaultfloat << std::setprecision(3);
+             bench::limit_step_seconds<dim, bench::Variant::dcmpm_arithmetic>(
+               cells,
+               steps,
+               limit.checksum))
+          limit.add_step(seconds, hand.particles);
+        for (const double seconds :
+             bench::limit_step_seconds<dim, bench::Variant::issue_18>(
+               cells,
+               steps,
+               lower.checksum))
+          lower.add_step(seconds, hand.particles);
+        std::cout
+          << "  plain-array limit     " << limit.rate()
+          << " particle-steps/s (SoA, weights on the fly, two fused "
+             "passes, -O3 -march=native; "
+          << bench::PlainArrayLimit<dim, bench::Variant::dcmpm_arithmetic>::
+               bytes_per_particle()
+          << " bytes/particle); dcmpm / limit = " << std::fixed
+          << std::setprecision(2) << dca.rate() / limit.rate() << '\n'
+          << std::defaultfloat << std::setprecision(3)
+          << "    same step as the hand-written loop: "
+          << (std::abs(limit.checksum - hand.checksum) <=
+                  1e-12 * std::abs(hand.checksum) ?
+                "yes" :
+                "NO")
+          << " (checksums " << std::setprecision(16) << limit.checksum << ", "
+          << hand.checksum << ")\n"
+          << std::setprecision(3) << "  limit, no spin or F   " << lower.rate()
+          << " particle-steps/s (issue 18's loop); dcmpm / it = " << std::fixed
+          << std::setprecision(2) << dca.rate() / lower.rate() << '\n'
+          << std::defaultfloat << std::setprecision(3);
       }
     const Result ph = run_particle_handler<dim>(cells, steps, distortion);
     std::cout << "  ParticleHandler       " << ph.rate()
@@ -531,17 +564,45 @@ int
 main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const bool   quick = (argc > 1 && std::string(argv[1]) == "quick");
+  // Arguments: "quick" (a tenth of the steps) and any of the problem names
+  // 2d, 3d, perturbed, plastic (all when none is given).
+  bool                  quick = false;
+  std::set<std::string> problems;
+  for (int a = 1; a < argc; ++a)
+    {
+      const std::string arg = argv[a];
+      if (arg == "quick")
+        quick = true;
+      else if (arg == "2d" || arg == "3d" || arg == "perturbed" ||
+               arg == "plastic")
+        problems.insert(arg);
+      else
+        {
+          std::cerr << "dcmpm_bench: unknown argument '" << arg
+                    << "'; use: dcmpm_bench [quick] [2d] [3d] [perturbed] "
+                       "[plastic]\n";
+          return 1;
+        }
+    }
+  const auto wanted = [&](const std::string &name) {
+    return problems.empty() || problems.count(name) > 0;
+  };
   const double scale = quick ? 0.1 : 1.0;
   std::cout << "dcmpm_bench: one core, particle-steps per second (higher is "
                "better)\n";
-  run_problem<2>("2D Cartesian", 256, std::max(1.0, 50 * scale), 0.0, true);
-  run_problem<3>("3D Cartesian", 48, std::max(1.0, 20 * scale), 0.0, true);
-  run_problem<2>("2D perturbed", 256, std::max(1.0, 50 * scale), 0.2, false);
-  run_plastic<2>("2D Cartesian, J2 + Johnson-Cook",
-                 256,
-                 std::max(1.0, 50 * scale));
-  run_plastic<3>("3D Cartesian, J2 + Johnson-Cook",
-                 48,
-                 std::max(1.0, 20 * scale));
+  if (wanted("2d"))
+    run_problem<2>("2D Cartesian", 256, std::max(1.0, 50 * scale), 0.0, true);
+  if (wanted("3d"))
+    run_problem<3>("3D Cartesian", 48, std::max(1.0, 20 * scale), 0.0, true);
+  if (wanted("perturbed"))
+    run_problem<2>("2D perturbed", 256, std::max(1.0, 50 * scale), 0.2, false);
+  if (wanted("plastic"))
+    {
+      run_plastic<2>("2D Cartesian, J2 + Johnson-Cook",
+                     256,
+                     std::max(1.0, 50 * scale));
+      run_plastic<3>("3D Cartesian, J2 + Johnson-Cook",
+                     48,
+                     std::max(1.0, 20 * scale));
+    }
 }

@@ -1,12 +1,11 @@
 #ifndef dcmpm_bench_hand_written_h
 #define dcmpm_bench_hand_written_h
-// The benchmark's problem constants and its hand-written reference loop
-// (plain arrays, linear hat functions on a uniform grid, no mesh library, no
-// DCA, the same arithmetic as dcmpm's step otherwise). Included by
-// dcmpm_bench.cc (compiled with deal.II's flags, as dcmpm is) and by
-// hand_written_native.cc (compiled with -O3 -march=native: the plain-array
-// limit the bench reports dcmpm against). No deal.II here, so that the two
-// translation units differ only in their flags.
+// The benchmark's problem constants and its first hand-written reference
+// loop (arrays of structures, linear hat functions on a uniform grid, no
+// mesh library, no DCA, the same arithmetic as dcmpm's step otherwise,
+// three particle passes with the weights evaluated twice), compiled with
+// deal.II's flags as dcmpm is. The plain-array limit that dcmpm is
+// measured against is plain_array_limit.h. No deal.II here.
 
 #include <algorithm>
 #include <array>
@@ -168,6 +167,18 @@ namespace bench
         }
     }
 
+    /// Sum over the particles of |x_p| + |u_p| (compared with the
+    /// plain-array limit's in the bench: the same step).
+    double
+    checksum() const
+    {
+      double sum = 0;
+      for (unsigned int p = 0; p < x.size(); ++p)
+        for (unsigned int d = 0; d < dim; ++d)
+          sum += std::abs(x[p][d]) + std::abs(v[p][d]);
+      return sum;
+    }
+
     static constexpr std::size_t
     bytes_per_particle()
     {
@@ -251,11 +262,6 @@ namespace bench
   };
 
 
-  /// Seconds of each of @p steps steps of the loop (after one untimed
-  /// step), compiled with -O3 -march=native (hand_written_native.cc).
-  template <int dim>
-  std::vector<double>
-  native_step_seconds(const unsigned int cells, const unsigned int steps);
 } // namespace bench
 
 #endif

@@ -54,12 +54,43 @@ namespace dcmpm
       for (unsigned int v = 0; v < n_v; ++v)
         stiffness[cell_nodes[v]] += weight * norm[v];
     };
-    if (subset != nullptr)
-      for (const unsigned int p : *subset)
-        add_particle(p);
-    else
-      for (unsigned int p = 0; p < particles.size(); ++p)
-        add_particle(p);
+    if (axisymmetric)
+      {
+        if (subset != nullptr)
+          for (const unsigned int p : *subset)
+            add_particle(p);
+        else
+          for (unsigned int p = 0; p < particles.size(); ++p)
+            add_particle(p);
+        return;
+      }
+    // Planar runs: no hoop term, so neither the values nor the node
+    // constraints are read; one loop body for the subset and all
+    // particles, the arrays as plain pointers (see
+    // Transfer::particles_to_grid(), which also does this fused into P2G).
+    const unsigned int *const cell = particles.cell.data();
+    const unsigned int *const body = particles.body.data();
+    const double *const       mass = particles.mass.data();
+    const unsigned int        n_particles =
+      subset != nullptr ? subset->size() : particles.size();
+    for (unsigned int k = 0; k < n_particles; ++k)
+      {
+        const unsigned int p = subset != nullptr ? (*subset)[k] : k;
+        const double       c = wave_speed[body[p]];
+        add_planar_particle(transfer.shape_gradients(p),
+                            grid.cell_nodes(cell[p]),
+                            mass[p] * c * c,
+                            stiffness);
+      }
+  }
+
+
+
+  template <int dim>
+  double *
+  NodeTimeSteps<dim>::stiffness_values(NodeFields<dim> &nodes) const
+  {
+    return nodes.template field<double>(stiffness_field).data();
   }
 
 

@@ -243,10 +243,12 @@ namespace dcmpm
     /**
      * Compute the reference coordinates @p xi of @p x in cell @p c. Returns
      * whether @p x lies in the cell (within a relative tolerance of
-     * 1e-10); when it does, @p xi is clamped to [0,1]^dim. On entry @p xi
-     * is the starting guess of the Newton iteration on non-Cartesian cells
-     * (the particle's previous reference point, say); values far outside
-     * the cell mean "start from the centre".
+     * 1e-10); when it does, @p xi is clamped to [0,1]^dim. Cartesian
+     * cells and 2D quadrilaterals have closed forms (the latter the root
+     * of a quadratic); 3D cells use Newton's method on the Q1 map, and on
+     * entry @p xi is its starting guess (the particle's previous reference
+     * point, say; values far outside the cell mean "start from the
+     * centre").
      */
     bool
     reference_point(const unsigned int c,
@@ -262,6 +264,20 @@ namespace dcmpm
                                const Point<dim>  &xi,
                                double            *values,
                                Tensor<1, dim>    *gradients) const;
+
+    /**
+     * shape_values_and_gradients() for @p n points at once: point p is
+     * @p xi[p] in cell @p cells[p], its values go to
+     * @p values[p * nodes_per_cell + v] and its gradients likewise (no
+     * determinants). One call per step instead of one per particle, so the
+     * Cartesian branch and the Q1 evaluation inline into the loop.
+     */
+    void
+    shape_values_and_gradients(const unsigned int *cells,
+                               const Point<dim>   *xi,
+                               const unsigned int  n,
+                               double             *values,
+                               Tensor<1, dim>     *gradients) const;
 
     /**
      * Find the cell holding @p x: first @p hint, then the cells sharing a

@@ -1,6 +1,9 @@
 #ifndef dcmpm_node_time_steps_h
 #define dcmpm_node_time_steps_h
 
+#include <deal.II/base/tensor.h>
+
+#include <cmath>
 #include <vector>
 
 namespace dcmpm
@@ -67,6 +70,40 @@ namespace dcmpm
       const std::vector<unsigned char> &constrained,
       NodeFields<dim>                  &nodes,
       const std::vector<unsigned int>  *subset = nullptr) const;
+
+    /**
+     * The part of particle p in a planar run (no hoop term): with
+     * @p m_c2 = m_p c_p^2 and the particle's real-space shape gradients
+     * @p dN at its cell's nodes @p cell_nodes, stiffness[l] +=
+     * m_c2 |g_l| sum_j |g_j|. Used by add_particle_stiffness() and, fused
+     * into P2G, by Transfer::particles_to_grid().
+     */
+    template <typename CellNodes>
+    static inline void
+    add_planar_particle(const dealii::Tensor<1, dim> *dN,
+                        const CellNodes              &cell_nodes,
+                        const double                  m_c2,
+                        double                       *stiffness)
+    {
+      constexpr unsigned int n_v = 1u << dim;
+      // the norms in a loop of their own: the compiler vectorizes the
+      // square roots, which are the cost
+      double norm[n_v];
+      for (unsigned int v = 0; v < n_v; ++v)
+        norm[v] = dN[v].norm_square();
+      for (unsigned int v = 0; v < n_v; ++v)
+        norm[v] = std::sqrt(norm[v]);
+      double sum = 0;
+      for (unsigned int v = 0; v < n_v; ++v)
+        sum += norm[v];
+      const double weight = m_c2 * sum;
+      for (unsigned int v = 0; v < n_v; ++v)
+        stiffness[cell_nodes[v]] += weight * norm[v];
+    }
+
+    /// The stiffness field's values in @p nodes (for the fused P2G).
+    double *
+    stiffness_values(NodeFields<dim> &nodes) const;
 
     /**
      * After the P2G exchange: dt / dt_l = dt sqrt(K_l / m_l) / 2 at every

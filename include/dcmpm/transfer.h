@@ -38,16 +38,33 @@ namespace dcmpm
                              const ParticleStore<dim>  &particles);
 
     /**
+     * The stiffness sums of the automatic small-node threshold that
+     * particles_to_grid() can add in the same pass (planar runs):
+     * NodeTimeSteps::add_planar_particle() with c = @p wave_speed[body].
+     */
+    struct StiffnessSums
+    {
+      /// c per body.
+      const double *wave_speed;
+      /// The node field K_l (NodeTimeSteps::stiffness_values()).
+      double *stiffness;
+    };
+
+    /**
      * P2G: the lumped mass m_i (eq. 7), the momentum sum_p m_p u_p S_i
      * (eq. 13) and the internal force -sum_p v_p sigma_p grad S_i (eq. 5).
      * @p nodes must be zero on entry. With @p subset, only those
-     * particles (one velocity field of a contact run).
+     * particles (one velocity field of a contact run). With
+     * @p stiffness_sums (not in axisymmetric runs), also the stiffness
+     * bounds of NodeTimeSteps, which then need no pass of their own over
+     * the particles and their cached gradients.
      */
     void
     particles_to_grid(const BackgroundGrid<dim>       &grid,
                       const ParticleStore<dim>        &particles,
                       NodeFields<dim>                 &nodes,
-                      const std::vector<unsigned int> *subset = nullptr) const;
+                      const std::vector<unsigned int> *subset = nullptr,
+                      const StiffnessSums *stiffness_sums     = nullptr) const;
 
     /// The particle sums of G2P that the energy bookkeeping needs.
     struct KineticSums

@@ -79,24 +79,31 @@ namespace dcmpm
       const double                   dt          = data.dt;
       SymmetricTensor<2, dim> *const stress      = particles.stress.data();
       double *const                  hoop_stress = particles.hoop_stress.data();
+      // once per call, not per particle
+      const double first  = (dim == 1 ? youngs_modulus : lambda());
+      const double two_mu = (dim == 1 ? 0.0 : 2 * shear_modulus());
       if (data.axisymmetric)
-        return for_each_particle(
-          data,
-          body,
-          particles,
-          [&](const unsigned int    p,
-              const Tensor<2, dim> &L,
-              const double          hoop_rate) {
-            return update_stress(stress[p], L, dt, &hoop_stress[p], hoop_rate);
-          });
-      return for_each_particle(data,
-                               body,
-                               particles,
-                               [&](const unsigned int    p,
-                                   const Tensor<2, dim> &L,
-                                   const double) {
-                                 return update_stress(stress[p], L, dt);
-                               });
+        return for_each_particle(data,
+                                 body,
+                                 particles,
+                                 [&](const unsigned int    p,
+                                     const Tensor<2, dim> &L,
+                                     const double          hoop_rate) {
+                                   return advance_stress(stress[p],
+                                                         L,
+                                                         dt,
+                                                         first,
+                                                         two_mu,
+                                                         &hoop_stress[p],
+                                                         hoop_rate);
+                                 });
+      return for_each_particle(
+        data,
+        body,
+        particles,
+        [&](const unsigned int p, const Tensor<2, dim> &L, const double) {
+          return advance_stress(stress[p], L, dt, first, two_mu);
+        });
     }
 
 

@@ -93,6 +93,14 @@ namespace dcmpm
                 }
           }
       }
+    else if (node_time_steps && !transfer.is_axisymmetric())
+      {
+        // The stiffness bounds in the same pass as the mass and forces.
+        const typename Transfer<dim>::StiffnessSums sums{
+          wave_speed.data(),
+          node_time_steps->stiffness_values(nodes)};
+        transfer.particles_to_grid(grid, particles, nodes, nullptr, &sums);
+      }
     else
       {
         transfer.particles_to_grid(grid, particles, nodes);

@@ -1,6 +1,8 @@
 // Relocation after a move: particles displaced by up to 1.5 cell sizes in a
-// Cartesian and a randomly distorted (non-Cartesian) mesh, in 2D and 3D, and
-// on a fine distorted mesh at and far from the origin,
+// Cartesian and a randomly distorted (non-Cartesian) mesh, in 2D and 3D, on
+// a fine distorted mesh at and far from the origin, and on a sheared 2D
+// mesh (parallelograms: the closed-form inverse of the bilinear map has a
+// zero leading coefficient there),
 // must land in the cell that deal.II's GridTools::find_active_cell_around_point
 // finds, with reference coordinates in [0, 1]^dim that MappingQ1 maps back to
 // the particle's position; particles moved out of the domain are reported.
@@ -23,13 +25,17 @@ template <int dim>
 void
 check(const double       distortion,
       const unsigned int n_cells = (dim == 2 ? 8 : 4),
-      const double       offset  = 0)
+      const double       offset  = 0,
+      const double       shear   = 0)
 {
   MeshParameters mesh;
   mesh.lower_corner.assign(dim, offset);
   mesh.upper_corner.assign(dim, offset + 1.0);
   mesh.subdivisions.assign(dim, n_cells);
   mesh.random_distortion = distortion;
+  // x -> x + shear y: parallelograms
+  if (shear != 0)
+    mesh.transformation = "x + " + std::to_string(shear) + " * y; y";
   const BackgroundGrid<dim> grid(mesh, ".", MPI_COMM_WORLD);
   const double              h = 1.0 / mesh.subdivisions[0];
 
@@ -47,16 +53,21 @@ check(const double       distortion,
     }
   particles.sort_by_cell(grid.n_cells());
 
-  // Move: inside the domain for all but the last five particles.
+  // Move: inside the domain for all but the last five particles (the
+  // sheared mesh's x clamped in its unsheared coordinate x - shear y).
   for (unsigned int p = 0; p < n; ++p)
-    for (unsigned int d = 0; d < dim; ++d)
-      {
-        double &x = particles.position[p][d];
-        x += 1.5 * h * (2 * unit(random) - 1);
-        x = std::min(offset + 0.999, std::max(offset + 0.001, x));
-      }
+    {
+      Point<dim> &x = particles.position[p];
+      x[0] -= shear * x[1];
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          x[d] += 1.5 * h * (2 * unit(random) - 1);
+          x[d] = std::min(offset + 0.999, std::max(offset + 0.001, x[d]));
+        }
+      x[0] += shear * x[1];
+    }
   for (unsigned int p = n - 5; p < n; ++p)
-    particles.position[p][0] = offset + 1.2;
+    particles.position[p][0] = offset + 1.2 + shear * particles.position[p][1];
 
   const std::vector<unsigned int> old_cells = particles.cell;
   std::vector<unsigned int>       outside;
@@ -94,7 +105,10 @@ check(const double       distortion,
       if (c != old_cells[p])
         ++changed;
     }
-  deallog << dim << "D, " << (distortion > 0 ? "distorted" : "Cartesian")
+  deallog << dim << "D, "
+          << (shear != 0     ? "sheared" :
+              distortion > 0 ? "distorted" :
+                               "Cartesian")
           << " mesh of " << n_cells << "^" << dim << " cells at offset "
           << offset
           << ": all cells Cartesian: " << yes_no(grid.all_cells_cartesian())
@@ -124,4 +138,5 @@ main(int argc, char **argv)
   // once lost particles inside such meshes)
   check<2>(0.2, 256, 0);
   check<2>(0.2, 256, 100);
+  check<2>(0.0, 8, 0, 0.3);
 }

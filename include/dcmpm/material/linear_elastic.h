@@ -105,34 +105,98 @@ namespace dcmpm
                     double                  *hoop_stress = nullptr,
                     const double             hoop_rate   = 0) const
       {
-        const SymmetricTensor<2, dim> D          = symmetrize(L);
-        const SymmetricTensor<2, dim> old_stress = stress;
-        if (dim == 1)
+        return advance_stress(stress,
+                              L,
+                              dt,
+                              dim == 1 ? youngs_modulus : lambda(),
+                              dim == 1 ? 0.0 : 2 * shear_modulus(),
+                              hoop_stress,
+                              hoop_rate);
+      }
+
+      /**
+       * update_stress() with the moduli given: @p lambda and @p two_mu
+       * (E and 0 in 1D). update_stresses() computes them once per call
+       * instead of once per particle. Written on the components (the
+       * Tensor form kept a partial product on the stack and reloaded it
+       * with a wider load, a store-forwarding stall where perf put a fifth
+       * of the function's samples); the spin term W sigma - sigma W is computed
+       * for c <= d only: it is symmetric in floating point too, since W_dc =
+       * -W_cd exactly. Always inlined into the particle loop (GCC at -O2
+       * did not inline it by itself).
+       */
+      static DEAL_II_ALWAYS_INLINE double
+      advance_stress(SymmetricTensor<2, dim> &stress,
+                     const Tensor<2, dim>    &L,
+                     const double             dt,
+                     const double             lambda,
+                     const double             two_mu,
+                     double                  *hoop_stress = nullptr,
+                     const double             hoop_rate   = 0)
+      {
+        if constexpr (dim == 1)
           {
+            (void)two_mu;
+            (void)hoop_rate;
             Assert(hoop_stress == nullptr,
                    ExcMessage("Axisymmetric runs are 2D."));
-            stress += (dt * youngs_modulus) * D;
-            return 0.5 * ((old_stress + stress) * D) * dt;
+            const double D   = L[0][0];
+            const double old = stress[0][0];
+            stress[0][0] += (dt * lambda) * D;
+            return 0.5 * ((old + stress[0][0]) * D) * dt;
           }
-        const Tensor<2, dim> W = 0.5 * (L - transpose(L));
-        const Tensor<2, dim> sigma(old_stress);
-        // W sigma - sigma W is symmetric for symmetric sigma; symmetrize()
-        // only removes round-off.
-        const SymmetricTensor<2, dim> rotation =
-          symmetrize(Tensor<2, dim>(W * sigma - sigma * W));
-        const double volumetric_rate = trace(D) + hoop_rate;
-        stress +=
-          dt * (lambda() * volumetric_rate * unit_symmetric_tensor<dim>() +
-                2 * shear_modulus() * D + rotation);
-        double power = 0.5 * ((old_stress + stress) * D) * dt;
-        if (hoop_stress != nullptr)
+        else
           {
-            const double old_hoop = *hoop_stress;
-            *hoop_stress += dt * (lambda() * volumetric_rate +
-                                  2 * shear_modulus() * hoop_rate);
-            power += 0.5 * (old_hoop + *hoop_stress) * hoop_rate * dt;
+            double old[dim][dim], D[dim][dim], W[dim][dim];
+            for (unsigned int c = 0; c < dim; ++c)
+              for (unsigned int d = 0; d < dim; ++d)
+                {
+                  old[c][d] = stress[c][d];
+                  D[c][d]   = 0.5 * (L[c][d] + L[d][c]);
+                  W[c][d]   = 0.5 * (L[c][d] - L[d][c]);
+                }
+            double trace_D = D[0][0];
+            for (unsigned int c = 1; c < dim; ++c)
+              trace_D += D[c][c];
+            const double volumetric_rate = trace_D + hoop_rate;
+            // (W sigma)_cd - (sigma W)_cd, each sum in the order of deal.II's
+            // contraction, and sigma_mid : D summed as SymmetricTensor's
+            // double contraction does (off-diagonal part doubled, then the
+            // diagonal): the results are bitwise those of the Tensor form.
+            double power_off = 0, power_diagonal[dim];
+            for (unsigned int c = 0; c < dim; ++c)
+              for (unsigned int d = c; d < dim; ++d)
+                {
+                  double w_sigma = W[c][0] * old[0][d];
+                  double sigma_w = old[c][0] * W[0][d];
+                  for (unsigned int e = 1; e < dim; ++e)
+                    {
+                      w_sigma += W[c][e] * old[e][d];
+                      sigma_w += old[c][e] * W[e][d];
+                    }
+                  const double updated =
+                    old[c][d] +
+                    dt * ((c == d ? lambda * volumetric_rate : 0.0) +
+                          two_mu * D[c][d] + (w_sigma - sigma_w));
+                  stress[c][d] = updated;
+                  if (c == d)
+                    power_diagonal[c] = (old[c][d] + updated) * D[c][d];
+                  else
+                    power_off += (old[c][d] + updated) * D[c][d];
+                }
+            power_off += power_off;
+            for (unsigned int c = 0; c < dim; ++c)
+              power_off += power_diagonal[c];
+            double power = 0.5 * power_off * dt;
+            if (hoop_stress != nullptr)
+              {
+                const double old_hoop = *hoop_stress;
+                *hoop_stress +=
+                  dt * (lambda * volumetric_rate + two_mu * hoop_rate);
+                power += 0.5 * (old_hoop + *hoop_stress) * hoop_rate * dt;
+              }
+            return power;
           }
-        return power;
       }
     };
   } // namespace Material

@@ -96,9 +96,16 @@ namespace dcmpm
             continue;
           const auto           &cell_nodes = data.grid.cell_nodes(cell[p]);
           const Tensor<1, dim> *dN         = data.transfer.shape_gradients(p);
-          Tensor<2, dim>        L;
+          // On the components (as in Transfer's loops: fewer instructions
+          // than GCC makes of the Tensor expressions).
+          Tensor<2, dim> L;
           for (unsigned int v = 0; v < nodes_per_cell; ++v)
-            L += outer_product(u_hat[cell_nodes[v]], dN[v]);
+            {
+              const Tensor<1, dim> &u = u_hat[cell_nodes[v]];
+              for (unsigned int c = 0; c < dim; ++c)
+                for (unsigned int d = 0; d < dim; ++d)
+                  L[c][d] += u[c] * dN[v][d];
+            }
 
           // The hoop strain rate u_r / r_p of an axisymmetric run, from the
           // same weighted velocities as L.
@@ -115,12 +122,22 @@ namespace dcmpm
           strain_energy[p] += energy;
           added_energy += energy;
 
-          const Tensor<2, dim> increment =
-            unit_symmetric_tensor<dim>() + dt * L;
+          Tensor<2, dim> increment;
+          for (unsigned int c = 0; c < dim; ++c)
+            for (unsigned int d = 0; d < dim; ++d)
+              increment[c][d] = (c == d ? 1.0 : 0.0) + dt * L[c][d];
           const double volume_ratio =
             determinant(increment) * (1 + dt * hoop_rate);
           volume[p] *= volume_ratio;
-          F[p] = increment * F[p];
+          const Tensor<2, dim> old_F = F[p];
+          for (unsigned int c = 0; c < dim; ++c)
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                double sum = 0;
+                for (unsigned int e = 0; e < dim; ++e)
+                  sum += increment[c][e] * old_F[e][d];
+                F[p][c][d] = sum;
+              }
         }
       return added_energy;
     }
