@@ -12,8 +12,12 @@
 # step; inlined code counts for the function it was inlined into).
 #   TOP=12 bench/compare_instructions.sh OLD_DCMPM NEW_DCMPM
 set -eu
-old=$1
-new=$2
+# absolute paths: the cases run in a temporary directory
+old=$(readlink -f "$1")
+new=$(readlink -f "$2")
+for exe in "$old" "$new"; do
+  [ -x "$exe" ] || { echo "compare_instructions.sh: $exe is not an executable" >&2; exit 1; }
+done
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
@@ -47,12 +51,14 @@ end
 PRM
 }
 count() {  # executable dim
+  rm -f cg.out
   valgrind --tool=callgrind --callgrind-out-file=cg.out \
     "--toggle-collect=dcmpm::Simulator<$2>::advance()" "$1" case$2.prm \
     > /dev/null 2>&1
   callgrind_annotate cg.out 2>/dev/null | sed -n 's/^ *\([0-9,]*\) .*PROGRAM TOTALS.*/\1/p' | tr -d ,
 }
 profile() {  # executable label
+  rm -f cg.out
   valgrind --tool=callgrind --callgrind-out-file=cg.out \
     "--toggle-collect=dcmpm::Simulator<2>::advance()" "$1" case2.prm \
     > /dev/null 2>&1

@@ -14,7 +14,7 @@
 // 2^dim particles per cell; the 2D problem on a perturbed mesh; and the
 // Cartesian problems with J2 plasticity and Johnson-Cook hardening.
 //
-//   dcmpm_bench [quick] [2d] [3d] [perturbed] [plastic]
+//   dcmpm_bench [quick] [2d] [3d] [perturbed] [alternated] [plastic]
 //   ("quick": a tenth of the steps, for a smoke test; the problems named,
 //   all when none is)
 
@@ -40,6 +40,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <set>
 
 #include "hand_written.h"
@@ -91,17 +92,17 @@ namespace
 
   // ------------------------------------------------------------------
   // dcmpm
+  // The parameter text of a bench problem (see the file's comment).
   template <int dim>
-  Result
-  run_dcmpm(const unsigned int cells,
-            const unsigned int steps,
-            const double       distortion,
-            const bool         dca,
-            std::size_t       &bytes_per_particle,
-            const bool         plastic    = false,
-            const std::string &threshold  = "auto",
-            const bool         conduction = false,
-            const bool         contact    = false)
+  std::string
+  problem_parameters(const unsigned int cells,
+                     const unsigned int steps,
+                     const double       distortion,
+                     const bool         dca,
+                     const bool         plastic,
+                     const std::string &threshold,
+                     const bool         conduction,
+                     const bool         contact)
   {
     // The J2 case: Johnson-Cook constants scaled to the problem's stresses
     // (about E v / c = 3e3 Pa after many steps, 15 Pa after the quick
@@ -159,8 +160,31 @@ namespace
               "subsection Heat conduction\n  set Enabled = true\nend\n" :
               "")
         << "subsection Output\n  set Progress = false\nend\n";
+    return prm.str();
+  }
+
+  template <int dim>
+  Result
+  run_dcmpm(const unsigned int cells,
+            const unsigned int steps,
+            const double       distortion,
+            const bool         dca,
+            std::size_t       &bytes_per_particle,
+            const bool         plastic    = false,
+            const std::string &threshold  = "auto",
+            const bool         conduction = false,
+            const bool         contact    = false)
+  {
+    const std::string     prm = problem_parameters<dim>(cells,
+                                                    steps,
+                                                    distortion,
+                                                    dca,
+                                                    plastic,
+                                                    threshold,
+                                                    conduction,
+                                                    contact);
     Timer                 setup_timer;
-    dcmpm::Simulator<dim> simulator(dcmpm::Parameters::read_string(prm.str()));
+    dcmpm::Simulator<dim> simulator(dcmpm::Parameters::read_string(prm));
     const double          setup_seconds = setup_timer.wall_time();
     bytes_per_particle = simulator.get_particles().bytes_per_particle();
     // One untimed step first: it touches every array for the first time.
@@ -531,6 +555,67 @@ namespace
               << std::setprecision(2) << dca.rate() / ph.rate() << "\n"
               << std::defaultfloat << std::setprecision(3);
   }
+  // The ratios the targets of issue 18 are about, with the steps of the
+  // codes compared alternated in one loop: the machine's speed drifts by
+  // 30-40 % within a run, which separate runs of each code would turn
+  // into their ratio. dcmpm (DCA on, auto) on the Cartesian and, in 2D,
+  // the perturbed mesh, and the plain-array limit with and without the
+  // spin term and F; the median step of each.
+  template <int dim>
+  void
+  run_alternated(const unsigned int cells, const unsigned int steps)
+  {
+    using namespace bench;
+    const auto simulator = [&](const double distortion) {
+      return std::make_unique<dcmpm::Simulator<dim>>(
+        dcmpm::Parameters::read_string(
+          problem_parameters<
+            dim>(cells, steps, distortion, true, false, "auto", false, false)));
+    };
+    const auto cartesian = simulator(0.0);
+    const auto perturbed = (dim == 2 ? simulator(0.2) : nullptr);
+    PlainArrayLimit<dim, Variant::dcmpm_arithmetic> limit(cells, density);
+    PlainArrayLimit<dim, Variant::issue_18>         lower(cells, density);
+    const double                                    dt = time_step(cells);
+    Result on_cartesian, on_perturbed, of_limit, of_lower;
+    for (unsigned int s = 0; s <= steps; ++s)
+      {
+        // the first round touches every array for the first time: untimed
+        const auto time = [&](Result &result, const double n, auto &&step) {
+          Timer timer;
+          step();
+          if (s > 0)
+            result.add_step(timer.wall_time(), n);
+        };
+        time(on_cartesian, cartesian->get_particles().size(), [&]() {
+          cartesian->advance();
+        });
+        if (perturbed)
+          time(on_perturbed, perturbed->get_particles().size(), [&]() {
+            perturbed->advance();
+          });
+        time(of_limit, limit.size(), [&]() { limit.step(dt, lambda(), mu()); });
+        time(of_lower, lower.size(), [&]() { lower.step(dt, lambda(), mu()); });
+      }
+    std::cout << std::setprecision(3) << dim
+              << "D, the steps alternated in one loop (" << steps
+              << " each): dcmpm " << on_cartesian.rate()
+              << ", plain-array limit " << of_limit.rate()
+              << ", limit without spin or F " << of_lower.rate()
+              << " particle-steps/s\n"
+              << std::fixed << std::setprecision(2)
+              << "  dcmpm / limit = " << on_cartesian.rate() / of_limit.rate()
+              << ", dcmpm / limit without spin or F = "
+              << on_cartesian.rate() / of_lower.rate() << '\n';
+    if (perturbed)
+      std::cout << "  perturbed mesh " << std::setprecision(3)
+                << std::defaultfloat << on_perturbed.rate()
+                << " particle-steps/s; Cartesian / perturbed = " << std::fixed
+                << std::setprecision(2)
+                << on_cartesian.rate() / on_perturbed.rate() << '\n';
+    std::cout << std::defaultfloat << std::setprecision(3);
+  }
+
   // The same problem with J2 plasticity and Johnson-Cook hardening, and
   // the linear elastic step again in the same process for the ratio.
   template <int dim>
@@ -565,7 +650,7 @@ main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   // Arguments: "quick" (a tenth of the steps) and any of the problem names
-  // 2d, 3d, perturbed, plastic (all when none is given).
+  // 2d, 3d, perturbed, alternated, plastic (all when none is given).
   bool                  quick = false;
   std::set<std::string> problems;
   for (int a = 1; a < argc; ++a)
@@ -574,13 +659,13 @@ main(int argc, char **argv)
       if (arg == "quick")
         quick = true;
       else if (arg == "2d" || arg == "3d" || arg == "perturbed" ||
-               arg == "plastic")
+               arg == "alternated" || arg == "plastic")
         problems.insert(arg);
       else
         {
           std::cerr << "dcmpm_bench: unknown argument '" << arg
                     << "'; use: dcmpm_bench [quick] [2d] [3d] [perturbed] "
-                       "[plastic]\n";
+                       "[alternated] [plastic]\n";
           return 1;
         }
     }
@@ -596,6 +681,11 @@ main(int argc, char **argv)
     run_problem<3>("3D Cartesian", 48, std::max(1.0, 20 * scale), 0.0, true);
   if (wanted("perturbed"))
     run_problem<2>("2D perturbed", 256, std::max(1.0, 50 * scale), 0.2, false);
+  if (wanted("alternated"))
+    {
+      run_alternated<2>(256, std::max(1.0, 50 * scale));
+      run_alternated<3>(48, std::max(1.0, 20 * scale));
+    }
   if (wanted("plastic"))
     {
       run_plastic<2>("2D Cartesian, J2 + Johnson-Cook",
