@@ -878,17 +878,12 @@ namespace dcmpm
 
   template <int dim>
   bool
-  BackgroundGrid<dim>::reference_point(const unsigned int c,
-                                       const Point<dim>  &x,
-                                       Point<dim>        &xi) const
+  BackgroundGrid<dim>::general_reference_point(const unsigned int c,
+                                               const Point<dim>  &x,
+                                               Point<dim>        &xi) const
   {
-    constexpr double tolerance = 1e-10;
-    if (cartesian[c])
-      {
-        for (unsigned int d = 0; d < dim; ++d)
-          xi[d] = (x[d] - lower_corner[c][d]) * inverse_size[c][d];
-      }
-    else if (!closed_form_reference_point(vertices[c], x, xi))
+    Assert(!cartesian[c], ExcInternalError());
+    if (!closed_form_reference_point(vertices[c], x, xi))
       {
         // 3D (and 2D cells where the closed form fails: degenerate ones).
         // Newton's method on the Q1 map x(xi) = sum_v N_v(xi) X_v, from the
@@ -948,12 +943,7 @@ namespace dcmpm
         if (!converged)
           return false;
       }
-    for (unsigned int d = 0; d < dim; ++d)
-      if (xi[d] < -tolerance || xi[d] > 1 + tolerance)
-        return false;
-    for (unsigned int d = 0; d < dim; ++d)
-      xi[d] = std::min(1.0, std::max(0.0, xi[d]));
-    return true;
+    return inside_then_clamp(xi);
   }
 
 

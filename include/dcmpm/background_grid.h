@@ -9,6 +9,7 @@
 #include <deal.II/base/tensor.h>
 #include <deal.II/base/types.h>
 
+#include <algorithm>
 #include <array>
 #include <functional>
 #include <memory>
@@ -219,7 +220,7 @@ namespace dcmpm
     bool
     is_cartesian(const unsigned int c) const
     {
-      return cartesian[c];
+      return cartesian[c] != 0;
     }
 
     /// Whether every cell is an axis-aligned box.
@@ -253,7 +254,16 @@ namespace dcmpm
     bool
     reference_point(const unsigned int c,
                     const Point<dim>  &x,
-                    Point<dim>        &xi) const;
+                    Point<dim>        &xi) const
+    {
+      if (!cartesian[c])
+        return general_reference_point(c, x, xi);
+      // Inline: relocation asks this of every particle in every step, and
+      // on a Cartesian cell it is a few operations.
+      for (unsigned int d = 0; d < dim; ++d)
+        xi[d] = (x[d] - lower_corner[c][d]) * inverse_size[c][d];
+      return inside_then_clamp(xi);
+    }
 
     /**
      * Shape values and real-space gradients at reference point @p xi of
@@ -305,6 +315,25 @@ namespace dcmpm
     }
 
   private:
+    /// reference_point() on a non-Cartesian cell.
+    bool
+    general_reference_point(const unsigned int c,
+                            const Point<dim>  &x,
+                            Point<dim>        &xi) const;
+
+    /// Whether @p xi lies in [0,1]^dim within 1e-10; if so, clamp it there.
+    static bool
+    inside_then_clamp(Point<dim> &xi)
+    {
+      constexpr double tolerance = 1e-10;
+      for (unsigned int d = 0; d < dim; ++d)
+        if (xi[d] < -tolerance || xi[d] > 1 + tolerance)
+          return false;
+      for (unsigned int d = 0; d < dim; ++d)
+        xi[d] = std::min(1.0, std::max(0.0, xi[d]));
+      return true;
+    }
+
     struct DealIIObjects;
     std::unique_ptr<DealIIObjects> deal;
     const MeshParameters           mesh_parameters;
@@ -319,13 +348,15 @@ namespace dcmpm
     std::vector<std::array<unsigned int, nodes_per_cell>> cell_nodes_;
     std::vector<Point<dim>>                               node_positions;
     std::vector<std::array<Point<dim>, nodes_per_cell>>   vertices;
-    std::vector<bool>                                     cartesian;
-    std::vector<Point<dim>>                               lower_corner;
-    std::vector<Tensor<1, dim>>                           inverse_size;
-    std::vector<std::vector<unsigned int>>                neighbours;
-    std::vector<double>                                   measures;
-    bool                                                  all_cartesian = true;
-    double                                                min_cell_size = 0;
+    /// 1 for axis-aligned cells (bytes, not std::vector<bool>: read for
+    /// every particle in every step).
+    std::vector<unsigned char>             cartesian;
+    std::vector<Point<dim>>                lower_corner;
+    std::vector<Tensor<1, dim>>            inverse_size;
+    std::vector<std::vector<unsigned int>> neighbours;
+    std::vector<double>                    measures;
+    bool                                   all_cartesian = true;
+    double                                 min_cell_size = 0;
 
     void
     cache_cell_data();
