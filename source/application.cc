@@ -24,7 +24,7 @@ namespace dcmpm
     const char *usage =
       "Usage: dcmpm [--help | --print-parameters |\n"
       "              [--find-stable-step] FILE.prm [--set S/E=V]... [--overwrite] |\n"
-      "              --resume DIR [--set S/E=V]...]\n"
+      "              --resume DIR [--set S/E=V]...] [--stop-after-steps N]\n"
       "\n"
       "dcmpm runs the explicit material point method with the distribution\n"
       "coefficient algorithm for small-mass nodes on a deal.II mesh.\n"
@@ -39,6 +39,9 @@ namespace dcmpm
       "                      with the parameters saved there (--set may\n"
       "                      change e.g. the end time); it may run on another\n"
       "                      number of MPI processes\n"
+      "  --stop-after-steps N  after step N act as on SIGTERM: write a\n"
+      "                      checkpoint and stop with exit code 143 (a\n"
+      "                      signal at a step the run counts itself)\n"
       "  --find-stable-step  instead of one run, bisect the largest stable\n"
       "                      fixed step up to the end time, with and without\n"
       "                      distribution coefficients (subsection 'Stable\n"
@@ -175,6 +178,7 @@ namespace dcmpm
         return ExitCode::input_error;
       }
     std::vector<std::string> overrides;
+    unsigned int             stop_after_steps = 0;
     for (unsigned int k = ((find_stable_step || resume) ? 2 : 1);
          k < arguments.size();
          ++k)
@@ -184,11 +188,28 @@ namespace dcmpm
             overrides.emplace_back("Output/Overwrite=true");
             continue;
           }
+        if (arguments[k] == "--stop-after-steps" && !find_stable_step)
+          {
+            const std::string value =
+              k + 1 < arguments.size() ? arguments[k + 1] : "";
+            char      *end   = nullptr;
+            const long steps = std::strtol(value.c_str(), &end, 10);
+            if (value.empty() || *end != '\0' || steps <= 0)
+              {
+                err << "dcmpm: error: --stop-after-steps needs a positive "
+                       "number of steps, not '"
+                    << value << "'.\n";
+                return ExitCode::input_error;
+              }
+            stop_after_steps = static_cast<unsigned int>(steps);
+            ++k;
+            continue;
+          }
         if (arguments[k] != "--set" || k + 1 == arguments.size())
           {
             err << "dcmpm: error: unexpected argument '" << arguments[k]
-                << "' after the parameter file (only --set S/E=V and "
-                   "--overwrite may follow).\n";
+                << "' after the parameter file (only --set S/E=V, "
+                   "--overwrite and --stop-after-steps N may follow).\n";
             return ExitCode::input_error;
           }
         overrides.push_back(arguments[++k]);
@@ -196,9 +217,10 @@ namespace dcmpm
 
     try
       {
-        const Parameters parameters =
+        Parameters parameters =
           resume ? resume_parameters(argument, overrides, MPI_COMM_WORLD) :
                    Parameters::read_file(argument, overrides);
+        parameters.checkpoint.stop_after_steps = stop_after_steps;
         DCMPM_CHECK_INPUT(
           parameters.simulation.dimension > 1 ||
             Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) == 1,

@@ -166,7 +166,12 @@ namespace dcmpm
       }
 
       volatile std::sig_atomic_t received_signal = 0;
-      struct sigaction           previous_interrupt, previous_terminate;
+      struct sigaction previous_interrupt, previous_terminate, previous_alarm;
+      // The grace period in seconds (0: none), and the line the watchdog
+      // prints for SIGINT and SIGTERM: composed before any signal, since a
+      // handler may only write(2) what exists.
+      unsigned int grace_seconds = 0;
+      std::string  watchdog_message[2];
 
       extern "C" void
       handle_signal(const int signal_number)
@@ -179,6 +184,23 @@ namespace dcmpm
             return;
           }
         received_signal = signal_number;
+        // A loop that never reaches the end of its step must not make the
+        // signal useless: the watchdog ends the process after the grace
+        // period unless the time loop has acknowledged the signal.
+        if (grace_seconds > 0)
+          alarm(grace_seconds);
+      }
+
+      extern "C" void
+      handle_alarm(const int)
+      {
+        const int          signal_number = received_signal;
+        const std::string &message =
+          watchdog_message[signal_number == SIGINT ? 0 : 1];
+        const ssize_t written =
+          write(STDERR_FILENO, message.data(), message.size());
+        (void)written;
+        _exit(128 + (signal_number != 0 ? signal_number : SIGTERM));
       }
     } // namespace
 
@@ -310,23 +332,46 @@ namespace dcmpm
 
 
 
-    SignalHandlers::SignalHandlers()
+    SignalHandlers::SignalHandlers(const unsigned int grace_period)
     {
       received_signal = 0;
+      grace_seconds   = grace_period;
+      for (const int signal_number : {SIGINT, SIGTERM})
+        watchdog_message[signal_number == SIGINT ? 0 : 1] =
+          "dcmpm: stopped by " + signal_name(signal_number) +
+          ": the step in progress did not end within " +
+          std::to_string(grace_period) +
+          " s ('Checkpoint/Signal grace period'); no checkpoint was "
+          "written, an earlier one is intact\n";
       struct sigaction action;
       action.sa_handler = handle_signal;
       sigemptyset(&action.sa_mask);
       action.sa_flags = SA_RESTART;
       sigaction(SIGINT, &action, &previous_interrupt);
       sigaction(SIGTERM, &action, &previous_terminate);
+      struct sigaction alarm_action;
+      alarm_action.sa_handler = handle_alarm;
+      sigemptyset(&alarm_action.sa_mask);
+      alarm_action.sa_flags = 0;
+      sigaction(SIGALRM, &alarm_action, &previous_alarm);
     }
 
 
 
     SignalHandlers::~SignalHandlers()
     {
+      alarm(0);
       sigaction(SIGINT, &previous_interrupt, nullptr);
       sigaction(SIGTERM, &previous_terminate, nullptr);
+      sigaction(SIGALRM, &previous_alarm, nullptr);
+    }
+
+
+
+    void
+    SignalHandlers::acknowledge()
+    {
+      alarm(0);
     }
 
 
@@ -396,6 +441,15 @@ namespace dcmpm
             "checkpoint and stop with exit code 128 + the "
             "signal number. A second signal stops at once "
             "(the previous checkpoint stays intact).");
+    v.entry("Signal grace period",
+            signal_grace_period,
+            dealii::Patterns::Integer(0),
+            "Seconds a run may take after SIGINT or SIGTERM to "
+            "reach the end of its step (where it writes the checkpoint); "
+            "a run that has not got there by then stops with exit code "
+            "128 + the signal number and no new checkpoint, so that a "
+            "signal always ends the run. 0: wait for the step however "
+            "long it takes.");
     v.entry("Resume from",
             resume_from,
             dealii::Patterns::Anything(),

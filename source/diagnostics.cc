@@ -67,6 +67,7 @@ namespace dcmpm
   template <int dim>
   StabilityMonitor<dim>::StabilityMonitor(const StabilityParameters &parameters)
     : tolerance(parameters.energy_growth_tolerance)
+    , loss_tolerance(parameters.energy_loss_tolerance)
   {}
 
 
@@ -95,10 +96,24 @@ namespace dcmpm
   {
     const double scale =
       energies.kinetic + energies.internal() + std::abs(energies.external_work);
+    const double energy_scale = std::max(largest_scale, scale);
     const bool finite = std::isfinite(scale) && std::isfinite(energies.total());
-    const bool growing = finite && energies.total() - initial_total >
-                                     tolerance * std::max(largest_scale, scale);
-    if (finite && !growing)
+    const bool growing =
+      finite && energies.total() - initial_total > tolerance * energy_scale;
+    // A run can also be ruined by collapse instead of growth (an unstable
+    // stress update that drives the strain energy far negative while the
+    // velocities stay bounded). Energy leaves the balance legitimately
+    // (inelastic contact, the lumped mass's dissipation, eq. 37, particles
+    // removed at the mesh's edge) but never more than the system ever
+    // held, and a strain energy measured from a stress-free state is never
+    // negative beyond the round-off of its rate integration.
+    const bool collapsing =
+      finite && loss_tolerance > 0 &&
+      initial_total - energies.total() > loss_tolerance * energy_scale;
+    const bool negative_strain =
+      finite && loss_tolerance > 0 &&
+      energies.strain < -loss_tolerance * energy_scale;
+    if (finite && !growing && !collapsing && !negative_strain)
       {
         largest_scale = std::max(largest_scale, scale);
         return;
@@ -138,10 +153,16 @@ namespace dcmpm
     std::ostringstream message;
     message << std::setprecision(4) << "Unstable at step " << step
             << " (t = " << time << ", dt = " << dt << "): "
-            << (finite ? "total energy grew from " :
-                         "non-finite values; total energy went from ")
-            << initial_total << " to " << energies.total()
-            << "; it started at node "
+            << (!finite ? "non-finite values; total energy went from " :
+                growing ? "total energy grew from " :
+                          "total energy fell from ")
+            << initial_total << " to " << energies.total();
+    if (finite && !growing)
+      message << (negative_strain ? ", the strain energy to " :
+                                    ", the strain energy is ")
+              << energies.strain << " (largest energy so far " << energy_scale
+              << ", 'Energy loss tolerance' " << loss_tolerance << ")";
+    message << "; it started at node "
             << static_cast<types::global_dof_index>(candidate[1]) << " at ("
             << position << ") with mass ratio " << candidate[2]
             << " to its largest neighbour. " << advice;
@@ -296,5 +317,18 @@ namespace dcmpm
       "explicit scheme's energy oscillates by O(omega dt) without growing "
       "(a few per cent at CFL 0.3 after a sudden start); a blow-up grows "
       "exponentially, so the default 0.2 separates the two.");
+    v.entry(
+      "Energy loss tolerance",
+      energy_loss_tolerance,
+      Patterns::Double(0),
+      "The run also stops as unstable when the total energy falls below its "
+      "initial value by more than this fraction of the largest energy seen "
+      "so far, or the strain energy falls below minus this fraction of it: a "
+      "stress update ruined by an instability can drive the strain energy "
+      "far negative while the velocities stay bounded. A run loses energy "
+      "legitimately (inelastic contact, the lumped mass's dissipation, "
+      "particles removed at the mesh's edge), but never more than the "
+      "energy it ever held, and a stored energy is not negative: the "
+      "default 1 trips only on what no physical run does. 0: not checked.");
   }
 } // namespace dcmpm

@@ -108,8 +108,9 @@ namespace dcmpm
     v.handler().enter_subsection("Bodies");
     v.entry("Number of bodies",
             n_bodies,
-            Patterns::Integer(1, 100),
-            "How many subsections 'Body 0', 'Body 1', ... follow.");
+            Patterns::Integer(0, 100),
+            "How many subsections 'Body 0', 'Body 1', ... follow; 0 "
+            "for a run of a phase on the mesh alone (the gas).");
     v.handler().leave_subsection();
     bodies.resize(n_bodies);
     for (unsigned int b = 0; b < n_bodies; ++b)
@@ -306,7 +307,7 @@ namespace dcmpm
         ParameterHandler prm;
         prm.declare_entry("Dimension", "2", Patterns::Integer(1, 3));
         prm.enter_subsection("Bodies");
-        prm.declare_entry("Number of bodies", "1", Patterns::Integer(1, 100));
+        prm.declare_entry("Number of bodies", "1", Patterns::Integer(0, 100));
         prm.leave_subsection();
         parse_text(prm, text, filename, true);
         prm.enter_subsection("Bodies");

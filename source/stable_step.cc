@@ -144,6 +144,10 @@ namespace dcmpm
       while (unstable / stable - 1 > options.relative_tolerance)
         {
           const double middle = std::sqrt(stable * unstable);
+          // A tolerance below the resolution of double (say 1e-300) would
+          // bisect for ever once the bounds are neighbours.
+          if (!(middle > stable && middle < unstable))
+            break;
           ++result.n_runs;
           if (is_stable(parameters, middle))
             stable = middle;

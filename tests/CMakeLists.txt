@@ -41,6 +41,18 @@ add_test(NAME runs/input_paths
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_input_paths.sh
           $<TARGET_FILE:dcmpm>)
 
+# Every interval at 1e-300 under a watchdog: no schedule loops for ever.
+add_test(NAME runs/tiny_intervals
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_tiny_intervals.sh
+          $<TARGET_FILE:dcmpm> ${CMAKE_SOURCE_DIR})
+set_tests_properties(runs/tiny_intervals PROPERTIES TIMEOUT 600)
+
+# Every exit code of the user guide's table from a run that takes its path.
+add_test(NAME runs/exit_codes
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_exit_codes.sh
+          $<TARGET_FILE:dcmpm> ${CMAKE_SOURCE_DIR})
+set_tests_properties(runs/exit_codes PROPERTIES TIMEOUT 600)
+
 # Requests that cannot fit under a memory limit: a one-line refusal.
 add_test(NAME runs/memory_limit
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_memory_limit.sh

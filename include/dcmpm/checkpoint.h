@@ -81,13 +81,15 @@ namespace dcmpm
     /**
      * While an object of this class lives, SIGINT and SIGTERM only set a
      * flag (received()) that the time loop polls after each step; a second
-     * signal ends the process at once. The previous handlers come back
-     * when it is destroyed.
+     * signal ends the process at once, and so does a watchdog (SIGALRM)
+     * @p grace_period seconds after the first unless acknowledge() was
+     * called by then (0: no watchdog). Exit code 128 + the signal number
+     * either way. The previous handlers come back when it is destroyed.
      */
     class SignalHandlers
     {
     public:
-      SignalHandlers();
+      explicit SignalHandlers(const unsigned int grace_period = 0);
       ~SignalHandlers();
       SignalHandlers(const SignalHandlers &) = delete;
       SignalHandlers &
@@ -96,6 +98,11 @@ namespace dcmpm
       /// The first signal received, 0 if none.
       static int
       received();
+
+      /// The time loop has seen the signal and is writing its checkpoint:
+      /// stop the watchdog.
+      static void
+      acknowledge();
     };
 
     /// "SIGINT", "SIGTERM" or "signal N".

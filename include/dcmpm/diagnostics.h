@@ -76,9 +76,12 @@ namespace dcmpm
   };
 
   /**
-   * Stops a run that is blowing up: a value that is not finite, or a total
-   * energy K + U - W that exceeds its initial value by more than the
-   * tolerance times the largest of K + U + |W| seen so far. The message is
+   * Stops a run that is blowing up or collapsing: a value that is not
+   * finite, a total energy K + U + W_p - W that exceeds its initial value
+   * by more than the growth tolerance times the largest of K + U + W_p + |W|
+   * seen so far, or that falls below it by more than the loss tolerance
+   * times that scale, or a strain energy U below minus the loss tolerance
+   * times it (StabilityParameters). The message is
    * one line: the step, time, dt, the node with the largest velocity change
    * (where an explicit instability shows first), its mass ratio, and a hint.
    */
@@ -125,6 +128,7 @@ namespace dcmpm
 
   private:
     double tolerance;
+    double loss_tolerance;
     double initial_total = 0;
     double largest_scale = 0;
   };

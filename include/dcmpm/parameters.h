@@ -400,6 +400,10 @@ namespace dcmpm
   {
     /// Relative growth of the total energy that counts as a blow-up.
     double energy_growth_tolerance = 0.2;
+    /// Fall of the total energy, and negative strain energy, as a fraction
+    /// of the largest energy seen, that counts as a collapse; 0: not
+    /// checked.
+    double energy_loss_tolerance = 1;
 
     /// Declare or read the entries of this subsection (in the component's
     /// own file, source/diagnostics.cc).
@@ -430,6 +434,12 @@ namespace dcmpm
     double interval_minutes = 0;
     /// Checkpoint and stop on SIGINT and SIGTERM.
     bool write_on_signal = true;
+    /// Seconds after a signal until a run stuck inside a step is ended
+    /// (0: never).
+    unsigned int signal_grace_period = 120;
+    /// After this step the run raises SIGTERM itself (`dcmpm
+    /// --stop-after-steps N`; not an entry of the parameter file); 0: never.
+    unsigned int stop_after_steps = 0;
     /// Absolute path of the checkpoint to continue; empty: a new run.
     std::string resume_from;
 

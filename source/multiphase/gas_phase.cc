@@ -5,10 +5,13 @@
 #include <dcmpm/multiphase/pressure_equilibrium.h>
 #include <dcmpm/parameters.h>
 
+#include <deal.II/base/function.h>
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/utilities.h>
+
+#include <deal.II/lac/vector.h>
 
 #include <algorithm>
 #include <cmath>
@@ -156,6 +159,8 @@ namespace dcmpm
       gas_material_density.assign(n, initial_density);
       gas_velocity.assign(n, initial_velocity);
       set_up_mesh_data(state);
+      if (density_function != nullptr || velocity_function != nullptr)
+        set_initial_state(state);
 
       for (const auto &[id, type] : boundary_types)
         if (type == BoundaryType::inflow)
@@ -170,8 +175,14 @@ namespace dcmpm
       // run's particles have their stresses already).
       if (!resumed)
         for (unsigned int p = 0; p < state.particles.size(); ++p)
-          for (unsigned int d = 0; d < dim; ++d)
-            state.particles.stress[p][d][d] -= initial_pressure;
+          {
+            const double P =
+              pressure_function == nullptr ?
+                initial_pressure :
+                pressure_function->value(state.particles.position[p]);
+            for (unsigned int d = 0; d < dim; ++d)
+              state.particles.stress[p][d][d] -= P;
+          }
 
       using namespace NodeFieldFlags;
       NodeFields<dim> &nodes = state.nodes;
@@ -197,6 +208,99 @@ namespace dcmpm
         nodes.template declare_field<double>("pressure_change",
                                              output,
                                              "pressure_change");
+    }
+
+
+
+    template <int dim>
+    void
+    GasPhase<dim>::set_initial_state(const StepPlugins::StepState<dim> &state)
+    {
+      const BackgroundGrid<dim> &grid = state.grid;
+      // The first inadmissible value on this process; every process throws
+      // together.
+      std::string failure;
+      const auto  fail = [&](const std::string &entry,
+                            const std::string &text,
+                            const double       value,
+                            const Point<dim>  &x,
+                            const char        *why) {
+        if (failure.empty())
+          {
+            std::ostringstream message;
+            message << "Gas/" << entry << " = '" << text << "' is " << value
+                    << " at (" << x << "): " << why << ".";
+            failure = message.str();
+          }
+      };
+      // P / rho^gamma over the nodes, and the node of largest density
+      // (the reference point of the isentrope: the same on any partition).
+      double              k_min = std::numeric_limits<double>::max(), k_max = 0;
+      std::vector<double> densest = {0, 0};
+      Vector<double>      u(dim);
+      for (unsigned int i = 0; i < grid.n_nodes(); ++i)
+        {
+          const Point<dim> x = grid.node_position(i);
+          if (density_function != nullptr)
+            {
+              const double rho = density_function->value(x);
+              const double P   = pressure_function->value(x);
+              if (!(std::isfinite(rho) && rho > 0))
+                fail("Density", density_text, rho, x, "it must be positive");
+              else if (!(std::isfinite(P) && P > 0))
+                fail("Pressure", pressure_text, P, x, "it must be positive");
+              else
+                {
+                  gas_material_density[i] = rho;
+                  const double k          = P / std::pow(rho, gamma);
+                  k_min                   = std::min(k_min, k);
+                  k_max                   = std::max(k_max, k);
+                  if (rho > densest[0])
+                    densest = {rho, P};
+                }
+            }
+          if (velocity_function != nullptr)
+            {
+              velocity_function->vector_value(x, u);
+              for (unsigned int d = 0; d < dim; ++d)
+                {
+                  if (!std::isfinite(u[d]))
+                    fail("Initial velocity",
+                         velocity_text,
+                         u[d],
+                         x,
+                         "it must be a finite number");
+                  gas_velocity[i][d] = u[d];
+                }
+            }
+        }
+      if (Utilities::MPI::n_mpi_processes(state.communicator) > 1)
+        for (const std::string &other :
+             Utilities::MPI::all_gather(state.communicator, failure))
+          if (!other.empty())
+            {
+              failure = other;
+              break;
+            }
+      DCMPM_CHECK_INPUT(failure.empty(), failure);
+      if (density_function == nullptr)
+        return;
+
+      k_min = Utilities::MPI::min(k_min, state.communicator);
+      k_max = Utilities::MPI::max(k_max, state.communicator);
+      DCMPM_CHECK_INPUT(k_max - k_min <= 1e-6 * k_max,
+                        "Gas/Pressure and Gas/Density must lie on one "
+                        "isentrope (the gas has no energy equation), but "
+                        "Pressure / Density^gamma ranges from "
+                          << k_min << " to " << k_max
+                          << " over the nodes: write the pressure as P_ref * "
+                             "(density / rho_ref)^gamma.");
+      for (const std::vector<double> &other :
+           Utilities::MPI::all_gather(state.communicator, densest))
+        if (other[0] > densest[0])
+          densest = other;
+      initial_density  = densest[0];
+      initial_pressure = densest[1];
     }
 
 
@@ -598,6 +702,15 @@ namespace dcmpm
       grid.update_ghosts(gas_density.data(), 1);
       grid.update_ghosts(gas_material_density.data(), 1);
       grid.update_ghosts(reinterpret_cast<double *>(gas_velocity.data()), dim);
+    }
+
+
+
+    template <int dim>
+    bool
+    GasPhase<dim>::runs_without_particles() const
+    {
+      return true;
     }
 
 

@@ -1,7 +1,9 @@
 #include <dcmpm/exceptions.h>
+#include <dcmpm/expressions.h>
 #include <dcmpm/material/interface.h>
 #include <dcmpm/multiphase/gas_phase.h>
 
+#include <deal.II/base/function.h>
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
@@ -36,6 +38,34 @@ namespace dcmpm
         return result;
       }
 
+      // Whether @p text is one number (then in @p value).
+      bool
+      is_number(const std::string &text, double &value)
+      {
+        const std::string trimmed = dealii::Utilities::trim(text);
+        std::size_t       end     = 0;
+        try
+          {
+            value = std::stod(trimmed, &end);
+          }
+        catch (...)
+          {
+            return false;
+          }
+        return end == trimmed.size() && std::isfinite(value);
+      }
+
+      // Whether @p text is a list of numbers separated by ','.
+      bool
+      is_number_list(const std::string &text)
+      {
+        double value = 0;
+        for (const std::string &item :
+             dealii::Utilities::split_string_list(text, ','))
+          if (!is_number(item, value))
+            return false;
+        return true;
+      }
     } // namespace
 
 
@@ -54,22 +84,36 @@ namespace dcmpm
                         Patterns::Anything(),
                         "The gas's initial material density rho_g^0 "
                         "(required; air at one atmosphere and 20 C: "
-                        "1.204 kg/m^3 = 1.204e-3 g/cm^3). It fills what "
-                        "the material points leave of each node's control "
-                        "volume: theta_g = 1 - theta_s.");
+                        "1.204 kg/m^3 = 1.204e-3 g/cm^3): a number, or a "
+                        "function of x, y, z (deal.II FunctionParser "
+                        "syntax, e.g. 'x < 0.5 ? 1 : 0.125'), positive "
+                        "everywhere. It fills what the material points "
+                        "leave of each node's control volume: theta_g = 1 - "
+                        "theta_s.");
       prm.declare_entry("Pressure",
                         "",
                         Patterns::Anything(),
                         "The initial pressure P_0 (required; one "
-                        "atmosphere: 101325 Pa = 1.01325e6 dyn/cm^2). The "
-                        "gas stays on the isentrope P = P_0 (rho_g^0 / "
-                        "Density)^gamma, and the material points start at "
-                        "sigma = -P_0 I, in equilibrium with it.");
+                        "atmosphere: 101325 Pa = 1.01325e6 dyn/cm^2): a "
+                        "number or a function of x, y, z, positive "
+                        "everywhere. The gas has no energy equation: it "
+                        "stays on the isentrope P = P_0 (rho_g^0 / "
+                        "Density)^gamma, so Pressure / Density^gamma must be "
+                        "the same everywhere (write a varying pressure as "
+                        "P_ref * (density / rho_ref)^gamma). The material "
+                        "points start at sigma = -P I, in equilibrium with "
+                        "it.");
       prm.declare_entry("Initial velocity",
                         "0",
-                        Patterns::List(Patterns::Double(), 1, 3),
-                        "The gas's initial velocity, dim components "
-                        "separated by ','.");
+                        Patterns::Anything(),
+                        "The gas's initial velocity: dim numbers separated "
+                        "by ',', or dim functions of x, y, z separated by "
+                        "';'.");
+      prm.declare_entry("Constants",
+                        "",
+                        Patterns::Anything(),
+                        "Constants for the expressions of this subsection, "
+                        "as 'name=value, name=value'.");
       prm.declare_entry(
         "Boundary types",
         "",
@@ -115,32 +159,70 @@ namespace dcmpm
     void
     GasPhase<dim>::parse_parameters(dealii::ParameterHandler &prm)
     {
-      gamma = prm.get_double("Ratio of specific heats");
-      initial_density =
-        Material::get_required_double(prm, "Density", "Gas", "");
-      initial_pressure =
-        Material::get_required_double(prm, "Pressure", "Gas", "");
-      DCMPM_CHECK_INPUT(initial_density > 0,
-                        "Gas/Density must be positive, not " << initial_density
-                                                             << ".");
-      DCMPM_CHECK_INPUT(initial_pressure > 0,
-                        "Gas/Pressure must be positive, not "
-                          << initial_pressure << ".");
-      initial_velocity =
-        parse_vector<dim>(prm.get("Initial velocity"), "Initial velocity");
+      gamma         = prm.get_double("Ratio of specific heats");
+      density_text  = dealii::Utilities::trim(prm.get("Density"));
+      pressure_text = dealii::Utilities::trim(prm.get("Pressure"));
+      velocity_text = dealii::Utilities::trim(prm.get("Initial velocity"));
+      const std::string constants = prm.get("Constants");
+      for (const auto &[entry, text] :
+           {std::make_pair("Density", density_text),
+            std::make_pair("Pressure", pressure_text)})
+        DCMPM_CHECK_INPUT(!text.empty(),
+                          "Gas/" << entry
+                                 << " must be given (it has no default).");
+      density_function.reset();
+      pressure_function.reset();
+      velocity_function.reset();
+      if (is_number(density_text, initial_density) &&
+          is_number(pressure_text, initial_pressure))
+        {
+          DCMPM_CHECK_INPUT(initial_density > 0,
+                            "Gas/Density must be positive, not "
+                              << initial_density << ".");
+          DCMPM_CHECK_INPUT(initial_pressure > 0,
+                            "Gas/Pressure must be positive, not "
+                              << initial_pressure << ".");
+        }
+      else
+        {
+          // (A number is a constant function; the reference point is set
+          // from the nodes' values in set_initial_state().)
+          density_function  = parse_expression<dim>(density_text,
+                                                   constants,
+                                                   1,
+                                                   false,
+                                                   "Gas/Density");
+          pressure_function = parse_expression<dim>(pressure_text,
+                                                    constants,
+                                                    1,
+                                                    false,
+                                                    "Gas/Pressure");
+          initial_density   = 0;
+          initial_pressure  = 0;
+        }
+      if (is_number_list(velocity_text))
+        initial_velocity = parse_vector<dim>(velocity_text, "Initial velocity");
+      else
+        velocity_function = parse_expression<dim>(velocity_text,
+                                                  constants,
+                                                  dim,
+                                                  false,
+                                                  "Gas/Initial velocity");
       inflow_velocity =
         parse_vector<dim>(prm.get("Inflow velocity"), "Inflow velocity");
+      const bool uniform = (density_function == nullptr);
+      const bool no_inflow_density =
+        dealii::Utilities::trim(prm.get("Inflow density")).empty();
+      const bool no_outlet_pressure =
+        dealii::Utilities::trim(prm.get("Outlet pressure")).empty();
       inflow_density =
-        dealii::Utilities::trim(prm.get("Inflow density")).empty() ?
+        no_inflow_density ?
           initial_density :
           Material::get_required_double(prm, "Inflow density", "Gas", "");
       outlet_pressure =
-        dealii::Utilities::trim(prm.get("Outlet pressure")).empty() ?
+        no_outlet_pressure ?
           initial_pressure :
           Material::get_required_double(prm, "Outlet pressure", "Gas", "");
-      DCMPM_CHECK_INPUT(inflow_density > 0 && outlet_pressure > 0,
-                        "Gas/Inflow density and Outlet pressure must be "
-                        "positive.");
       drag_coefficient = prm.get_double("Drag coefficient");
       courant_number   = prm.get_double("Courant number");
       boundary_types.clear();
@@ -156,6 +238,27 @@ namespace dcmpm
             key_value[1] == "pressure outlet" ? BoundaryType::pressure_outlet :
                                                 BoundaryType::wall;
         }
+      for (const auto &[id, type] : boundary_types)
+        {
+          DCMPM_CHECK_INPUT(uniform || type != BoundaryType::inflow ||
+                              !no_inflow_density,
+                            "Gas/Inflow density must be given for the inflow "
+                            "at boundary "
+                              << id
+                              << ": Gas/Density is a function of position.");
+          DCMPM_CHECK_INPUT(uniform || type != BoundaryType::pressure_outlet ||
+                              !no_outlet_pressure,
+                            "Gas/Outlet pressure must be given for the outlet "
+                            "at boundary "
+                              << id
+                              << ": Gas/Pressure is a function of position.");
+        }
+      // (Unset with a function of position: not used, as checked above.)
+      DCMPM_CHECK_INPUT(
+        ((no_inflow_density && !uniform) || inflow_density > 0) &&
+          ((no_outlet_pressure && !uniform) || outlet_pressure > 0),
+        "Gas/Inflow density and Outlet pressure must be "
+        "positive.");
     }
 
 
@@ -165,8 +268,15 @@ namespace dcmpm
     GasPhase<dim>::description() const
     {
       std::ostringstream text;
-      text << "a gas phase (gamma = " << gamma
-           << ", rho_0 = " << initial_density << ", P_0 = " << initial_pressure;
+      text << "a gas phase (gamma = " << gamma;
+      if (density_function == nullptr)
+        text << ", rho_0 = " << initial_density
+             << ", P_0 = " << initial_pressure;
+      else
+        text << ", rho_0 = '" << density_text << "', P_0 = '" << pressure_text
+             << "'";
+      if (velocity_function != nullptr)
+        text << ", u_0 = '" << velocity_text << "'";
       if (drag_coefficient > 0)
         text << ", drag " << drag_coefficient;
       text << ")";

@@ -8,12 +8,38 @@
 
 #include <deal.II/grid/tria.h>
 
+#include <cmath>
+#include <csignal>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 namespace dcmpm
 {
+  namespace
+  {
+    // The first multiple k * interval (k = 1, 2, ...) after @p time: the next
+    // snapshot or progress line. Computed from the multiple, not by adding
+    // the interval until it passes @p time, so that an interval below the
+    // floating-point resolution of t (say 1e-300) cannot loop for ever; a
+    // result that does not exceed @p time (no representable multiple lies
+    // between t and the next step) is the next representable number after
+    // it, so such a schedule is served once per step.
+    double
+    next_multiple_after(const double time, const double interval)
+    {
+      const double k =
+        std::floor(time * (1 + 1e-12) / interval) + 1; // inf if tiny
+      const double next = k * interval;
+      if (std::isfinite(next) && next > time)
+        return next;
+      return std::nextafter(time, std::numeric_limits<double>::infinity());
+    }
+  } // namespace
+
+
+
   template <int dim>
   RunSummary
   Simulator<dim>::run()
@@ -39,7 +65,8 @@ namespace dcmpm
                          plugin_columns);
     std::unique_ptr<checkpoint::SignalHandlers> signal_handlers;
     if (parameters.checkpoint.write_on_signal)
-      signal_handlers = std::make_unique<checkpoint::SignalHandlers>();
+      signal_handlers = std::make_unique<checkpoint::SignalHandlers>(
+        parameters.checkpoint.signal_grace_period);
     Timer  wall_timer;
     double last_checkpoint = 0;
     if (parameters.output.progress)
@@ -142,8 +169,8 @@ namespace dcmpm
           {
             writer->write(step, time, grid, particles, nodes, coefficients);
             progress.written_last = true;
-            while (progress.next_output <= time * (1 + 1e-12))
-              progress.next_output += parameters.output.output_interval;
+            progress.next_output =
+              next_multiple_after(time, parameters.output.output_interval);
           }
         if (time >= progress.next_progress * (1 - 1e-12) || finished())
           {
@@ -162,9 +189,14 @@ namespace dcmpm
               pcout << "  total heat = " << record.total_heat;
             pcout << std::defaultfloat << "  wall " << std::setprecision(3)
                   << wall_timer.wall_time() << " s\n";
-            while (progress.next_progress <= time * (1 + 1e-12))
-              progress.next_progress += 0.1 * s.end_time;
+            progress.next_progress =
+              next_multiple_after(time, 0.1 * s.end_time);
           }
+        // As if the signal came from outside, after a step the run counts
+        // itself (tests, and scripts that need a checkpoint at one step).
+        if (parameters.checkpoint.stop_after_steps > 0 &&
+            step == parameters.checkpoint.stop_after_steps)
+          std::raise(SIGTERM);
         checkpoint_if_due(*writer,
                           history,
                           wall_timer.wall_time(),
@@ -224,6 +256,8 @@ namespace dcmpm
     const bool due    = signal != 0 || flags[1] != 0 ||
                      (c.interval_steps > 0 && step % c.interval_steps == 0);
     // A run that has just finished needs no checkpoint, signal or not.
+    if (signal != 0)
+      checkpoint::SignalHandlers::acknowledge();
     if (!due || finished())
       return;
     write_checkpoint(writer, history, wall_time);

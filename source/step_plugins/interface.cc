@@ -101,6 +101,15 @@ namespace dcmpm
 
 
     template <int dim>
+    bool
+    Interface<dim>::runs_without_particles() const
+    {
+      return false;
+    }
+
+
+
+    template <int dim>
     std::vector<std::string>
     Interface<dim>::history_columns() const
     {
@@ -205,19 +214,41 @@ namespace dcmpm
 
 
 
+    namespace
+    {
+      template <int dim>
+      void
+      check_plugins(const Parameters &parameters)
+      {
+        const auto plugins = create_plugins<dim>(parameters);
+        DCMPM_CHECK_INPUT(
+          !parameters.bodies.empty() ||
+            std::any_of(plugins.begin(),
+                        plugins.end(),
+                        [](const auto &plugin) {
+                          return plugin->runs_without_particles();
+                        }),
+          "Bodies/Number of bodies = 0 leaves nothing to simulate: give a "
+          "body, or enable a phase that lives on the mesh ('subsection Gas / "
+          "set Enabled = true').");
+      }
+    } // namespace
+
+
+
     void
     check_plugins(const Parameters &parameters)
     {
       switch (parameters.simulation.dimension)
         {
           case 1:
-            create_plugins<1>(parameters);
+            check_plugins<1>(parameters);
             break;
           case 2:
-            create_plugins<2>(parameters);
+            check_plugins<2>(parameters);
             break;
           default:
-            create_plugins<3>(parameters);
+            check_plugins<3>(parameters);
         }
     }
 

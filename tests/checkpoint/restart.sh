@@ -4,12 +4,15 @@
 # For each pair, compare_runs.py checks history.csv (every row, every
 # column) and the last snapshot's particle table (positions, velocities,
 # stresses, ... of every particle, by id) to 1e-12 of each column's size.
-#  1. serial: SIGTERM a quarter of the way in -> exit 143, one message
-#     naming the checkpoint; `dcmpm --resume DIR` -> the uninterrupted run;
-#     the same with SIGINT (Ctrl-C) -> exit 130;
+#  1. serial: SIGTERM after step 250 of 1000 (raised by the run itself,
+#     --stop-after-steps, so that the test does not depend on the build's
+#     speed) -> exit 143, one message naming the checkpoint; `dcmpm
+#     --resume DIR` -> the uninterrupted run; SIGINT (Ctrl-C) and SIGTERM
+#     sent from outside to a long run -> exit 130 and 143 with a
+#     checkpoint that resumes;
 #     resumed from a copy on 2 processes (the serial mesh's cell records
 #     read into p4est's mesh) -> the uninterrupted serial run;
-#  2. 2 processes: SIGTERM to mpirun; resumed on 2 and, from copies, on 3
+#  2. 2 processes: SIGTERM after step 250 on every process; resumed on 2 and, from copies, on 3
 #     and on 1 process (p4est's save read into p4est's mesh, also on one
 #     process) -> the uninterrupted 2-process run;
 #  3. the newest checkpoint truncated on disk: --resume refuses it (exit 2,
@@ -48,14 +51,28 @@ compare() { # label reference run
   verdict "$1 equals the uninterrupted run (1e-12)" $status
 }
 
-# interrupt DIR ROWS COMMAND...: run COMMAND rotating_disk.prm into DIR in
-# the background and send it $signal (SIGTERM unless set) once history.csv
-# has ROWS rows; sets $stopped to its exit status.
+# stop_after DIR STEPS COMMAND...: run COMMAND rotating_disk.prm into DIR;
+# after step STEPS the run raises SIGTERM itself (--stop-after-steps), so
+# where it stops does not depend on the build's speed or the machine's
+# load; sets $stopped to its exit status.
 signal=TERM
+stop_after() {
+  local dir=$1 steps=$2
+  shift 2
+  stopped=0
+  "$@" rotating_disk.prm --set "Output/Directory=$dir" --stop-after-steps "$steps" \
+    > "$dir.out" 2> "$dir.err" || stopped=$?
+}
+
+# interrupt DIR ROWS COMMAND...: a signal from outside: run COMMAND
+# rotating_disk.prm with 100 times its end time (a run far longer than the
+# polling can miss) into DIR in the background and send it $signal once
+# history.csv has ROWS rows; sets $stopped to its exit status.
 interrupt() {
   local dir=$1 rows=$2
   shift 2
-  "$@" rotating_disk.prm --set "Output/Directory=$dir" > "$dir.out" 2> "$dir.err" &
+  "$@" rotating_disk.prm --set "Output/Directory=$dir" --set "Simulation/End time=1000" \
+    > "$dir.out" 2> "$dir.err" &
   local pid=$!
   while kill -0 $pid 2> /dev/null; do
     if [ -f "$dir/history.csv" ] && [ "$(wc -l < "$dir/history.csv")" -gt "$rows" ]; then
@@ -72,20 +89,21 @@ checkpoint_step() { # DIR
   sed -n 's/^step //p' "$1/checkpoint/manifest.txt" 2> /dev/null
 }
 
-stopped_halfway() { # DIR: the checkpoint lies between the start and the end
+stopped_halfway() { # DIR [STEPS]: the checkpoint lies between the start and the end
   local step
   step=$(checkpoint_step "$1")
-  echo "$1 stopped after step ${step:-none} of 1000"
-  [ -n "$step" ] && [ "$step" -gt 0 ] && [ "$step" -lt 1000 ] \
+  echo "$1 stopped after step ${step:-none} of ${2:-1000}"
+  [ -n "$step" ] && [ "$step" -gt 0 ] && [ "$step" -lt "${2:-1000}" ] \
     && grep -q "stopped by SIG$signal after step $step .*dcmpm --resume $1" "$1.err"
 }
 
 # 1. Serial.
 "$dcmpm" rotating_disk.prm --set Output/Directory=serial > serial.out 2>&1
 verdict "serial reference run" $?
-interrupt stopped 250 "$dcmpm"
-verdict "serial run stopped by SIGTERM with exit 143" $([ "$stopped" = 143 ]; echo $?)
+stop_after stopped 250 "$dcmpm"
+verdict "serial run stopped by SIGTERM after step 250 with exit 143" $([ "$stopped" = 143 ]; echo $?)
 stopped_halfway stopped
+verdict "its checkpoint is of step 250" $([ "$(checkpoint_step stopped)" = 250 ]; echo $?)
 verdict "it wrote a checkpoint half way and said how to continue" $?
 cp -r stopped damaged
 cp -r stopped stopped_on2
@@ -98,20 +116,25 @@ mpirun -np 2 "$dcmpm" --resume stopped_on2 > resumed_on2.out 2>&1
 verdict "serial checkpoint resumed on 2 processes" $?
 compare "1 -> 2 processes" serial stopped_on2
 
-signal=INT
-interrupt interrupted 250 "$dcmpm"
-verdict "serial run stopped by SIGINT with exit 130" $([ "$stopped" = 130 ]; echo $?)
-stopped_halfway interrupted
-verdict "it wrote a checkpoint half way and said how to continue" $?
-"$dcmpm" --resume interrupted > interrupted_resumed.out 2>&1
-verdict "dcmpm --resume interrupted" $?
-compare "serial, stopped by SIGINT, resumed" serial interrupted
+# Signals from outside, SIGINT (Ctrl-C) and SIGTERM, on a long run: exit
+# code, a checkpoint, the message (where it stops depends on the machine,
+# so these runs are not compared); the checkpoint resumes.
+for signal in INT TERM; do
+  interrupt interrupted_$signal 250 "$dcmpm"
+  code=$([ $signal = INT ] && echo 130 || echo 143)
+  verdict "serial run stopped by SIG$signal from outside with exit $code" $([ "$stopped" = $code ]; echo $?)
+  stopped_halfway interrupted_$signal 100000
+  verdict "it wrote a checkpoint and said how to continue" $?
+done
 signal=TERM
+"$dcmpm" --resume interrupted_INT --set "Simulation/End time=$(awk "BEGIN { print 0.01 * ($(checkpoint_step interrupted_INT) + 10) }")" \
+  > interrupted_resumed.out 2>&1
+verdict "the SIGINT run resumed for 10 more steps" $?
 
 # 2. Two processes, resumed on two, three and one.
 mpirun -np 2 "$dcmpm" rotating_disk.prm --set Output/Directory=parallel > parallel.out 2>&1
 verdict "2-process reference run" $?
-interrupt stopped2 250 mpirun -np 2 "$dcmpm"
+stop_after stopped2 250 mpirun -np 2 "$dcmpm"
 stopped_halfway stopped2
 verdict "2-process run stopped by SIGTERM half way with a checkpoint" $?
 cp -r stopped2 stopped3

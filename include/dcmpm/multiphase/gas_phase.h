@@ -10,7 +10,14 @@
 
 #include <map>
 #include <memory>
+#include <string>
 #include <vector>
+
+namespace dealii
+{
+  template <int dim, typename RangeNumberType>
+  class Function;
+}
 
 namespace dcmpm
 {
@@ -24,8 +31,11 @@ namespace dcmpm
      * volumes (DualMesh) with its macroscopic density rho_g, material
      * density rho_g^0 and velocity u_g; it is an ideal gas kept on its
      * initial isentrope, P = P_0 (rho_g^0 / rho_0)^gamma (no energy
-     * equation: a barotropic gas, enough for the paper's Examples 1 and 2,
-     * not for shocks). Each step, at the simulator's stages:
+     * equation: a barotropic gas, enough for the paper's Examples 1 and 2;
+     * its shocks are those of the isentropic Euler equations). The initial
+     * density, pressure and velocity are functions of position (on one
+     * isentrope). A run may have no material points at all (the gas
+     * alone). Each step, at the simulator's stages:
      *  - after P2G (6.1): the solid's volume V_pi, fraction theta_s, and
      *    material density at the nodes (eqs. 14-16); the stress
      *    s = sigma + P I of eq. 1 in the internal force (the force of the
@@ -98,6 +108,10 @@ namespace dcmpm
 
       double
       time_step_limit(const StepPlugins::StepState<dim> &state) const override;
+
+      /// The gas alone is a run (no material points needed).
+      bool
+      runs_without_particles() const override;
 
       /// The gas's state at the cell's nodes (rho_g, rho_g^0, u_g).
       unsigned int
@@ -174,11 +188,20 @@ namespace dcmpm
         pressure_outlet
       };
 
-      // Parameters.
-      double                                     gamma            = 1.4;
-      double                                     initial_density  = 0;
-      double                                     initial_pressure = 0;
-      Tensor<1, dim>                             initial_velocity;
+      // Parameters. With a uniform initial state initial_density and
+      // initial_pressure are its values; with Density and Pressure given
+      // as functions of position they are the reference point of the one
+      // isentrope both lie on (the node of largest density).
+      double         gamma            = 1.4;
+      double         initial_density  = 0;
+      double         initial_pressure = 0;
+      Tensor<1, dim> initial_velocity;
+      /// The entries as written, for messages.
+      std::string density_text, pressure_text, velocity_text;
+      /// Density and pressure as functions of position (both null for a
+      /// uniform state), the velocity (null for a constant one).
+      std::unique_ptr<dealii::Function<dim, double>> density_function,
+        pressure_function, velocity_function;
       std::map<types::boundary_id, BoundaryType> boundary_types;
       double                                     inflow_density = 0;
       Tensor<1, dim>                             inflow_velocity;
@@ -217,6 +240,12 @@ namespace dcmpm
       /// of the current mesh partition; sizes delta_p and correction.
       void
       set_up_mesh_data(const StepPlugins::StepState<dim> &state);
+
+      /// The initial state at the nodes from the functions of position;
+      /// checks that it is admissible and on one isentrope, and sets its
+      /// reference point.
+      void
+      set_initial_state(const StepPlugins::StepState<dim> &state);
 
       /// Copy the gas state into the output fields.
       void

@@ -173,6 +173,14 @@ namespace dcmpm
       virtual double
       energy_scale(const StepState<dim> &state) const;
 
+      /**
+       * Whether the plugin carries a state of its own that a run with no
+       * material points (`Number of bodies = 0`) can simulate (the gas
+       * phase). Default: false.
+       */
+      virtual bool
+      runs_without_particles() const;
+
       /// Names of the columns the plugin adds to history.csv.
       virtual std::vector<std::string>
       history_columns() const;
@@ -215,7 +223,8 @@ namespace dcmpm
     create_plugins(const Parameters &parameters);
 
     /// create_plugins() for the run's dimension, to report bad input when
-    /// the file is read.
+    /// the file is read; a run without bodies needs a plugin for which
+    /// Interface::runs_without_particles() holds.
     void
     check_plugins(const Parameters &parameters);
   } // namespace StepPlugins
