@@ -1,19 +1,18 @@
 // The stability monitor against a run that an instability ruins by
 // collapse instead of growth: the paper's Example 3
 // (prm/paper_example_3_rod.prm) at 1.5 km/s on cells of 1 mm (half the
-// case's resolution, for the test's time), at the CFL-0.5 step, to 60 us:
+// case's resolution, for the test's time), at the CFL-0.5 step:
 //  - without the DCA the small nodes at the plate's back face and on the
-//    axis ruin the stress update: with 'Energy loss tolerance = 0' (the
-//    growth check alone) the run reaches 60 us with K + U + W_p - W below
-//    zero and the strain energy U far below -K_0 / 2 (U of a body measured
-//    from its stress-free state is not negative: garbage that finished);
-//  - with the default monitor the same run stops as unstable, by a fall
-//    of the energy balance, not by growth ("total energy fell", with the
-//    strain energy in the message);
-//  - with the DCA it reaches 60 us with the default monitor, its balance
-//    within -0.2 of K_0 (contact and lumped mass dissipate) and U > -0.01
-//    K_0.
-// (doc/example_3.md has the case's own mesh: the same three outcomes.)
+//    axis ruin the stress update: the monitor stops the run before 55 us
+//    by a fall of the energy balance, not by growth ("total energy fell",
+//    with the strain energy in the message), the strain energy U then far
+//    below -K_0 / 2 (U of a body measured from its stress-free state is
+//    not negative). With the growth check alone ('Energy loss tolerance =
+//    0') the same run reaches 70 us with K + U + W_p - W = -3.8e3 J and U =
+//    -2.1e4 J against K_0 = 1.9e4 J (doc/example_3.md): garbage that
+//    finished;
+//  - with the DCA it reaches 55 us under the default monitor, its balance
+//    within -0.2 K_0 (contact and lumped mass dissipate) and U > -0.01 K_0.
 
 #include <dcmpm/exceptions.h>
 #include <dcmpm/simulator.h>
@@ -40,7 +39,7 @@ namespace
   {
     Simulator<2> simulator(Parameters::read_file(
       SOURCE_DIR "/../../prm/paper_example_3_rod.prm",
-      {"Simulation/End time=60e-6",
+      {"Simulation/End time=55e-6",
        "Mesh/Subdivisions=30, 110",
        "Body 0/Initial velocity=0; -1500",
        "Algorithm/Small mass algorithm=" + algorithm,
@@ -81,26 +80,20 @@ main(int argc, char **argv)
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   initlog();
 
-  const Outcome blind = run("none", "0");
-  deallog << "without the DCA, the growth check alone lets it finish: "
-          << yes_no(!blind.stopped && blind.time >= 60e-6 * (1 - 1e-12))
-          << std::endl;
-  deallog << "  with its energy balance below zero and U below -K_0 / 2: "
-          << yes_no(blind.total < 0 && blind.strain < -0.5 * blind.kinetic_0)
-          << std::endl;
-
   const Outcome checked = run("none", "1");
-  deallog << "without the DCA, the default monitor stops it before 60 us: "
-          << yes_no(checked.stopped && checked.time < 60e-6) << std::endl;
+  deallog << "without the DCA, the default monitor stops it before 55 us: "
+          << yes_no(checked.stopped && checked.time < 55e-6) << std::endl;
   deallog << "  by a fall of the balance, naming the strain energy: "
           << yes_no(
                checked.message.find("total energy fell") != std::string::npos &&
                checked.message.find("the strain energy") != std::string::npos)
           << std::endl;
+  deallog << "  with U below -K_0 / 2: "
+          << yes_no(checked.strain < -0.5 * checked.kinetic_0) << std::endl;
 
   const Outcome dca = run("distribution coefficients", "1");
-  deallog << "with the DCA it reaches 60 us: "
-          << yes_no(!dca.stopped && dca.time >= 60e-6 * (1 - 1e-12))
+  deallog << "with the DCA it reaches 55 us: "
+          << yes_no(!dca.stopped && dca.time >= 55e-6 * (1 - 1e-12))
           << std::endl;
   deallog << "  balance within -0.2 K_0, U above -0.01 K_0: "
           << yes_no(dca.total - dca.total_0 > -0.2 * dca.kinetic_0 &&

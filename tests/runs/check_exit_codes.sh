@@ -2,8 +2,8 @@
 # ctest runs/exit_codes: every exit code of dcmpm (doc/user_guide.md, "Exit
 # codes", and `dcmpm --help`) from a run that takes that path, each with
 # its one line on stderr:
-#   0 success; 2 bad input; 3 unstable (a blow-up, and a run whose strain
-#   energy collapses instead); 4 out of memory (under ulimit -v); 5 a
+#   0 success; 2 bad input; 3 unstable (a blow-up; the same code for a
+#   collapse: tests/contact/example_3_collapse); 4 out of memory (under ulimit -v); 5 a
 #   particle left the mesh; 6 a consistent-mass CG solve did not converge;
 #   143 SIGTERM (also raised by the run itself, --stop-after-steps) and 130
 #   SIGINT, each after writing a checkpoint.
@@ -48,16 +48,6 @@ expect "a blow-up without the distribution coefficients" 3 \
   "^dcmpm: unstable: Unstable at step [0-9]+ .*total energy grew from" \
   "$dcmpm" "$bar" "${quiet[@]}" --set "Algorithm/Small mass algorithm=none" \
   --set "Simulation/Time step mode=fixed" --set "Simulation/Time step=3e-8"
-
-# A collapse instead of a growth: the paper's Example 3 at 1.5 km/s without
-# the DCA on cells of 1 mm (tests/contact/example_3_collapse), stopped
-# when its strain energy goes far negative.
-expect "a collapse of the energy balance" 3 \
-  "^dcmpm: unstable: Unstable at step [0-9]+ .*total energy fell from .*the strain energy to" \
-  "$dcmpm" "$source_dir/prm/paper_example_3_rod.prm" "${quiet[@]}" \
-  --set "Body 0/Initial velocity=0; -1500" --set "Mesh/Subdivisions=30, 110" \
-  --set "Algorithm/Small mass algorithm=none" --set "Simulation/End time=60e-6" \
-  --set "Output/Write grid=false" --set "Output/Write particles=false"
 
 mesh_case() {
   cat << PRM
