@@ -5,7 +5,7 @@
 //     compiled with deal.II's flags as dcmpm is (bench/hand_written.h) and
 //     the plain-array limit, written for speed and compiled with -O3
 //     -march=native (bench/plain_array_limit.h), also without the spin
-//     term and F as issue 18 measured it;
+//     term and F (a lower bound on a step's work);
 //  2. the same step on deal.II's Particles::ParticleHandler with
 //     FEPointEvaluation, written the way deal.II's tutorials would.
 // Problems (doc/performance.md): elastic, E = 1e6, nu = 0.3, rho = 1000,
@@ -523,7 +523,7 @@ namespace
                limit.checksum))
           limit.add_step(seconds, hand.particles);
         for (const double seconds :
-             bench::limit_step_seconds<dim, bench::Variant::issue_18>(
+             bench::limit_step_seconds<dim, bench::Variant::no_spin_or_f>(
                cells,
                steps,
                lower.checksum))
@@ -545,7 +545,7 @@ namespace
           << " (checksums " << std::setprecision(16) << limit.checksum << ", "
           << hand.checksum << ")\n"
           << std::setprecision(3) << "  limit, no spin or F   " << lower.rate()
-          << " particle-steps/s (issue 18's loop); dcmpm / it = " << std::fixed
+          << " particle-steps/s; dcmpm / it = " << std::fixed
           << std::setprecision(2) << dca.rate() / lower.rate() << '\n'
           << std::defaultfloat << std::setprecision(3);
       }
@@ -555,7 +555,7 @@ namespace
               << std::setprecision(2) << dca.rate() / ph.rate() << "\n"
               << std::defaultfloat << std::setprecision(3);
   }
-  // The ratios the targets of issue 18 are about, with the steps of the
+  // The ratios doc/performance.md reports, with the steps of the
   // codes compared alternated in one loop: the machine's speed drifts by
   // 30-40 % within a run, which separate runs of each code would turn
   // into their ratio. dcmpm (DCA on, auto) on the Cartesian and, in 2D,
@@ -575,7 +575,7 @@ namespace
     const auto cartesian = simulator(0.0);
     const auto perturbed = (dim == 2 ? simulator(0.2) : nullptr);
     PlainArrayLimit<dim, Variant::dcmpm_arithmetic> limit(cells, density);
-    PlainArrayLimit<dim, Variant::issue_18>         lower(cells, density);
+    PlainArrayLimit<dim, Variant::no_spin_or_f>     lower(cells, density);
     const double                                    dt = time_step(cells);
     Result on_cartesian, on_perturbed, of_limit, of_lower;
     for (unsigned int s = 0; s <= steps; ++s)

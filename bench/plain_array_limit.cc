@@ -325,8 +325,8 @@ namespace bench
 
   template class PlainArrayLimit<2, Variant::dcmpm_arithmetic>;
   template class PlainArrayLimit<3, Variant::dcmpm_arithmetic>;
-  template class PlainArrayLimit<2, Variant::issue_18>;
-  template class PlainArrayLimit<3, Variant::issue_18>;
+  template class PlainArrayLimit<2, Variant::no_spin_or_f>;
+  template class PlainArrayLimit<3, Variant::no_spin_or_f>;
   template std::vector<double>
   limit_step_seconds<2, Variant::dcmpm_arithmetic>(const unsigned int,
                                                    const unsigned int,
@@ -336,11 +336,11 @@ namespace bench
                                                    const unsigned int,
                                                    double &);
   template std::vector<double>
-  limit_step_seconds<2, Variant::issue_18>(const unsigned int,
-                                           const unsigned int,
-                                           double &);
+  limit_step_seconds<2, Variant::no_spin_or_f>(const unsigned int,
+                                               const unsigned int,
+                                               double &);
   template std::vector<double>
-  limit_step_seconds<3, Variant::issue_18>(const unsigned int,
-                                           const unsigned int,
-                                           double &);
+  limit_step_seconds<3, Variant::no_spin_or_f>(const unsigned int,
+                                               const unsigned int,
+                                               double &);
 } // namespace bench

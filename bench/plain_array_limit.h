@@ -1,6 +1,6 @@
 #ifndef dcmpm_bench_plain_array_limit_h
 #define dcmpm_bench_plain_array_limit_h
-// The plain-array limit of the benchmark (issue 18, item 1): the bench's
+// The plain-array limit of the benchmark: the bench's
 // explicit step written as fast as this author could write it without a
 // mesh library, compiled with -O3 -march=native (plain_array_limit.cc):
 //  - structure of arrays for the particles (one array per component),
@@ -16,8 +16,8 @@
 //    velocity is u^L), no energy bookkeeping, no stability monitor.
 // `Variant::dcmpm_arithmetic` does what dcmpm's step does per particle
 // (Jaumann rate with its spin term, v_p *= det(I + dt L), F_p update);
-// `Variant::issue_18` leaves out the spin term and F, as the loop that
-// issue 18 measured did: a lower bound on the work of a step.
+// `Variant::no_spin_or_f` leaves out the spin term and F (a hypoelastic
+// step without rotation): a lower bound on the work of a step.
 // No deal.II here.
 
 #include <algorithm>
@@ -30,7 +30,7 @@ namespace bench
   enum class Variant
   {
     dcmpm_arithmetic,
-    issue_18
+    no_spin_or_f
   };
 
   template <int dim, Variant variant>

@@ -3,6 +3,7 @@
 #include <dcmpm/exceptions.h>
 #include <dcmpm/mass_matrix/interface.h>
 #include <dcmpm/parameters.h>
+#include <dcmpm/plugins/registry.h>
 #include <dcmpm/simulator.h>
 #include <dcmpm/stable_step.h>
 
@@ -231,18 +232,10 @@ namespace dcmpm
             report_stable_steps(parameters, root ? std::cout : null_stream());
             return ExitCode::success;
           }
-        switch (parameters.simulation.dimension)
-          {
-            case 1:
-              run_case<1>(parameters);
-              break;
-            case 2:
-              run_case<2>(parameters);
-              break;
-            default:
-              run_case<3>(parameters);
-              break;
-          }
+        Plugins::with_dimension(parameters.simulation.dimension,
+                                [&](const auto dim) {
+                                  run_case<dim>(parameters);
+                                });
         return ExitCode::success;
       }
     catch (const InputError &e)

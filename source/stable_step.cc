@@ -1,6 +1,7 @@
 #include <dcmpm/exceptions.h>
 #include <dcmpm/parameter_visitor.h>
 #include <dcmpm/parameters.h>
+#include <dcmpm/plugins/registry.h>
 #include <dcmpm/simulator.h>
 #include <dcmpm/stable_step.h>
 
@@ -72,15 +73,10 @@ namespace dcmpm
     double
     cfl_step(const Parameters &parameters)
     {
-      switch (parameters.simulation.dimension)
-        {
-          case 1:
-            return initial_cfl_step<1>(parameters);
-          case 2:
-            return initial_cfl_step<2>(parameters);
-          default:
-            return initial_cfl_step<3>(parameters);
-        }
+      return Plugins::with_dimension(parameters.simulation.dimension,
+                                     [&](const auto dim) {
+                                       return initial_cfl_step<dim>(parameters);
+                                     });
     }
   } // namespace
 
@@ -90,15 +86,10 @@ namespace dcmpm
   is_stable(const Parameters &parameters, const double dt)
   {
     const Parameters trial = trial_parameters(parameters, dt);
-    switch (parameters.simulation.dimension)
-      {
-        case 1:
-          return run_is_stable<1>(trial);
-        case 2:
-          return run_is_stable<2>(trial);
-        default:
-          return run_is_stable<3>(trial);
-      }
+    return Plugins::with_dimension(parameters.simulation.dimension,
+                                   [&](const auto dim) {
+                                     return run_is_stable<dim>(trial);
+                                   });
   }
 
 

@@ -7,6 +7,58 @@ set(TEST_LIBRARIES dcmpm_lib)
 set(TEST_TARGET dcmpm)
 find_program(DCMPM_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 include_directories(${CMAKE_CURRENT_SOURCE_DIR})
+
+# The test programs of one directory share one precompiled header of the
+# deal.II and dcmpm headers most of them include: compiling them is a
+# third of the suite's time otherwise. The header is compiled with the
+# tests' own flags and definitions (deal.II's harness sets SOURCE_DIR per
+# directory), by a target of `all`, so that it exists before ctest builds
+# the tests (two at a time) from it. Called in each directory after
+# DEAL_II_PICKUP_TESTS().
+option(DCMPM_PRECOMPILED_TEST_HEADERS
+  "Compile the tests of a directory against one precompiled header" ON)
+function(dcmpm_share_precompiled_headers)
+  if(NOT DCMPM_PRECOMPILED_TEST_HEADERS)
+    return()
+  endif()
+  get_filename_component(_category ${CMAKE_CURRENT_SOURCE_DIR} NAME)
+  string(TOUPPER "${CMAKE_BUILD_TYPE}" _build)
+  string(TOLOWER "${CMAKE_BUILD_TYPE}" _suffix)
+  get_property(_targets DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)
+  set(_tests)
+  foreach(_target ${_targets})
+    get_target_property(_type ${_target} TYPE)
+    if(_type STREQUAL "EXECUTABLE" AND _target MATCHES "^${_category}\\..*\\.${_suffix}$")
+      list(APPEND _tests ${_target})
+    endif()
+  endforeach()
+  if(NOT _tests)
+    return()
+  endif()
+  set(_base ${_category}.precompiled_headers)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/precompiled_headers.cc
+    "// The precompiled header of the tests in ${_category}/.\n")
+  add_library(${_base} OBJECT ${CMAKE_CURRENT_BINARY_DIR}/precompiled_headers.cc)
+  deal_ii_setup_target(${_base} ${_build})
+  target_link_libraries(${_base} ${TEST_LIBRARIES})
+  set_property(TARGET ${_base} APPEND PROPERTY COMPILE_DEFINITIONS
+    SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    TESTING_ENVIRONMENT=${TESTING_ENVIRONMENT})
+  target_precompile_headers(${_base} PRIVATE
+    <cmath> <fstream> <iomanip> <iostream> <string> <vector>
+    <deal.II/base/logstream.h> <deal.II/base/mpi.h>
+    <dcmpm/simulator.h>)
+  foreach(_target ${_tests})
+    target_precompile_headers(${_target} REUSE_FROM ${_base})
+    # The harness's empty guard file needs no header (loading it costs
+    # more than compiling the file).
+    get_target_property(_output ${_target} OUTPUT_NAME)
+    set_source_files_properties(
+      ${CMAKE_CURRENT_BINARY_DIR}/${_output}/interrupt_guard.cc
+      PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+  endforeach()
+endfunction()
+
 add_subdirectory(unit)
 add_subdirectory(runs)
 add_subdirectory(verification)

@@ -36,7 +36,8 @@ namespace dcmpm
    * (1D) m_l ~ delta, K_l does not depend on delta and dt_l ~ sqrt(delta):
    * the collapse of the step the paper's section 5 describes. On a regular
    * lattice with 2 particles per cell and direction dt_l = h / c (1D),
-   * 2 h / (3 c) (2D), 0.62 h / c (3D), the same at the body's faces, so a run
+   * 2 h / (3 c) (2D), 0.531 h / c (3D; doc/algorithm.md), the same at the
+   * body's faces, so a run
    * below those CFL numbers treats only the nodes a partly filled cell
    * makes light.
    *

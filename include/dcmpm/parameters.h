@@ -548,9 +548,11 @@ namespace dcmpm
     std::string text;
 
     /**
-     * Check what the patterns cannot: list lengths against the dimension,
-     * positive densities and moduli, a consistent time step. Throws
-     * InputError with a one-line message.
+     * Check what the patterns cannot and that spans subsections: list
+     * lengths against the dimension, positive densities and volume
+     * fractions, a consistent time step, the bodies' regions (a material
+     * model checks its own constants). Throws InputError with a one-line
+     * message.
      */
     void
     check() const;

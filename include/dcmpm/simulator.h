@@ -54,6 +54,10 @@ namespace dcmpm
    *     3. compute_node_velocities(): mass matrix, u^n (12 or 13), BCs,
    *                                   body force
    *     4. update_lagrangian_velocities(): u^L = u^n + M^-1 dt f (9, 19), BCs
+   *     h. heat conduction (if on): the node temperature rate from the heat
+   *        capacities and thermal energies summed in step 1, with the DCA
+   *        on small capacities, and the particles' temperatures
+   *        (doc/heat_conduction.md)
    *     5. update_particles():       velocities (10), positions (11), D
    *     6. update_stresses():        from C u^L (28, 29), one call per body
    *     7. relocate_particles():     new cells, the leaving policy, migration
@@ -236,7 +240,7 @@ namespace dcmpm
       double next_output    = 0;
       double next_progress  = 0;
       bool   written_last   = true;
-      /// Wall time of the sessions before this one.
+      /// Wall time of the runs this one continues (resumed from checkpoints).
       double       wall_time = 0;
       OutputSeries series;
       /// Size of history.csv at the checkpoint.

@@ -2,6 +2,7 @@
 #include <dcmpm/material/interface.h>
 #include <dcmpm/parameters.h>
 #include <dcmpm/particle_store.h>
+#include <dcmpm/plugins/registry.templates.h>
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -68,43 +69,6 @@ namespace dcmpm
 
 
 
-    namespace
-    {
-      // A function-local static: models register themselves from static
-      // initializers of other files, in no defined order.
-      std::vector<ModelInfo> &
-      registry()
-      {
-        static std::vector<ModelInfo> models;
-        return models;
-      }
-
-      template <int dim>
-      std::unique_ptr<Interface<dim>>
-      create(const ModelInfo &info)
-      {
-        if constexpr (dim == 1)
-          return info.create_1d();
-        else if constexpr (dim == 2)
-          return info.create_2d();
-        else
-          return info.create_3d();
-      }
-
-      const ModelInfo &
-      find(const std::string &name)
-      {
-        for (const ModelInfo &info : registry())
-          if (info.name == name)
-            return info;
-        // The entry's pattern lists the registered names, so this is
-        // reached only by a program that set the name itself.
-        throw InputError("No material model named '" + name + "'.");
-      }
-    } // namespace
-
-
-
     std::pair<double, double>
     get_elastic_constants(dealii::ParameterHandler &prm,
                           const std::string        &section)
@@ -118,33 +82,6 @@ namespace dcmpm
                         section << "/Poisson's ratio must lie in [0, 0.5), not "
                                 << nu << ".");
       return {E, nu};
-    }
-
-
-
-    bool
-    register_model(const ModelInfo &info)
-    {
-      std::vector<ModelInfo> &models = registry();
-      for (const ModelInfo &other : models)
-        AssertThrow(other.name != info.name,
-                    dealii::ExcMessage("Two material models are named '" +
-                                       info.name + "'."));
-      models.push_back(info);
-      std::sort(models.begin(),
-                models.end(),
-                [](const ModelInfo &a, const ModelInfo &b) {
-                  return a.name < b.name;
-                });
-      return true;
-    }
-
-
-
-    const std::vector<ModelInfo> &
-    registered_models()
-    {
-      return registry();
     }
 
 
@@ -163,23 +100,20 @@ namespace dcmpm
     void
     declare_parameters(dealii::ParameterHandler &prm)
     {
-      std::string names, list;
-      for (const ModelInfo &info : registry())
-        {
-          names += (names.empty() ? "" : "|") + info.name;
-          list += " '" + info.name + "': " + info.description;
-        }
+      std::string list;
+      for (const auto &entry : Registry::entries())
+        list += " '" + entry.name + "': " + entry.description;
       prm.declare_entry("Material",
                         "linear elastic",
-                        dealii::Patterns::Selection(names),
+                        dealii::Patterns::Selection(Registry::names()),
                         "The material model of this body; its entries are "
                         "in the subsection of the same name (first letter "
                         "upper case) inside this one. Models:" +
                           list);
-      for (const ModelInfo &info : registry())
+      for (const auto &entry : Registry::entries())
         {
-          prm.enter_subsection(subsection_name(info.name));
-          info.declare_parameters(prm);
+          prm.enter_subsection(subsection_name(entry.name));
+          entry.declare_parameters(prm);
           prm.leave_subsection();
         }
     }
@@ -203,7 +137,8 @@ namespace dcmpm
           const std::string &name    = parameters.bodies[b].material;
           const std::string  body    = "Body " + std::to_string(b);
           const std::string  section = subsection_name(name);
-          models.push_back(create<dim>(find(name)));
+          models.push_back(
+            Registry::find(name, "material model").template create<dim>());
           prm->enter_subsection(body);
           prm->enter_subsection(section);
           try
@@ -229,17 +164,10 @@ namespace dcmpm
     void
     check_models(const Parameters &parameters)
     {
-      switch (parameters.simulation.dimension)
-        {
-          case 1:
-            create_models<1>(parameters);
-            break;
-          case 2:
-            create_models<2>(parameters);
-            break;
-          default:
-            create_models<3>(parameters);
-        }
+      Plugins::with_dimension(parameters.simulation.dimension,
+                              [&](const auto dim) {
+                                create_models<dim>(parameters);
+                              });
     }
 
 
@@ -247,6 +175,12 @@ namespace dcmpm
     template class Interface<1>;
     template class Interface<2>;
     template class Interface<3>;
+  } // namespace Material
+
+  template class Plugins::Registry<Material::Interface>;
+
+  namespace Material
+  {
     template std::vector<std::unique_ptr<Interface<1>>>
     create_models<1>(const Parameters &);
     template std::vector<std::unique_ptr<Interface<2>>>

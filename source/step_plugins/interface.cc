@@ -1,5 +1,6 @@
 #include <dcmpm/exceptions.h>
 #include <dcmpm/parameters.h>
+#include <dcmpm/plugins/registry.templates.h>
 #include <dcmpm/step_plugins/interface.h>
 
 #include <deal.II/base/parameter_handler.h>
@@ -127,50 +128,17 @@ namespace dcmpm
 
 
 
-    namespace
-    {
-      // A function-local static: plugins register from static initializers
-      // of other files, in no defined order.
-      std::vector<PluginInfo> &
-      registry()
-      {
-        static std::vector<PluginInfo> plugins;
-        return plugins;
-      }
-    } // namespace
-
-
-
-    bool
-    register_plugin(const PluginInfo &info)
-    {
-      std::vector<PluginInfo> &plugins = registry();
-      for (const PluginInfo &other : plugins)
-        AssertThrow(other.name != info.name,
-                    dealii::ExcMessage("Two step plugins are named '" +
-                                       info.name + "'."));
-      plugins.push_back(info);
-      std::sort(plugins.begin(),
-                plugins.end(),
-                [](const PluginInfo &a, const PluginInfo &b) {
-                  return a.name < b.name;
-                });
-      return true;
-    }
-
-
-
     void
     declare_parameters(dealii::ParameterHandler &prm)
     {
-      for (const PluginInfo &info : registry())
+      for (const auto &entry : Registry::entries())
         {
-          prm.enter_subsection(info.name);
+          prm.enter_subsection(entry.name);
           prm.declare_entry("Enabled",
                             "false",
                             dealii::Patterns::Bool(),
-                            info.description);
-          info.declare_parameters(prm);
+                            entry.description);
+          entry.declare_parameters(prm);
           prm.leave_subsection();
         }
     }
@@ -186,19 +154,14 @@ namespace dcmpm
       if (parameters.handler == nullptr)
         return plugins;
       dealii::ParameterHandler &prm = *parameters.handler;
-      for (const PluginInfo &info : registry())
+      for (const auto &entry : Registry::entries())
         {
-          prm.enter_subsection(info.name);
+          prm.enter_subsection(entry.name);
           try
             {
               if (prm.get_bool("Enabled"))
                 {
-                  if constexpr (dim == 1)
-                    plugins.push_back(info.create_1d());
-                  else if constexpr (dim == 2)
-                    plugins.push_back(info.create_2d());
-                  else
-                    plugins.push_back(info.create_3d());
+                  plugins.push_back(entry.template create<dim>());
                   plugins.back()->parse_parameters(prm);
                 }
             }
@@ -239,17 +202,10 @@ namespace dcmpm
     void
     check_plugins(const Parameters &parameters)
     {
-      switch (parameters.simulation.dimension)
-        {
-          case 1:
-            check_plugins<1>(parameters);
-            break;
-          case 2:
-            check_plugins<2>(parameters);
-            break;
-          default:
-            check_plugins<3>(parameters);
-        }
+      Plugins::with_dimension(parameters.simulation.dimension,
+                              [&](const auto dim) {
+                                check_plugins<dim>(parameters);
+                              });
     }
 
 
@@ -257,6 +213,12 @@ namespace dcmpm
     template class Interface<1>;
     template class Interface<2>;
     template class Interface<3>;
+  } // namespace StepPlugins
+
+  template class Plugins::Registry<StepPlugins::Interface>;
+
+  namespace StepPlugins
+  {
     template std::vector<std::unique_ptr<Interface<1>>>
     create_plugins<1>(const Parameters &);
     template std::vector<std::unique_ptr<Interface<2>>>

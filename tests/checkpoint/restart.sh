@@ -37,19 +37,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
 cp "$here/rotating_disk.prm" .
-failures=0
-
-verdict() { # text status
-  if [ "$2" = 0 ]; then echo "$1: yes"; else
-    echo "$1: no"; failures=$((failures + 1)); fi
-}
-
-compare() { # label reference run
-  local status=0
-  echo -n "$1: "
-  "$python" "$here/compare_runs.py" "$2" "$3" || status=$?
-  verdict "$1 equals the uninterrupted run (1e-12)" $status
-}
+source "$source_dir/tests/lib.sh"
 
 # stop_after DIR STEPS COMMAND...: run COMMAND rotating_disk.prm into DIR;
 # after step STEPS the run raises SIGTERM itself (--stop-after-steps), so
@@ -109,12 +97,12 @@ cp -r stopped damaged
 cp -r stopped stopped_on2
 "$dcmpm" --resume stopped > resumed.out 2>&1
 verdict "dcmpm --resume stopped" $?
-compare "serial, resumed" serial stopped
+compare_runs "serial, resumed" serial stopped
 # The serial run's mesh is saved as cell records, not by p4est: resumed
 # on 2 processes, each takes the records of its cells by CellId.
 mpirun -np 2 "$dcmpm" --resume stopped_on2 > resumed_on2.out 2>&1
 verdict "serial checkpoint resumed on 2 processes" $?
-compare "1 -> 2 processes" serial stopped_on2
+compare_runs "1 -> 2 processes" serial stopped_on2
 
 # Signals from outside, SIGINT (Ctrl-C) and SIGTERM, on a long run: exit
 # code, a checkpoint, the message (where it stops depends on the machine,
@@ -141,13 +129,13 @@ cp -r stopped2 stopped3
 cp -r stopped2 stopped1
 mpirun -np 2 "$dcmpm" --resume stopped2 > resumed2.out 2>&1
 verdict "resumed on 2 processes" $?
-compare "2 -> 2 processes" parallel stopped2
+compare_runs "2 -> 2 processes" parallel stopped2
 mpirun -np 3 "$dcmpm" --resume stopped3 > resumed3.out 2>&1
 verdict "resumed on 3 processes" $?
-compare "2 -> 3 processes" parallel stopped3
+compare_runs "2 -> 3 processes" parallel stopped3
 "$dcmpm" --resume stopped1 > resumed1.out 2>&1
 verdict "resumed on 1 process" $?
-compare "2 -> 1 process" parallel stopped1
+compare_runs "2 -> 1 process" parallel stopped1
 
 # 3. A truncated checkpoint.
 file=damaged/checkpoint/mesh
@@ -161,7 +149,7 @@ verdict "truncated checkpoint refused with exit 2 and one line naming it" \
     && grep -q "the previous one is intact: dcmpm --resume .*damaged/checkpoint-previous" damaged.err; echo $?)
 "$dcmpm" --resume damaged/checkpoint-previous > previous.out 2>&1
 verdict "resumed from checkpoint-previous" $?
-compare "resumed from the previous checkpoint" serial damaged
+compare_runs "resumed from the previous checkpoint" serial damaged
 
 # 4. 1D, through the parameter file.
 bar="$source_dir/prm/vibrating_bar_1d.prm"
@@ -172,7 +160,7 @@ verdict "1D reference run" $?
 cp -r bar bar_resumed
 "$dcmpm" "$bar" "${settings[@]}" --set "Checkpoint/Resume from=$work/bar_resumed/checkpoint-previous" > bar_resumed.out 2>&1
 verdict "1D run resumed through 'Checkpoint/Resume from' (step $(sed -n 's/^step //p' bar/checkpoint-previous/manifest.txt))" $?
-compare "1D, resumed" bar bar_resumed
+compare_runs "1D, resumed" bar bar_resumed
 
 # 5. J2 plasticity.
 taylor="$source_dir/prm/taylor_impact_copper.prm"
@@ -186,10 +174,10 @@ cp -r taylor taylor_resumed
 cp -r taylor taylor_resumed2
 "$dcmpm" "$taylor" "${settings[@]}" --set "Checkpoint/Resume from=$work/taylor_resumed/checkpoint-previous" > taylor_resumed.out 2>&1
 verdict "J2 run resumed (step $(sed -n 's/^step //p' taylor/checkpoint-previous/manifest.txt))" $?
-compare "J2, resumed" taylor taylor_resumed
+compare_runs "J2, resumed" taylor taylor_resumed
 mpirun -np 2 "$dcmpm" "$taylor" "${settings[@]}" --set "Checkpoint/Resume from=$work/taylor_resumed2/checkpoint-previous" > taylor_resumed2.out 2>&1
 verdict "J2 run resumed on 2 processes" $?
-compare "J2, resumed on 2 processes" taylor taylor_resumed2
+compare_runs "J2, resumed on 2 processes" taylor taylor_resumed2
 
 # 6. Heat conduction.
 settings=(--set "Heat conduction/Enabled=true" --set "Body 0/Heat/Conductivity=1"
@@ -200,6 +188,6 @@ verdict "heat conduction reference run" $?
 cp -r heat heat_resumed
 "$dcmpm" rotating_disk.prm "${settings[@]}" --set "Checkpoint/Resume from=$work/heat_resumed/checkpoint-previous" > heat_resumed.out 2>&1
 verdict "heat conduction run resumed (step $(sed -n 's/^step //p' heat/checkpoint-previous/manifest.txt))" $?
-compare "heat conduction, resumed" heat heat_resumed
+compare_runs "heat conduction, resumed" heat heat_resumed
 
 exit $failures

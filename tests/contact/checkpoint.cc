@@ -8,29 +8,11 @@
 
 #include <dcmpm/simulator.h>
 
-#include <filesystem>
-
+#include "../checkpoint_runs.h"
 #include "../tests.h"
 
 using namespace dcmpm;
-namespace fs = std::filesystem;
 
-namespace
-{
-  double
-  difference(const ParticleStore<2> &a, const ParticleStore<2> &b)
-  {
-    if (a.size() != b.size())
-      return 1e300;
-    double largest = 0;
-    for (unsigned int p = 0; p < a.size(); ++p)
-      largest = std::max({largest,
-                          a.position[p].distance(b.position[p]),
-                          (a.velocity[p] - b.velocity[p]).norm(),
-                          (a.stress[p] - b.stress[p]).norm()});
-    return largest;
-  }
-} // namespace
 
 int
 main(int argc, char **argv)
@@ -41,30 +23,21 @@ main(int argc, char **argv)
   const std::string file = SOURCE_DIR "/../../prm/contact_inclined_block.prm";
   const std::vector<std::string> settings = {
     "Simulation/Maximum number of steps=40",
-    "Output/Directory=" + fs::absolute("results-contact").string(),
-    "Output/Overwrite=true",
     "Output/Progress=false",
     "Output/Write particles=false",
     "Output/Write grid=false",
     "Checkpoint/Interval (steps)=10"};
-  Simulator<2> reference(Parameters::read_file(file, settings));
-  reference.run();
-
-  fs::remove_all("results-resumed");
-  fs::copy("results-contact", "results-resumed", fs::copy_options::recursive);
-  std::vector<std::string> resume = settings;
-  resume.push_back("Output/Directory=" +
-                   fs::absolute("results-resumed").string());
-  resume.push_back(
-    "Checkpoint/Resume from=" +
-    fs::absolute("results-resumed/checkpoint-previous").string());
-  Simulator<2> resumed(Parameters::read_file(file, resume));
+  const auto runs =
+    checkpoint_runs::run_and_resume<2>(file, settings, "contact");
+  const Simulator<2> &reference = *runs.reference;
+  Simulator<2>       &resumed   = *runs.resumed;
   deallog << "resumed at step 20: "
           << yes_no(resumed.is_resumed() && resumed.get_step() == 20)
           << std::endl;
   resumed.run();
   const double state =
-    difference(reference.get_particles(), resumed.get_particles());
+    checkpoint_runs::particle_difference(reference.get_particles(),
+                                         resumed.get_particles());
   const double energy =
     std::abs(reference.get_energies().total() - resumed.get_energies().total());
   const double force = (reference.get_step_record().rigid_force -

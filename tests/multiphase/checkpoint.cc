@@ -9,12 +9,10 @@
 #include <dcmpm/multiphase/gas_phase.h>
 #include <dcmpm/simulator.h>
 
-#include <filesystem>
-
+#include "../checkpoint_runs.h"
 #include "../tests.h"
 
 using namespace dcmpm;
-namespace fs = std::filesystem;
 
 int
 main(int argc, char **argv)
@@ -25,24 +23,13 @@ main(int argc, char **argv)
   const std::string file = SOURCE_DIR "/../../prm/vibrating_bar_1d_air.prm";
   const std::vector<std::string> settings = {
     "Simulation/Maximum number of steps=200",
-    "Output/Directory=" + fs::absolute("results-gas").string(),
-    "Output/Overwrite=true",
     "Output/Progress=false",
     "Output/Write particles=false",
     "Output/Write grid=false",
     "Checkpoint/Interval (steps)=50"};
-  Simulator<1> reference(Parameters::read_file(file, settings));
-  reference.run();
-
-  fs::remove_all("results-resumed");
-  fs::copy("results-gas", "results-resumed", fs::copy_options::recursive);
-  std::vector<std::string> resume = settings;
-  resume.push_back("Output/Directory=" +
-                   fs::absolute("results-resumed").string());
-  resume.push_back(
-    "Checkpoint/Resume from=" +
-    fs::absolute("results-resumed/checkpoint-previous").string());
-  Simulator<1> resumed(Parameters::read_file(file, resume));
+  const auto runs = checkpoint_runs::run_and_resume<1>(file, settings, "gas");
+  const Simulator<1> &reference = *runs.reference;
+  Simulator<1>       &resumed   = *runs.resumed;
   deallog << "resumed at step 100: "
           << yes_no(resumed.is_resumed() && resumed.get_step() == 100)
           << std::endl;

@@ -10,7 +10,7 @@ source_dir=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
-failures=0
+source "$(dirname "$0")/../lib.sh"
 
 check() { # name expected-exit mpirun-arguments...
   local name=$1 expected=$2

@@ -24,17 +24,7 @@ source_dir=$3
 work=$(mktemp -d)
 trap '[ -n "${KEEP:-}" ] || rm -rf "$work"' EXIT
 cd "$work"
-failures=0
-verdict() { # text status
-  if [ "$2" = 0 ]; then echo "$1: yes"; else
-    echo "$1: no"; failures=$((failures + 1)); fi
-}
-compare() { # label reference run
-  local status=0
-  echo -n "$1: "
-  "$python" "$source_dir/tests/checkpoint/compare_runs.py" "$2" "$3" || status=$?
-  verdict "$1 equals the serial run (1e-12)" $status
-}
+source "$source_dir/tests/lib.sh"
 table=(--set "Output/Write particle table=true" --set "Output/Write grid=false"
   --set "Output/Write particles=false" --set "Output/Progress=false")
 
@@ -47,7 +37,7 @@ for n in 2 3; do
   timeout 300 mpirun -np $n "$dcmpm" "$example" "${table[@]}" --set "Simulation/End time=0.05" \
     --set "Output/Directory=$work/ex$n" > ex$n.out 2>&1
   verdict "2D particle file on $n processes" $?
-  compare "2D, $n processes" ex1 ex$n
+  compare_runs "2D, $n processes" ex1 ex$n
 done
 
 # 2. A 3D block of 8 x 8 x 8 particles, its top layer 1 % of a cell
@@ -90,7 +80,7 @@ for n in 2 3; do
   timeout 300 mpirun -np $n "$dcmpm" block.prm "${table[@]}" \
     --set "Output/Directory=$work/block$n" > block$n.out 2>&1
   verdict "3D particle file on $n processes" $?
-  compare "3D, $n processes" block1 block$n
+  compare_runs "3D, $n processes" block1 block$n
 done
 
 # 3. One point outside the mesh, 4. one point without a volume.

@@ -11,22 +11,11 @@ dir=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
-failures=0
+source "$dir/../lib.sh"
 for prm in "$dir"/bad_*.prm; do
   name=$(basename "$prm" .prm)
   expected=$(sed -n 's/^dcmpm: error: \.\.\. \(.*\) \.\.\.$/\1/p' \
     "$dir/$name.expect=run.output")
-  status=0
-  "$dcmpm" "$prm" > out.txt 2> err.txt || status=$?
-  lines=$(wc -l < err.txt)
-  if [ "$status" = 2 ] && [ "$lines" = 1 ] && grep -qF -- "$expected" err.txt \
-     && [ ! -e results/history.csv ] && ! ls results/*.pvd > /dev/null 2>&1; then
-    echo "$name: yes"
-  else
-    echo "$name: no (exit $status, $lines lines, expected '$expected')"
-    cat err.txt
-    failures=$((failures + 1))
-  fi
-  rm -rf results
+  check_error "$name" 2 "$(fixed_string "$expected")" "$dcmpm" "$prm"
 done
 exit $failures

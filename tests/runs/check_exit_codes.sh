@@ -15,11 +15,13 @@ bar=$source_dir/prm/vibrating_bar_1d.prm
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
-failures=0
+source "$source_dir/tests/lib.sh"
 
 # expect LABEL CODE PATTERN COMMAND...: COMMAND exits with CODE and the
 # last line of its stderr matches PATTERN (grep -E); an empty PATTERN:
-# nothing on stderr.
+# nothing on stderr. (A run that stops in its time loop may have said
+# something before its last line, e.g. particles it removed: not
+# check_error's one line.)
 expect() {
   local label=$1 code=$2 pattern=$3
   shift 3
@@ -95,12 +97,8 @@ while kill -0 $pid 2> /dev/null && [ "$(cat results/history.csv 2> /dev/null | w
 done
 kill -INT $pid
 wait $pid || status=$?
-if [ "$status" = 130 ] && tail -n 1 err.txt | grep -qE "^dcmpm: stopped by SIGINT after step [0-9]+ .*dcmpm --resume results" \
-   && [ -f results/checkpoint/manifest.txt ]; then
-  echo "exit 130, SIGINT from outside, with a checkpoint: yes"
-else
-  echo "exit 130, SIGINT from outside, with a checkpoint: no (exit $status)"
-  cat err.txt
-  failures=$((failures + 1))
-fi
+[ "$status" = 130 ] || cat err.txt
+verdict "exit 130, SIGINT from outside, with a checkpoint (exit $status)" \
+  $([ "$status" = 130 ] && tail -n 1 err.txt | grep -qE "^dcmpm: stopped by SIGINT after step [0-9]+ .*dcmpm --resume results" \
+    && [ -f results/checkpoint/manifest.txt ]; echo $?)
 exit $failures

@@ -17,24 +17,11 @@ mkdir case_directory
 : > empty.prm
 printf '# only a comment\n\n   # and another\n' > comments.prm
 echo "set Dimension = 2" > not_a_checkpoint.txt
-failures=0
-
-check() { # label expected-substring command...
+source "$(dirname "$0")/../lib.sh"
+check() { # label expected-message command...: exit 2, that one line
   local label=$1 expected=$2
   shift 2
-  local status=0
-  "$@" > out.txt 2> err.txt || status=$?
-  local lines
-  lines=$(wc -l < err.txt)
-  if [ "$status" = 2 ] && [ "$lines" = 1 ] && grep -qF -- "$expected" err.txt \
-     && [ ! -e results ]; then
-    echo "$label: yes"
-  else
-    echo "$label: no (exit $status, $lines lines, expected '$expected')"
-    cat err.txt
-    failures=$((failures + 1))
-  fi
-  rm -rf results
+  check_error "$label" 2 "$(fixed_string "$expected")" "$@"
 }
 
 check "a directory" "<case_directory> is a directory, not a parameter file." \

@@ -12,7 +12,7 @@ dcmpm=$1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
-failures=0
+source "$(dirname "$0")/../lib.sh"
 case_file() { # SUBDIVISIONS PARTICLES_PER_DIRECTION
   cat << PRM
 set Dimension = 3
@@ -32,20 +32,8 @@ subsection Body 0
 end
 PRM
 }
-check() { # label limit-kB expected-status expected-text prm
-  local status=0
-  (ulimit -v "$2"; exec "$dcmpm" "$5") > out.txt 2> err.txt || status=$?
-  local lines
-  lines=$(wc -l < err.txt)
-  cat err.txt
-  if [ "$status" = "$3" ] && [ "$lines" = 1 ] && grep -qE -- "$4" err.txt \
-     && [ ! -e results/history.csv ]; then
-    echo "$1: yes"
-  else
-    echo "$1: no (exit $status, $lines lines, expected /$4/)"
-    failures=$((failures + 1))
-  fi
-  rm -rf results
+check() { # label limit-kB expected-status expected-pattern prm
+  check_error "$1" "$3" "$4" bash -c "ulimit -v $2; exec \"$dcmpm\" $5"
 }
 case_file 40 20 > particles.prm
 case_file 100 1 > mesh.prm

@@ -18,11 +18,7 @@ bar=$source_dir/prm/vibrating_bar_1d.prm
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
-failures=0
-verdict() { # text status
-  if [ "$2" = 0 ]; then echo "$1: yes"; else
-    echo "$1: no"; failures=$((failures + 1)); fi
-}
+source "$source_dir/tests/lib.sh"
 # run LABEL EXPECTED-EXIT PRM ARGUMENTS...: under the watchdog
 run() {
   local label=$1 code=$2
@@ -53,16 +49,11 @@ verdict "  the last checkpoint is of step 4" \
 run "End time = 1e-300 (progress every tenth of it)" 0 "$bar" --set "Simulation/End time=1e-300" \
   --set "Output/Progress=true"
 
-status=0
-timeout 60 "$dcmpm" --find-stable-step "$bar" --set "Stable step finder/Relative tolerance=1e-300" \
-  > out.txt 2> err.txt || status=$?
-cat err.txt
-verdict "Stable step finder/Relative tolerance = 1e-300 refused in one line (exit 2)" \
-  $([ "$status" = 2 ] && [ "$(wc -l < err.txt)" = 1 ] && grep -q "Relative tolerance" err.txt; echo $?)
-
-status=0
-timeout 60 "$dcmpm" "$bar" --set "Output/History interval=0" > out.txt 2> err.txt || status=$?
-cat err.txt
-verdict "Output/History interval = 0 refused in one line (exit 2)" \
-  $([ "$status" = 2 ] && [ "$(wc -l < err.txt)" = 1 ] && grep -q "History interval" err.txt; echo $?)
+rm -rf results # (check_error asks that a refused run leaves no results)
+check_error "Stable step finder/Relative tolerance = 1e-300 refused in one line (exit 2)" 2 \
+  "Relative tolerance=1e-300': The string <1e-300> does not match" \
+  timeout 60 "$dcmpm" --find-stable-step "$bar" --set "Stable step finder/Relative tolerance=1e-300"
+check_error "Output/History interval = 0 refused in one line (exit 2)" 2 \
+  "History interval=0': The string <0> does not match" \
+  timeout 60 "$dcmpm" "$bar" --set "Output/History interval=0"
 exit $failures

@@ -21,6 +21,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "../checkpoint_runs.h"
 #include "../tests.h"
 
 using namespace dcmpm;
@@ -67,20 +68,7 @@ end
   }
 
   // The largest difference of positions, velocities and stresses.
-  template <int dim>
-  double
-  difference(const ParticleStore<dim> &a, const ParticleStore<dim> &b)
-  {
-    if (a.size() != b.size())
-      return 1e300;
-    double largest = 0;
-    for (unsigned int p = 0; p < a.size(); ++p)
-      largest = std::max({largest,
-                          a.position[p].distance(b.position[p]),
-                          (a.velocity[p] - b.velocity[p]).norm(),
-                          (a.stress[p] - b.stress[p]).norm()});
-    return largest;
-  }
+  using checkpoint_runs::particle_difference;
 
   // Resume from step 20 of results-checkpoint@p suffix (in a copy, since
   // the resumed run writes there) and compare the end with @p reference.
@@ -103,7 +91,7 @@ end
             << std::endl;
     resumed.run();
     const double state =
-      difference(reference.get_particles(), resumed.get_particles());
+      particle_difference(reference.get_particles(), resumed.get_particles());
     const double energy = std::abs(reference.get_energies().total() -
                                    resumed.get_energies().total());
     std::cout << label << ": particle difference " << state
@@ -276,7 +264,7 @@ end
     const unsigned int start = resumed.get_step();
     resumed.run();
     const double state =
-      difference(reference.get_particles(), resumed.get_particles());
+      particle_difference(reference.get_particles(), resumed.get_particles());
     std::cout << "3D: resumed at step " << start << ", particle difference "
               << state << std::endl;
     deallog << "3D: resumed at step 10 ends in the same state (exactly): "

@@ -171,7 +171,7 @@ main(int argc, char **argv)
   initlog();
 
   bool listed = false;
-  for (const auto &model : Material::registered_models())
+  for (const auto &model : Material::Registry::entries())
     listed |= (model.name == "stress free");
   deallog << "'stress free' is a registered material model: " << yes_no(listed)
           << std::endl;

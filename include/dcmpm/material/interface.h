@@ -1,6 +1,8 @@
 #ifndef dcmpm_material_interface_h
 #define dcmpm_material_interface_h
 
+#include <dcmpm/plugins/registry.h>
+
 #include <memory>
 #include <string>
 #include <utility>
@@ -167,30 +169,8 @@ namespace dcmpm
     get_elastic_constants(dealii::ParameterHandler &prm,
                           const std::string        &section);
 
-    /// One registered model.
-    struct ModelInfo
-    {
-      /// The name of `set Material = ...`.
-      std::string name;
-      /// One or two sentences for --print-parameters.
-      std::string description;
-      /// Declare the model's entries (prm has entered its subsection).
-      void (*declare_parameters)(dealii::ParameterHandler &prm);
-      std::unique_ptr<Interface<1>> (*create_1d)();
-      std::unique_ptr<Interface<2>> (*create_2d)();
-      std::unique_ptr<Interface<3>> (*create_3d)();
-    };
-
-    /**
-     * Add a model to the registry (use DCMPM_REGISTER_MATERIAL_MODEL).
-     * Returns true, so that the macro can keep the result in a static.
-     */
-    bool
-    register_model(const ModelInfo &info);
-
-    /// The registered models, sorted by name.
-    const std::vector<ModelInfo> &
-    registered_models();
+    /// The registry of material models (`set Material = name`).
+    using Registry = Plugins::Registry<Interface>;
 
     /// The subsection of model @p name inside `Body n`: the name with its
     /// first letter in upper case ("linear elastic" -> "Linear elastic").
@@ -220,28 +200,21 @@ namespace dcmpm
   } // namespace Material
 } // namespace dcmpm
 
+namespace dcmpm
+{
+  // One registry, in source/material/interface.cc.
+  extern template class Plugins::Registry<Material::Interface>;
+} // namespace dcmpm
+
 /**
  * Register material model @p classname (a class template over dim derived
  * from Material::Interface<dim> with a static
- * `declare_parameters(ParameterHandler &)`) under @p name, in one .cc file.
+ * `declare_parameters(ParameterHandler &)`) under @p name, in its .cc file.
  */
 #define DCMPM_REGISTER_MATERIAL_MODEL(classname, name, description) \
-  namespace                                                         \
-  {                                                                 \
-    const bool dcmpm_material_registered_##classname =              \
-      ::dcmpm::Material::register_model(                            \
-        {name,                                                      \
-         description,                                               \
-         &classname<2>::declare_parameters,                         \
-         []() -> std::unique_ptr<::dcmpm::Material::Interface<1>> { \
-           return std::make_unique<classname<1>>();                 \
-         },                                                         \
-         []() -> std::unique_ptr<::dcmpm::Material::Interface<2>> { \
-           return std::make_unique<classname<2>>();                 \
-         },                                                         \
-         []() -> std::unique_ptr<::dcmpm::Material::Interface<3>> { \
-           return std::make_unique<classname<3>>();                 \
-         }});                                                       \
-  }
+  DCMPM_REGISTER_PLUGIN(::dcmpm::Material::Interface,               \
+                        classname,                                  \
+                        name,                                       \
+                        description)
 
 #endif

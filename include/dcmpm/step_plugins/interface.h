@@ -7,6 +7,7 @@
 #include <dcmpm/material/interface.h>
 #include <dcmpm/node_fields.h>
 #include <dcmpm/particle_store.h>
+#include <dcmpm/plugins/registry.h>
 #include <dcmpm/transfer.h>
 
 #include <deal.II/base/mpi.h>
@@ -192,20 +193,9 @@ namespace dcmpm
 
 
 
-    /// A registered plugin: its subsection name and how to make one.
-    struct PluginInfo
-    {
-      std::string                                     name;
-      std::string                                     description;
-      std::function<void(dealii::ParameterHandler &)> declare_parameters;
-      std::function<std::unique_ptr<Interface<1>>()>  create_1d;
-      std::function<std::unique_ptr<Interface<2>>()>  create_2d;
-      std::function<std::unique_ptr<Interface<3>>()>  create_3d;
-    };
-
-    /// Add @p info to the registry (the macro below calls it).
-    bool
-    register_plugin(const PluginInfo &info);
+    /// The registry of step plugins (a subsection each, `Enabled = true`
+    /// selects one).
+    using Registry = Plugins::Registry<Interface>;
 
     /**
      * Declare every registered plugin's subsection: its `Enabled` entry
@@ -230,30 +220,17 @@ namespace dcmpm
   } // namespace StepPlugins
 } // namespace dcmpm
 
+namespace dcmpm
+{
+  // One registry, in source/step_plugins/interface.cc.
+  extern template class Plugins::Registry<StepPlugins::Interface>;
+} // namespace dcmpm
+
 /**
  * Register step plugin @p Class (a template over dim) under the subsection
- * @p name with the description @p text. Use once, in the class's .cc file.
+ * @p name with the description @p text, in its .cc file.
  */
-#define DCMPM_REGISTER_STEP_PLUGIN(Class, name, text)                         \
-  namespace                                                                   \
-  {                                                                           \
-    const bool dcmpm_step_plugin_registered =                                 \
-      ::dcmpm::StepPlugins::register_plugin(::dcmpm::StepPlugins::PluginInfo{ \
-        name,                                                                 \
-        text,                                                                 \
-        &Class<2>::declare_parameters,                                        \
-        [] {                                                                  \
-          return std::unique_ptr<::dcmpm::StepPlugins::Interface<1>>(         \
-            std::make_unique<Class<1>>());                                    \
-        },                                                                    \
-        [] {                                                                  \
-          return std::unique_ptr<::dcmpm::StepPlugins::Interface<2>>(         \
-            std::make_unique<Class<2>>());                                    \
-        },                                                                    \
-        [] {                                                                  \
-          return std::unique_ptr<::dcmpm::StepPlugins::Interface<3>>(         \
-            std::make_unique<Class<3>>());                                    \
-        }});                                                                  \
-  }
+#define DCMPM_REGISTER_STEP_PLUGIN(Class, name, text) \
+  DCMPM_REGISTER_PLUGIN(::dcmpm::StepPlugins::Interface, Class, name, text)
 
 #endif

@@ -1,0 +1,83 @@
+#ifndef dcmpm_plugins_registry_templates_h
+#define dcmpm_plugins_registry_templates_h
+
+// The members of Plugins::Registry, for the one .cc file of each plugin
+// family that instantiates its registry (`template class
+// Plugins::Registry<Family>;`).
+
+#include <dcmpm/exceptions.h>
+#include <dcmpm/plugins/registry.h>
+
+#include <deal.II/base/exceptions.h>
+
+namespace dcmpm
+{
+  namespace Plugins
+  {
+    template <template <int> class InterfaceT>
+    std::vector<Entry<InterfaceT>> &
+    Registry<InterfaceT>::storage()
+    {
+      static std::vector<Entry<InterfaceT>> registered;
+      return registered;
+    }
+
+
+
+    template <template <int> class InterfaceT>
+    bool
+    Registry<InterfaceT>::add(const Entry<InterfaceT> &entry)
+    {
+      std::vector<Entry<InterfaceT>> &registered = storage();
+      for (const Entry<InterfaceT> &other : registered)
+        AssertThrow(other.name != entry.name,
+                    dealii::ExcMessage("Two plugins of one kind are named '" +
+                                       entry.name + "'."));
+      registered.push_back(entry);
+      std::sort(registered.begin(),
+                registered.end(),
+                [](const Entry<InterfaceT> &a, const Entry<InterfaceT> &b) {
+                  return a.name < b.name;
+                });
+      return true;
+    }
+
+
+
+    template <template <int> class InterfaceT>
+    const std::vector<Entry<InterfaceT>> &
+    Registry<InterfaceT>::entries()
+    {
+      return storage();
+    }
+
+
+
+    template <template <int> class InterfaceT>
+    const Entry<InterfaceT> &
+    Registry<InterfaceT>::find(const std::string &name, const std::string &kind)
+    {
+      for (const Entry<InterfaceT> &entry : storage())
+        if (entry.name == name)
+          return entry;
+      // The entries' patterns list the registered names, so this is reached
+      // only by a program that set the name itself.
+      throw InputError("No " + kind + " named '" + name +
+                       "' (known: " + names(", ") + ").");
+    }
+
+
+
+    template <template <int> class InterfaceT>
+    std::string
+    Registry<InterfaceT>::names(const std::string &separator)
+    {
+      std::string joined;
+      for (const Entry<InterfaceT> &entry : storage())
+        joined += (joined.empty() ? "" : separator) + entry.name;
+      return joined;
+    }
+  } // namespace Plugins
+} // namespace dcmpm
+
+#endif
