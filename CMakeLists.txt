@@ -36,12 +36,12 @@ endif()
 
 # The library: everything but main.cc, so that tests and benchmarks link it.
 file(GLOB_RECURSE DCMPM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/*.cc)
-list(REMOVE_ITEM DCMPM_SOURCES ${CMAKE_SOURCE_DIR}/source/main.cc)
+list(REMOVE_ITEM DCMPM_SOURCES ${CMAKE_SOURCE_DIR}/source/app/main.cc)
 add_library(dcmpm_lib SHARED ${DCMPM_SOURCES})
 target_include_directories(dcmpm_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
 deal_ii_setup_target(dcmpm_lib)
 
-add_executable(dcmpm ${CMAKE_SOURCE_DIR}/source/main.cc)
+add_executable(dcmpm ${CMAKE_SOURCE_DIR}/source/app/main.cc)
 deal_ii_setup_target(dcmpm)
 target_link_libraries(dcmpm dcmpm_lib)
 

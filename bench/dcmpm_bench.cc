@@ -18,8 +18,8 @@
 //   ("quick": a tenth of the steps, for a smoke test; the problems named,
 //   all when none is)
 
-#include <dcmpm/particle_store.h>
-#include <dcmpm/simulator.h>
+#include <dcmpm/particles/particle_store.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <deal.II/base/timer.h>
 

@@ -47,7 +47,7 @@ function(dcmpm_share_precompiled_headers)
   target_precompile_headers(${_base} PRIVATE
     <cmath> <fstream> <iomanip> <iostream> <string> <vector>
     <deal.II/base/logstream.h> <deal.II/base/mpi.h>
-    <dcmpm/simulator.h>)
+    <dcmpm/simulator/simulator.h>)
   foreach(_target ${_tests})
     target_precompile_headers(${_target} REUSE_FROM ${_base})
     # The harness's empty guard file needs no header (loading it costs
@@ -131,3 +131,7 @@ set_tests_properties(checkpoint/restart PROPERTIES TIMEOUT 900)
 # polling can fall behind a fast run. The two never run at the same time.
 set_tests_properties(checkpoint/restart parallel/particle_files
   PROPERTIES RESOURCE_LOCK mpirun_runs)
+
+add_test(NAME runs/layout
+  COMMAND ${DCMPM_SYSTEM_PYTHON}
+          ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_layout.py ${CMAKE_SOURCE_DIR})

@@ -11,7 +11,7 @@
 // so the tip moves as d(L, t) = sum_n 200 / (L c k_n^3) sin(w_n t), with
 // period 4 L / c and half-period zeros.
 
-#include <dcmpm/simulator.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <cmath>
 #include <vector>

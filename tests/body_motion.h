@@ -3,7 +3,7 @@
 // The rigid-body part of one body's motion, from its particles (tests of
 // colliding and contacting bodies).
 
-#include <dcmpm/particle_store.h>
+#include <dcmpm/particles/particle_store.h>
 
 #include <utility>
 

@@ -4,7 +4,7 @@
 // resumed from one of its checkpoints, and the difference of their
 // particles.
 
-#include <dcmpm/simulator.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <algorithm>
 #include <filesystem>

@@ -4,7 +4,7 @@
 // displacement of its probe particle changes sign (linear interpolation
 // between steps): half periods of a vibration.
 
-#include <dcmpm/simulator.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <vector>
 

@@ -1,10 +1,10 @@
-#include <dcmpm/background_grid.h>
-#include <dcmpm/distribution_coefficients.h>
+#include <dcmpm/base/parameter_visitor.h>
+#include <dcmpm/base/parameters.h>
+#include <dcmpm/dca/distribution_coefficients.h>
+#include <dcmpm/grid/background_grid.h>
 #include <dcmpm/mass_matrix/consistent.h>
-#include <dcmpm/parameter_visitor.h>
-#include <dcmpm/parameters.h>
-#include <dcmpm/particle_store.h>
-#include <dcmpm/transfer.h>
+#include <dcmpm/particles/particle_store.h>
+#include <dcmpm/transfer/transfer.h>
 
 #include <deal.II/base/index_set.h>
 #include <deal.II/base/patterns.h>

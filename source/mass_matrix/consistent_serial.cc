@@ -2,9 +2,9 @@
 // in one loop on the compact matrix of the nodes with mass (built by
 // Consistent::assemble(), consistent.cc).
 
-#include <dcmpm/background_grid.h>
-#include <dcmpm/exceptions.h>
-#include <dcmpm/parameters.h>
+#include <dcmpm/base/exceptions.h>
+#include <dcmpm/base/parameters.h>
+#include <dcmpm/grid/background_grid.h>
 
 #include <algorithm>
 #include <array>

@@ -1,4 +1,4 @@
-#include <dcmpm/background_grid.h>
+#include <dcmpm/grid/background_grid.h>
 #include <dcmpm/mass_matrix/lumped.h>
 
 namespace dcmpm

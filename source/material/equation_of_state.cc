@@ -1,4 +1,4 @@
-#include <dcmpm/exceptions.h>
+#include <dcmpm/base/exceptions.h>
 #include <dcmpm/material/equation_of_state.h>
 #include <dcmpm/material/interface.h>
 

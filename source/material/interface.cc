@@ -1,7 +1,7 @@
-#include <dcmpm/exceptions.h>
+#include <dcmpm/base/exceptions.h>
+#include <dcmpm/base/parameters.h>
 #include <dcmpm/material/interface.h>
-#include <dcmpm/parameters.h>
-#include <dcmpm/particle_store.h>
+#include <dcmpm/particles/particle_store.h>
 #include <dcmpm/plugins/registry.templates.h>
 
 #include <deal.II/base/parameter_handler.h>
@@ -157,17 +157,6 @@ namespace dcmpm
           prm->leave_subsection();
         }
       return models;
-    }
-
-
-
-    void
-    check_models(const Parameters &parameters)
-    {
-      Plugins::with_dimension(parameters.simulation.dimension,
-                              [&](const auto dim) {
-                                create_models<dim>(parameters);
-                              });
     }
 
 

@@ -1,4 +1,4 @@
-#include <dcmpm/exceptions.h>
+#include <dcmpm/base/exceptions.h>
 #include <dcmpm/material/j2_plasticity.h>
 #include <dcmpm/material/stress_update.h>
 

@@ -1,4 +1,4 @@
-#include <dcmpm/exceptions.h>
+#include <dcmpm/base/exceptions.h>
 #include <dcmpm/material/interface.h>
 #include <dcmpm/material/johnson_cook_damage.h>
 

@@ -1,4 +1,5 @@
-#include <dcmpm/exceptions.h>
+#include <dcmpm/base/exceptions.h>
+#include <dcmpm/base/parameters.h>
 #include <dcmpm/material/linear_elastic.h>
 #include <dcmpm/material/stress_update.h>
 
@@ -117,5 +118,22 @@ namespace dcmpm
       "linear elastic",
       "Linear elasticity with the Jaumann stress rate (plane strain in 2D, "
       "a bar in 1D).")
-  } // namespace Material
+
+    namespace
+    {
+      // The moduli were once entries of a body; a file that still sets
+      // them there is told where they went.
+      const bool moved_moduli = []() {
+        for (const std::string entry : {"Young's modulus", "Poisson's ratio"})
+          ParameterExtensions::add_moved_entry(
+            entry,
+            "'" + entry +
+              "' of a body moved into its material's subsection: write "
+              "'set Material = linear elastic' and 'subsection Linear "
+              "elastic / set " +
+              entry + " = ... / end' inside 'subsection Body n'.");
+        return true;
+      }();
+    } // namespace
+  }   // namespace Material
 } // namespace dcmpm

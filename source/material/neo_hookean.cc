@@ -1,4 +1,4 @@
-#include <dcmpm/exceptions.h>
+#include <dcmpm/base/exceptions.h>
 #include <dcmpm/material/neo_hookean.h>
 #include <dcmpm/material/stress_update.h>
 

@@ -1,5 +1,5 @@
+#include <dcmpm/grid/shape_functions.h>
 #include <dcmpm/multiphase/dual_mesh.h>
-#include <dcmpm/shape_functions.h>
 
 #include <deal.II/base/geometry_info.h>
 

@@ -1,4 +1,4 @@
-#include <dcmpm/exceptions.h>
+#include <dcmpm/base/exceptions.h>
 #include <dcmpm/multiphase/gas_dynamics.h>
 
 #include <deal.II/base/array_view.h>

@@ -1,9 +1,9 @@
-#include <dcmpm/exceptions.h>
+#include <dcmpm/base/exceptions.h>
+#include <dcmpm/base/parameters.h>
 #include <dcmpm/material/interface.h>
 #include <dcmpm/multiphase/advection.h>
 #include <dcmpm/multiphase/gas_phase.h>
 #include <dcmpm/multiphase/pressure_equilibrium.h>
-#include <dcmpm/parameters.h>
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/mpi.h>

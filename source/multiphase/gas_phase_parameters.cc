@@ -1,5 +1,5 @@
-#include <dcmpm/exceptions.h>
-#include <dcmpm/expressions.h>
+#include <dcmpm/base/exceptions.h>
+#include <dcmpm/base/expressions.h>
 #include <dcmpm/material/interface.h>
 #include <dcmpm/multiphase/gas_phase.h>
 

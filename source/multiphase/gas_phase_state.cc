@@ -1,4 +1,4 @@
-#include <dcmpm/exceptions.h>
+#include <dcmpm/base/exceptions.h>
 #include <dcmpm/multiphase/gas_phase.h>
 
 #include <deal.II/base/mpi.h>

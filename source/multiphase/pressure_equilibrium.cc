@@ -1,4 +1,4 @@
-#include <dcmpm/exceptions.h>
+#include <dcmpm/base/exceptions.h>
 #include <dcmpm/multiphase/pressure_equilibrium.h>
 
 #include <algorithm>

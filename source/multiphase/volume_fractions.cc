@@ -1,5 +1,5 @@
+#include <dcmpm/grid/shape_functions.h>
 #include <dcmpm/multiphase/volume_fractions.h>
-#include <dcmpm/shape_functions.h>
 
 namespace dcmpm
 {

@@ -1,7 +1,7 @@
-#include <dcmpm/exceptions.h>
-#include <dcmpm/parameter_visitor.h>
-#include <dcmpm/parameters.h>
-#include <dcmpm/simulator.h>
+#include <dcmpm/base/exceptions.h>
+#include <dcmpm/base/parameter_visitor.h>
+#include <dcmpm/base/parameters.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <deal.II/base/patterns.h>
 #include <deal.II/base/timer.h>
@@ -162,14 +162,11 @@ namespace dcmpm
   template <int dim>
   void
   Simulator<dim>::distribute_forces_across_processes(
-    const SmallNodeTest      &test,
-    DistributionCoefficients &dca,
-    NodeFields<dim>          &field)
+    const DistributionCoefficients &dca,
+    NodeFields<dim>                &field)
   {
     // Each process distributes the forces of the small nodes it owns; what
     // that moves onto nodes of other processes is added there.
-    grid.update_ghosts(dca.mass_ratios().data(), 1);
-    dca.set_ghost_ratios(field.mass, test, grid.n_owned_nodes());
     dca.distribute_forces(field.internal_force,
                           [&](std::vector<Tensor<1, dim>> &change) {
                             grid.sum_over_processes(&change[0][0], dim);
@@ -186,8 +183,7 @@ namespace dcmpm
   template void Simulator<dim>::rebuild_node_structures();          \
   template void Simulator<dim>::sum_particle_sums_over_processes(); \
   template void Simulator<dim>::distribute_forces_across_processes( \
-    const SmallNodeTest &,                                          \
-    DistributionCoefficients &,                                     \
+    const DistributionCoefficients &,                               \
     NodeFields<dim> &);
   DCMPM_INSTANTIATE(1)
   DCMPM_INSTANTIATE(2)

@@ -1,7 +1,7 @@
-#include <dcmpm/checkpoint.h>
-#include <dcmpm/exceptions.h>
-#include <dcmpm/output.h>
-#include <dcmpm/simulator.h>
+#include <dcmpm/base/exceptions.h>
+#include <dcmpm/output/checkpoint_directory.h>
+#include <dcmpm/output/output_writer.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/timer.h>
@@ -73,8 +73,6 @@ namespace dcmpm
       timer->enable_output();
 
     const SimulationParameters &s = parameters.simulation;
-    const bool dca                = parameters.algorithm.small_mass_algorithm ==
-                     SmallMassAlgorithm::distribution_coefficients;
     pcout << "dcmpm: " << dim << "D, "
           << grid.get_triangulation().n_global_active_cells() << " cells, "
           << grid.n_global_nodes() << " nodes, "
@@ -92,18 +90,7 @@ namespace dcmpm
               << " ghost nodes per process), ";
       }
     pcout << mass_matrix->description() << ", ";
-    const AlgorithmParameters &a = parameters.algorithm;
-    if (dca)
-      {
-        pcout << "distribution coefficients (";
-        if (a.automatic_small_mass_threshold)
-          pcout << "small nodes: own stable step below dt";
-        else
-          pcout << "alpha = " << a.small_mass_threshold;
-        pcout << ")";
-      }
-    else
-      pcout << "no small-mass algorithm";
+    pcout << small_nodes.description();
     if (heat)
       pcout << ", " << heat->description(grid, body_densities());
     for (const auto &plugin : plugins)

@@ -1,9 +1,9 @@
-#include <dcmpm/bodies.h>
-#include <dcmpm/exceptions.h>
-#include <dcmpm/expressions.h>
-#include <dcmpm/parameter_visitor.h>
-#include <dcmpm/parameters.h>
-#include <dcmpm/simulator.h>
+#include <dcmpm/base/exceptions.h>
+#include <dcmpm/base/expressions.h>
+#include <dcmpm/base/parameter_visitor.h>
+#include <dcmpm/base/parameters.h>
+#include <dcmpm/bodies/bodies.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/patterns.h>
@@ -71,9 +71,11 @@ namespace dcmpm
     : parameters(given_parameters)
     , communicator(communicator)
     , n_processes(Utilities::MPI::n_mpi_processes(communicator))
-    , grid(parameters.mesh, parameters.input_directory, communicator)
     , materials(Material::create_models<dim>(parameters))
+    , plugins(StepPlugins::create_plugins<dim>(parameters))
+    , grid(parameters.mesh, parameters.input_directory, communicator)
     , boundary_conditions(grid, parameters.boundary)
+    , small_nodes(parameters.algorithm)
     , mass_matrix(MassMatrix::create(grid,
                                      parameters.algorithm.mass_matrix,
                                      parameters.consistent_mass,
@@ -95,8 +97,7 @@ namespace dcmpm
                            Geometry::axisymmetric);
     for (const auto &model : materials)
       model->declare_particle_fields(particles);
-    if (parameters.algorithm.automatic_small_mass_threshold)
-      node_time_steps = std::make_unique<NodeTimeSteps<dim>>(nodes);
+    node_time_steps = small_nodes.make_node_time_steps(nodes);
     for (unsigned int b = 0; b < parameters.bodies.size(); ++b)
       DCMPM_CHECK_INPUT(!parameters.bodies[b].contact.rigid ||
                           parameters.contact.model != ContactModel::none,
@@ -105,7 +106,7 @@ namespace dcmpm
                                    "model: set 'Contact/Model = "
                                    "frictionless' or 'friction'.");
     if (parameters.contact.model != ContactModel::none)
-      contact = std::make_unique<Contact<dim>>(parameters, nodes);
+      contact = std::make_unique<Contact<dim>>(parameters, small_nodes, nodes);
     constrained_components =
       boundary_conditions.constrained_components(grid.n_nodes());
     if (parameters.heat_conduction.enabled)
@@ -125,6 +126,7 @@ namespace dcmpm
                                       << "): give both the same value.");
           }
         heat = std::make_unique<HeatConduction<dim>>(parameters,
+                                                     small_nodes,
                                                      particles,
                                                      nodes,
                                                      communicator);
@@ -144,7 +146,6 @@ namespace dcmpm
       for (unsigned int d = 0; d < dim; ++d)
         constant_body_force[d] = body_force->value(Point<dim>(), d);
 
-    plugins = StepPlugins::create_plugins<dim>(parameters);
     if (!parameters.checkpoint.resume_from.empty())
       {
         load_checkpoint(parameters.checkpoint.resume_from);
@@ -461,77 +462,11 @@ namespace dcmpm
 
 
 
-  namespace
-  {
-    /// 'auto' or a number in [0, 1]: ParameterHandler rejects anything
-    /// else with its own message naming the entry.
-    class AutoOrFraction : public Patterns::PatternBase
-    {
-    public:
-      bool
-      match(const std::string &text) const override
-      {
-        return text == "auto" || fraction.match(text);
-      }
-
-      std::string
-      description(const OutputStyle style = Machine) const override
-      {
-        const std::string number = fraction.description(style);
-        if (style == Machine)
-          return "[auto or " + number.substr(1);
-        return "'auto', or " + number;
-      }
-
-      std::unique_ptr<PatternBase>
-      clone() const override
-      {
-        return std::make_unique<AutoOrFraction>();
-      }
-
-    private:
-      const Patterns::Double fraction{0, 1};
-    };
-  } // namespace
-
-
-
   void
   AlgorithmParameters::visit(ParameterVisitor &v)
   {
-    v.selection(
-      "Small mass algorithm",
-      small_mass_algorithm,
-      {{"none", SmallMassAlgorithm::none},
-       {"distribution coefficients",
-        SmallMassAlgorithm::distribution_coefficients}},
-      "'distribution coefficients' moves the internal force of small-mass "
-      "nodes to their neighbours in proportion to sqrt(mass) (the paper's "
-      "eqs. 18 and 41) and weights the velocities used for the stress "
-      "update the same way (eq. 29). 'none' is the original MPM.");
-    std::string threshold = automatic_small_mass_threshold ?
-                              std::string("auto") :
-                              Patterns::Tools::to_string(small_mass_threshold);
-    v.entry(
-      "Small mass threshold",
-      threshold,
-      AutoOrFraction(),
-      "Which nodes the small-mass algorithm treats. 'auto': node l is "
-      "small when its own stable step dt_l = 2 sqrt(m_l / K_l) is below "
-      "the step taken, K_l = sum_p m_p c_p^2 |g_l(x_p)| sum_j |g_j(x_p)| "
-      "(g the shape function gradients, with S/r in axisymmetric runs; c_p "
-      "the dilatational wave speed) bounding the stiffness the particles "
-      "give the node, so every node the step would make unstable is "
-      "treated wherever the particles sit (doc/algorithm.md, 'The "
-      "automatic threshold'). A number alpha in [0, 1]: the paper's "
-      "fixed test, node l is small when m_l < alpha * max_{j in N(l)} "
-      "m_j, N(l) the nodes sharing a cell with l (the paper uses 0.04).");
-    if (!v.declaring())
-      {
-        automatic_small_mass_threshold = (threshold == "auto");
-        if (!automatic_small_mass_threshold)
-          small_mass_threshold = std::stod(threshold);
-      }
+    // 'Small mass algorithm' and 'Small mass threshold', next to the DCA
+    SmallNodeCriterion::visit_entries(v, *this);
     v.selection(
       "Mass matrix",
       mass_matrix,

@@ -1,6 +1,6 @@
-#include <dcmpm/exceptions.h>
+#include <dcmpm/base/exceptions.h>
 #include <dcmpm/material/stress_update.h>
-#include <dcmpm/simulator.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/timer.h>
@@ -143,55 +143,39 @@ namespace dcmpm
   Simulator<dim>::apply_distribution_coefficients()
   {
     TimerOutput::Scope t(*timer, "2 distribution coefficients");
-    // Small nodes: those whose own stable step is below this step's
-    // ('auto'), or the paper's mass ratio test.
-    const SmallNodeTest test =
-      node_time_steps ?
-        SmallNodeTest(node_time_steps->compute_ratios(last_time_step, nodes)) :
-        SmallNodeTest(parameters.algorithm.small_mass_threshold);
-    coefficients.compute(nodes.mass,
-                         nodes.touched,
-                         grid.adjacency_offsets,
-                         grid.adjacency_indices,
-                         test,
-                         parameters.algorithm.small_mass_algorithm ==
-                           SmallMassAlgorithm::distribution_coefficients,
-                         grid.n_owned_nodes());
-    if (n_processes == 1)
-      coefficients.distribute_forces(nodes.internal_force);
-    else
-      distribute_forces_across_processes(test, coefficients, nodes);
-
+    distribute_small_node_forces(nodes, coefficients, node_time_steps.get());
     // Contact: the penalty forces (if chosen) join each field's internal
     // forces, then the DCA of every deformable field with its own node
     // masses (eq. 18 per field), before the contact correction.
     if (contact)
-      contact->add_penalty_forces();
-    if (contact)
-      for (unsigned int k = 0; k < contact->n_fields(); ++k)
-        if (!contact->is_rigid(k))
-          {
-            NodeFields<dim>          &field = contact->field(k);
-            DistributionCoefficients &dca   = contact->coefficients(k);
-            const SmallNodeTest       field_test =
-              contact->time_steps(k) ?
-                      SmallNodeTest(
-                  contact->time_steps(k)->compute_ratios(last_time_step,
-                                                         field)) :
-                      SmallNodeTest(parameters.algorithm.small_mass_threshold);
-            dca.compute(field.mass,
-                        field.touched,
-                        grid.adjacency_offsets,
-                        grid.adjacency_indices,
-                        field_test,
-                        parameters.algorithm.small_mass_algorithm ==
-                          SmallMassAlgorithm::distribution_coefficients,
-                        grid.n_owned_nodes());
-            if (n_processes == 1)
-              dca.distribute_forces(field.internal_force);
-            else
-              distribute_forces_across_processes(field_test, dca, field);
-          }
+      {
+        contact->add_penalty_forces();
+        for (unsigned int k = 0; k < contact->n_fields(); ++k)
+          if (!contact->is_rigid(k))
+            distribute_small_node_forces(contact->field(k),
+                                         contact->coefficients(k),
+                                         contact->time_steps(k));
+      }
+  }
+
+
+
+  template <int dim>
+  void
+  Simulator<dim>::distribute_small_node_forces(NodeFields<dim>          &field,
+                                               DistributionCoefficients &dca,
+                                               const NodeTimeSteps<dim> *steps)
+  {
+    // Small nodes: those whose own stable step is below this step's
+    // ('auto'), or the paper's mass ratio test.
+    const std::vector<double> *step_ratio =
+      steps != nullptr ? &steps->compute_ratios(last_time_step, field) :
+                         nullptr;
+    small_nodes.classify(grid, field.mass, field.touched, step_ratio, dca);
+    if (n_processes == 1)
+      dca.distribute_forces(field.internal_force);
+    else
+      distribute_forces_across_processes(dca, field);
   }
 
 
@@ -443,16 +427,14 @@ namespace dcmpm
   Simulator<dim>::monitor_stability(const double dt)
   {
     energies.evaluate(particles, external_work, communicator);
-    const AlgorithmParameters &a = parameters.algorithm;
-    const std::string          advice =
-      a.small_mass_algorithm == SmallMassAlgorithm::none ?
-                 "Set 'Small mass algorithm = distribution coefficients' or use a "
-                 "smaller time step." :
-               a.automatic_small_mass_threshold ?
-                 "Use a smaller time step." :
-                 "Use a smaller time step, or set 'Small mass threshold = auto' so "
-                 "that every node this step makes unstable is treated.";
-    monitor.check(step, time, dt, energies, nodes, grid, coefficients, advice);
+    monitor.check(step,
+                  time,
+                  dt,
+                  energies,
+                  nodes,
+                  grid,
+                  coefficients,
+                  small_nodes.instability_advice());
     if (heat)
       heat->check_stability(particles,
                             step,
@@ -469,6 +451,10 @@ namespace dcmpm
   template void Simulator<dim>::advance();                                  \
   template void Simulator<dim>::map_particles_to_grid();                    \
   template void Simulator<dim>::apply_distribution_coefficients();          \
+  template void Simulator<dim>::distribute_small_node_forces(               \
+    NodeFields<dim> &,                                                      \
+    DistributionCoefficients &,                                             \
+    const NodeTimeSteps<dim> *);                                            \
   template std::vector<double> Simulator<dim>::body_wave_speeds() const;    \
   template void                Simulator<dim>::compute_node_velocities();   \
   template void Simulator<dim>::update_lagrangian_velocities(const double); \

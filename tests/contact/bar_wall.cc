@@ -8,7 +8,7 @@
 // last 0.1); the impulse of the wall's force equals the bar's momentum
 // change (1e-12). Measured values go to stdout.
 
-#include <dcmpm/simulator.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <iostream>
 

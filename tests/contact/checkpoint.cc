@@ -6,7 +6,7 @@
 // velocity fields are rebuilt from the particles every step, so the
 // particles and the body-to-field map are the whole state.
 
-#include <dcmpm/simulator.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include "../checkpoint_runs.h"
 #include "../tests.h"

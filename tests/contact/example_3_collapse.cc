@@ -14,8 +14,8 @@
 //  - with the DCA it reaches 55 us under the default monitor, its balance
 //    within -0.2 K_0 (contact and lumped mass dissipate) and U > -0.01 K_0.
 
-#include <dcmpm/exceptions.h>
-#include <dcmpm/simulator.h>
+#include <dcmpm/base/exceptions.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <cmath>
 #include <iostream>

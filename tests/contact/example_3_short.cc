@@ -15,7 +15,7 @@
 //    = -Y_p / (rho_p L): 2.6 % in 20 us).
 // Measured values go to stdout.
 
-#include <dcmpm/simulator.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <cmath>
 #include <iostream>

@@ -12,7 +12,7 @@
 //    above the plane minus a tenth of a cell).
 // Measured values go to stdout.
 
-#include <dcmpm/simulator.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <iostream>
 

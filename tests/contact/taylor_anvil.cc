@@ -9,7 +9,7 @@
 // over the run equals the rod's momentum change (1e-10 of the initial
 // momentum): the anvil took exactly what the rod lost.
 
-#include <dcmpm/simulator.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <iostream>
 

@@ -11,8 +11,8 @@
 //    plate's momentum change, 1e-12);
 //  - without the DCA at the same step the stability monitor stops it.
 
-#include <dcmpm/exceptions.h>
-#include <dcmpm/simulator.h>
+#include <dcmpm/base/exceptions.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <iostream>
 

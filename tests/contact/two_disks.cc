@@ -21,7 +21,7 @@
 //    line grows by more than 0.1 % of its initial value in all).
 // Measured numbers go to stdout.
 
-#include <dcmpm/simulator.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <iostream>
 

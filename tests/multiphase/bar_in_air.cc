@@ -13,8 +13,8 @@
 //  - without the DCA: 3.0e-9 s stable, 3.2e-9 s unstable (the paper's
 //    numbers), and 3.0e-8 s unstable.
 
-#include <dcmpm/exceptions.h>
-#include <dcmpm/simulator.h>
+#include <dcmpm/base/exceptions.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <array>
 #include <cmath>

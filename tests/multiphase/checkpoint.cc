@@ -7,7 +7,7 @@
 // gas.bin restores the gas's node state bit for bit.
 
 #include <dcmpm/multiphase/gas_phase.h>
-#include <dcmpm/simulator.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include "../checkpoint_runs.h"
 #include "../tests.h"

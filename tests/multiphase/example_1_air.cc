@@ -14,9 +14,9 @@
 // stability monitor; the paper's run without it lost stability at 1.5e-8 s;
 // doc/multiphase.md has the largest stable steps found by bisection).
 
-#include <dcmpm/exceptions.h>
+#include <dcmpm/base/exceptions.h>
 #include <dcmpm/multiphase/gas_phase.h>
-#include <dcmpm/simulator.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <cmath>
 #include <iostream>

@@ -38,7 +38,7 @@
 //     of nodes equals the 1D solution (1e-12).
 
 #include <dcmpm/multiphase/gas_phase.h>
-#include <dcmpm/simulator.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <algorithm>
 #include <cmath>

@@ -12,7 +12,7 @@
 // exact. The same in 1D.
 
 #include <dcmpm/multiphase/gas_phase.h>
-#include <dcmpm/simulator.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <cmath>
 #include <iostream>

@@ -18,7 +18,7 @@
 //    / rho_g) w.
 
 #include <dcmpm/multiphase/gas_phase.h>
-#include <dcmpm/simulator.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <cmath>
 #include <iostream>

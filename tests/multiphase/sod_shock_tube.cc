@@ -25,7 +25,7 @@
 //    stays at rest for 1000 steps (the faces of every control volume
 //    close).
 
-#include <dcmpm/background_grid.h>
+#include <dcmpm/grid/background_grid.h>
 #include <dcmpm/multiphase/dual_mesh.h>
 #include <dcmpm/multiphase/gas_dynamics.h>
 

@@ -4,7 +4,7 @@
 // (on MPI_COMM_WORLD) and compare what a user sees: the global sums of the
 // history at every step and the final particles.
 
-#include <dcmpm/simulator.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <deal.II/base/mpi.h>
 

@@ -5,7 +5,7 @@
 // totals (mass, momentum, energy) and the state of every node, found by
 // its position.
 
-#include <dcmpm/background_grid.h>
+#include <dcmpm/grid/background_grid.h>
 #include <dcmpm/multiphase/dual_mesh.h>
 #include <dcmpm/multiphase/gas_dynamics.h>
 

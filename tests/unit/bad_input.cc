@@ -3,7 +3,7 @@
 // code (2 bad input, 3 unstable, 5 particle left the mesh). After an
 // instability the files written before it are still complete.
 
-#include <dcmpm/application.h>
+#include <dcmpm/app/application.h>
 
 #include <fstream>
 #include <sstream>

@@ -6,7 +6,7 @@
 // stability monitor (the particle-built matrix is nearly singular at the
 // small node).
 
-#include <dcmpm/exceptions.h>
+#include <dcmpm/base/exceptions.h>
 
 #include <iostream>
 

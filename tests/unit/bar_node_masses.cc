@@ -5,7 +5,7 @@
 // S = 0.006, 0.506, 0.994 (sum 1.506); node 0.5125 sees only the last one
 // with S = 0.006.
 
-#include <dcmpm/simulator.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include "../tests.h"
 

@@ -5,7 +5,7 @@
 // wave-equation period and amplitude (paper section 5: the stable step
 // shrinks like sqrt(m_l) without the DCA).
 
-#include <dcmpm/exceptions.h>
+#include <dcmpm/base/exceptions.h>
 
 #include <iostream>
 

@@ -5,7 +5,7 @@
 // the body force equals the gain of kinetic energy (eq. 32), so
 // K + U - W stays at its initial value.
 
-#include <dcmpm/simulator.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <iostream>
 

@@ -9,8 +9,8 @@
 // On a distorted mesh (interior vertices moved, boundary kept) the same
 // holds, since deal.II's face normals of the boundary are unchanged.
 
-#include <dcmpm/background_grid.h>
-#include <dcmpm/boundary_conditions.h>
+#include <dcmpm/boundaries/boundary_conditions.h>
+#include <dcmpm/grid/background_grid.h>
 
 #include "../tests.h"
 

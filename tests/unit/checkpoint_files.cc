@@ -13,9 +13,9 @@
 // with other Mesh parameters is refused. A tiny wall-clock interval writes
 // a checkpoint after every step.
 
-#include <dcmpm/checkpoint.h>
-#include <dcmpm/exceptions.h>
-#include <dcmpm/simulator.h>
+#include <dcmpm/base/exceptions.h>
+#include <dcmpm/output/checkpoint_directory.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <filesystem>
 #include <fstream>

@@ -12,8 +12,8 @@
 // 2D, random masses with some tiny ones: every row sums to one, rows above
 // the threshold are delta, and C_li is non-zero only for i in {l} U N(l).
 
-#include <dcmpm/background_grid.h>
-#include <dcmpm/distribution_coefficients.h>
+#include <dcmpm/dca/distribution_coefficients.h>
+#include <dcmpm/grid/background_grid.h>
 
 #include <random>
 

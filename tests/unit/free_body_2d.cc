@@ -12,7 +12,7 @@
 // A box translating rigidly stays stress-free to round-off: a uniform node
 // velocity has zero gradient, also after weighting with C.
 
-#include <dcmpm/simulator.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <iostream>
 

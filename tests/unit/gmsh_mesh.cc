@@ -7,7 +7,7 @@
 // integrates it exactly. A fixed condition on tag 1 fixes the 5 nodes of the
 // refined bottom edge.
 
-#include <dcmpm/simulator.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include "../tests.h"
 

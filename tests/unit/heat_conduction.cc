@@ -26,7 +26,7 @@
 //    + k_yy) / (rho c), within 1 % RMS at t = 0.02; a non-symmetric tensor
 //    is refused.
 
-#include <dcmpm/simulator.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <cmath>
 #include <iostream>

@@ -16,7 +16,7 @@
 // has cells with one particle, whose nodes then have proportional rows: the
 // singular case that needs the remedy).
 
-#include <dcmpm/simulator.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <deal.II/fe/fe_q.h>
 

@@ -14,7 +14,7 @@
 // FE_Q<2>(1), and with that matrix remedied here; both are symmetric with
 // row sums equal to the lumped masses.
 
-#include <dcmpm/simulator.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <deal.II/fe/fe_q.h>
 

@@ -25,7 +25,7 @@
 
 #include <dcmpm/material/interface.h>
 #include <dcmpm/material/stress_update.h>
-#include <dcmpm/simulator.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <deal.II/base/parameter_handler.h>
 

@@ -18,7 +18,7 @@
 //  - on a randomly distorted 2D mesh a constant carried by a uniform
 //    velocity has zero divergence (1e-12 of |u| / h): the faces close.
 
-#include <dcmpm/background_grid.h>
+#include <dcmpm/grid/background_grid.h>
 #include <dcmpm/multiphase/advection.h>
 #include <dcmpm/multiphase/dual_mesh.h>
 #include <dcmpm/multiphase/pressure_equilibrium.h>

@@ -13,12 +13,12 @@
 //  - the grid VTU file holds the new field under its output name, a vector
 //    as one scalar per component, and no array for a field without one.
 
-#include <dcmpm/background_grid.h>
-#include <dcmpm/distribution_coefficients.h>
-#include <dcmpm/node_fields.h>
-#include <dcmpm/output.h>
-#include <dcmpm/parameters.h>
-#include <dcmpm/particle_store.h>
+#include <dcmpm/base/parameters.h>
+#include <dcmpm/dca/distribution_coefficients.h>
+#include <dcmpm/grid/background_grid.h>
+#include <dcmpm/output/output_writer.h>
+#include <dcmpm/particles/particle_store.h>
+#include <dcmpm/transfer/node_fields.h>
 
 #include <fstream>
 #include <sstream>

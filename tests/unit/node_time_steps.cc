@@ -13,7 +13,7 @@
 //  - 'auto' and 'none' classify the same nodes (the DCA off still counts
 //    them) and a fixed alpha leaves the field out.
 
-#include <dcmpm/simulator.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <cmath>
 #include <filesystem>

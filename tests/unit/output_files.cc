@@ -9,7 +9,7 @@
 // sum, CG iterations and residual, the staggered total energy, and the
 // plastic work).
 
-#include <dcmpm/simulator.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <fstream>
 #include <sstream>

@@ -5,7 +5,7 @@
 // t = 4.25e-4, i.e. in step 4765, and is removed; a rigid translation has no
 // strain, so the stresses stay zero.
 
-#include <dcmpm/simulator.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include "../tests.h"
 

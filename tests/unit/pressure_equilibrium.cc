@@ -12,7 +12,7 @@
 //    mixture at rest keeps its pressure);
 //  - a target <= 0 is refused.
 
-#include <dcmpm/exceptions.h>
+#include <dcmpm/base/exceptions.h>
 #include <dcmpm/multiphase/pressure_equilibrium.h>
 
 #include <cmath>

@@ -1,12 +1,12 @@
-// dcmpm's written-out Q1 basis (include/dcmpm/shape_functions.h) against
+// dcmpm's written-out Q1 basis (include/dcmpm/grid/shape_functions.h) against
 // deal.II's FE_Q<dim>(1): values and reference gradients at random points
 // agree to round-off, so shape function i is deal.II's shape function i, and
 // the DoFHandler numbers the nodes of a cell in vertex order. On a distorted
 // mesh the real-space gradients of BackgroundGrid agree with FEValues
 // (MappingQ1) at random points.
 
-#include <dcmpm/background_grid.h>
-#include <dcmpm/shape_functions.h>
+#include <dcmpm/grid/background_grid.h>
+#include <dcmpm/grid/shape_functions.h>
 
 #include <deal.II/base/quadrature.h>
 

@@ -7,8 +7,8 @@
 // finds, with reference coordinates in [0, 1]^dim that MappingQ1 maps back to
 // the particle's position; particles moved out of the domain are reported.
 
-#include <dcmpm/background_grid.h>
-#include <dcmpm/particle_store.h>
+#include <dcmpm/grid/background_grid.h>
+#include <dcmpm/particles/particle_store.h>
 
 #include <deal.II/fe/mapping_q1.h>
 #include <deal.II/grid/grid_tools.h>

@@ -11,7 +11,7 @@
 //    default action), as without a handler;
 //  - no signal: the flag stays 0.
 
-#include <dcmpm/checkpoint.h>
+#include <dcmpm/output/checkpoint_directory.h>
 
 #include <chrono>
 #include <csignal>

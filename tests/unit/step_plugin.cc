@@ -14,10 +14,10 @@
 // A disabled plugin is not called, and its entry is still declared.
 
 #include <dcmpm/material/interface.h>
-#include <dcmpm/node_fields.h>
 #include <dcmpm/plugins/registry.h>
-#include <dcmpm/simulator.h>
-#include <dcmpm/step_plugins/interface.h>
+#include <dcmpm/simulator/simulator.h>
+#include <dcmpm/simulator/step_plugin.h>
+#include <dcmpm/transfer/node_fields.h>
 
 #include <deal.II/base/parameter_handler.h>
 

@@ -10,10 +10,10 @@
 //    phase has volume;
 //  - mass: sum_i V_i rho_i equals the phase's particle mass (round-off).
 
-#include <dcmpm/background_grid.h>
+#include <dcmpm/grid/background_grid.h>
 #include <dcmpm/multiphase/dual_mesh.h>
 #include <dcmpm/multiphase/volume_fractions.h>
-#include <dcmpm/particle_store.h>
+#include <dcmpm/particles/particle_store.h>
 
 #include <cmath>
 #include <iostream>

@@ -16,14 +16,14 @@
 //    dt e (2 lambda + 2 mu), sigma_zz = 2 dt e lambda, sigma_rz = 0, and the
 //    volume ratio (1 + dt e)^2.
 
-#include <dcmpm/background_grid.h>
-#include <dcmpm/bodies.h>
+#include <dcmpm/base/parameters.h>
+#include <dcmpm/grid/background_grid.h>
 #include <dcmpm/material/linear_elastic.h>
 #include <dcmpm/material/stress_update.h>
-#include <dcmpm/node_fields.h>
-#include <dcmpm/parameters.h>
-#include <dcmpm/particle_store.h>
-#include <dcmpm/transfer.h>
+#include <dcmpm/bodies/bodies.h>
+#include <dcmpm/particles/particle_store.h>
+#include <dcmpm/transfer/node_fields.h>
+#include <dcmpm/transfer/transfer.h>
 
 #include <deal.II/base/numbers.h>
 

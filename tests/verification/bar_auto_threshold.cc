@@ -13,9 +13,9 @@
 //  - with the paper's alpha = 0.04 the s = 0.1 bar (node-mass ratio 0.0625,
 //    above alpha) blows up at the same step: what 'auto' changes.
 
-#include <dcmpm/exceptions.h>
-#include <dcmpm/simulator.h>
-#include <dcmpm/stable_step.h>
+#include <dcmpm/app/stable_step.h>
+#include <dcmpm/base/exceptions.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <deal.II/base/mpi.h>
 

@@ -9,7 +9,7 @@
 //  - with DCA it is at least 3.0e-8, the step the paper runs;
 //  - their ratio is at least 8 (the paper: 10).
 
-#include <dcmpm/stable_step.h>
+#include <dcmpm/app/stable_step.h>
 
 #include <deal.II/base/mpi.h>
 

@@ -6,7 +6,7 @@
 // ((1 - nu)/(1 - 2 nu)) x J0(x) = J1(x) (computed here with the C++17
 // Bessel functions).
 
-#include <dcmpm/simulator.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <cmath>
 #include <iostream>

@@ -19,7 +19,7 @@
 //    value is off by the gradient times the offset of the particles'
 //    centroid from the node (doc/heat_conduction.md).
 
-#include <dcmpm/simulator.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <cmath>
 #include <iostream>

@@ -21,7 +21,7 @@
 //    delta / h = 0.25 to 0.001), with it the step stays within a factor 2
 //    of dt_full for every delta: the paper's result carried over to heat.
 
-#include <dcmpm/stable_step.h>
+#include <dcmpm/app/stable_step.h>
 
 #include <deal.II/base/mpi.h>
 

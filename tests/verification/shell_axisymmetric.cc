@@ -8,8 +8,8 @@
 //    pi a sqrt((rho/mu)(1 - nu)/(1 + nu)) = 29.27 us (the paper: 29.28);
 //  - without DCA at the same step the stability monitor stops the run.
 
-#include <dcmpm/exceptions.h>
-#include <dcmpm/simulator.h>
+#include <dcmpm/base/exceptions.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <deal.II/base/numbers.h>
 

@@ -9,7 +9,7 @@
 // (conduction moves heat and makes none; the Johnson-Cook softening
 // changes a little with the temperature field).
 
-#include <dcmpm/simulator.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <iostream>
 

@@ -16,9 +16,9 @@
 //    monitor stops the plastic run as unstable (the plastic work does not
 //    hide a blow-up).
 
-#include <dcmpm/exceptions.h>
-#include <dcmpm/particle_store.h>
-#include <dcmpm/simulator.h>
+#include <dcmpm/base/exceptions.h>
+#include <dcmpm/particles/particle_store.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <iostream>
 

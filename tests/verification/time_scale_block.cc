@@ -8,7 +8,7 @@
 //  - with DCA it stays above half the CFL-1 step dx / c_p at both;
 //  - at delta/dx = 0.002 the DCA allows at least 8 times the step.
 
-#include <dcmpm/stable_step.h>
+#include <dcmpm/app/stable_step.h>
 
 #include <deal.II/base/mpi.h>
 

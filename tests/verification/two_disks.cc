@@ -11,7 +11,7 @@
 //    oscillates by O(omega dt) about the conserved staggered energy; the
 //    value goes to stdout).
 
-#include <dcmpm/simulator.h>
+#include <dcmpm/simulator/simulator.h>
 
 #include <iostream>
 

@@ -1,8 +1,8 @@
 #ifndef dcmpm_mass_matrix_interface_h
 #define dcmpm_mass_matrix_interface_h
 
-#include <dcmpm/node_fields.h>
-#include <dcmpm/parameters.h>
+#include <dcmpm/base/parameters.h>
+#include <dcmpm/transfer/node_fields.h>
 
 #include <deal.II/base/mpi.h>
 

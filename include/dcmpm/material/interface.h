@@ -187,16 +187,13 @@ namespace dcmpm
     /**
      * The model of every body, created by name and parsed from
      * Parameters::handler: entry b is the model of `Body b`. Throws
-     * InputError for a bad value of a model's entry.
+     * InputError for a bad value of a model's entry. The simulator calls
+     * it first, before it builds the mesh: a model's entries are read and
+     * checked once, and a bad one stops the run before any work.
      */
     template <int dim>
     std::vector<std::unique_ptr<Interface<dim>>>
     create_models(const Parameters &parameters);
-
-    /// create_models() for the dimension of the parameters, for the input
-    /// check of Parameters::read_file(); the models are discarded.
-    void
-    check_models(const Parameters &parameters);
   } // namespace Material
 } // namespace dcmpm
 

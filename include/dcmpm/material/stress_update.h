@@ -1,10 +1,10 @@
 #ifndef dcmpm_material_stress_update_h
 #define dcmpm_material_stress_update_h
 
-#include <dcmpm/background_grid.h>
-#include <dcmpm/node_fields.h>
-#include <dcmpm/particle_store.h>
-#include <dcmpm/transfer.h>
+#include <dcmpm/grid/background_grid.h>
+#include <dcmpm/particles/particle_store.h>
+#include <dcmpm/transfer/node_fields.h>
+#include <dcmpm/transfer/transfer.h>
 
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>

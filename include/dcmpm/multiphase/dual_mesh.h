@@ -1,7 +1,7 @@
 #ifndef dcmpm_multiphase_dual_mesh_h
 #define dcmpm_multiphase_dual_mesh_h
 
-#include <dcmpm/background_grid.h>
+#include <dcmpm/grid/background_grid.h>
 
 #include <deal.II/base/tensor.h>
 #include <deal.II/base/types.h>

@@ -1,7 +1,7 @@
 #ifndef dcmpm_multiphase_gas_dynamics_h
 #define dcmpm_multiphase_gas_dynamics_h
 
-#include <dcmpm/background_grid.h>
+#include <dcmpm/grid/background_grid.h>
 #include <dcmpm/multiphase/dual_mesh.h>
 
 #include <deal.II/base/point.h>

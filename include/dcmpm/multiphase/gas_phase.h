@@ -2,7 +2,7 @@
 #define dcmpm_multiphase_gas_phase_h
 
 #include <dcmpm/multiphase/dual_mesh.h>
-#include <dcmpm/step_plugins/interface.h>
+#include <dcmpm/simulator/step_plugin.h>
 
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>

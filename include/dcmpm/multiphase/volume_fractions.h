@@ -1,9 +1,9 @@
 #ifndef dcmpm_multiphase_volume_fractions_h
 #define dcmpm_multiphase_volume_fractions_h
 
-#include <dcmpm/background_grid.h>
+#include <dcmpm/grid/background_grid.h>
 #include <dcmpm/multiphase/dual_mesh.h>
-#include <dcmpm/particle_store.h>
+#include <dcmpm/particles/particle_store.h>
 
 #include <vector>
 

@@ -5,7 +5,7 @@
 // family that instantiates its registry (`template class
 // Plugins::Registry<Family>;`).
 
-#include <dcmpm/exceptions.h>
+#include <dcmpm/base/exceptions.h>
 #include <dcmpm/plugins/registry.h>
 
 #include <deal.II/base/exceptions.h>

@@ -1,0 +1,134 @@
+#ifndef dcmpm_transfer_transfer_h
+#define dcmpm_transfer_transfer_h
+
+#include <dcmpm/grid/shape_functions.h>
+#include <dcmpm/transfer/node_fields.h>
+
+#include <vector>
+
+namespace dcmpm
+{
+  template <int dim>
+  class BackgroundGrid;
+  template <int dim>
+  class ParticleStore;
+
+  /**
+   * The particle-grid transfers of one step. All of them use the shape
+   * functions at the particle positions x_p^n at the start of the step, so
+   * evaluate_shape_functions() computes them once per particle per step and
+   * the other functions reuse them.
+   */
+  template <int dim>
+  class Transfer
+  {
+  public:
+    static constexpr unsigned int nodes_per_cell = Q1<dim>::n_nodes;
+
+    /**
+     * @p axisymmetric selects the (r, z) equations (dim = 2 only): the
+     * radial force gains -v_p sigma_thetatheta S_i / r_p and the stress
+     * update the hoop strain rate u_r / r_p.
+     */
+    explicit Transfer(const bool axisymmetric = false);
+
+    /// Cache S_i(x_p) and grad S_i(x_p) for every particle.
+    void
+    evaluate_shape_functions(const BackgroundGrid<dim> &grid,
+                             const ParticleStore<dim>  &particles);
+
+    /**
+     * The stiffness sums of the automatic small-node threshold that
+     * particles_to_grid() can add in the same pass (planar runs):
+     * add_planar_particle_stiffness() with c = @p wave_speed[body].
+     */
+    struct StiffnessSums
+    {
+      /// c per body.
+      const double *wave_speed;
+      /// The node field K_l (NodeTimeSteps::stiffness_values()).
+      double *stiffness;
+    };
+
+    /**
+     * P2G: the lumped mass m_i (eq. 7), the momentum sum_p m_p u_p S_i
+     * (eq. 13) and the internal force -sum_p v_p sigma_p grad S_i (eq. 5).
+     * @p nodes must be zero on entry. With @p subset, only those
+     * particles (one velocity field of a contact run). With
+     * @p stiffness_sums (not in axisymmetric runs), also the stiffness
+     * bounds of NodeTimeSteps, which then need no pass of their own over
+     * the particles and their cached gradients.
+     */
+    void
+    particles_to_grid(const BackgroundGrid<dim>       &grid,
+                      const ParticleStore<dim>        &particles,
+                      NodeFields<dim>                 &nodes,
+                      const std::vector<unsigned int> *subset = nullptr,
+                      const StiffnessSums *stiffness_sums     = nullptr) const;
+
+    /// The particle sums of G2P that the energy bookkeeping needs.
+    struct KineticSums
+    {
+      /// sum_p m_p |u_p^{n+1} - u_p^n|^2: the particle side of eq. (25).
+      double change_squared = 0;
+      /// sum_p m_p u_p^n . u_p^{n+1}: twice the staggered kinetic energy.
+      double old_times_new = 0;
+    };
+
+    /**
+     * G2P: u_p += sum_i (u_i^L - u_i^n) S_i(x_p^n) (eq. 10) and
+     * x_p += dt/2 sum_i (u_i^L + u_i^n) S_i(x_p^n) (eq. 11): positions move
+     * with the unweighted velocities. Returns the sums the energy
+     * bookkeeping needs. With @p subset, only those particles; with
+     * @p position_velocity, the positions move with it in place of u_i^n
+     * (a contact field's corrected u^n).
+     */
+    KineticSums
+    grid_to_particles(
+      const BackgroundGrid<dim>         &grid,
+      const NodeFields<dim>             &nodes,
+      const double                       dt,
+      ParticleStore<dim>                &particles,
+      const std::vector<unsigned int>   *subset            = nullptr,
+      const std::vector<Tensor<1, dim>> *position_velocity = nullptr) const;
+
+    /// S_i(x_p) for particle @p p (nodes_per_cell values).
+    const double *
+    shape_values(const unsigned int p) const
+    {
+      return &values[p * nodes_per_cell];
+    }
+
+    /// grad S_i(x_p) for particle @p p (nodes_per_cell values).
+    const Tensor<1, dim> *
+    shape_gradients(const unsigned int p) const
+    {
+      return &gradients[p * nodes_per_cell];
+    }
+
+    /// r_p^n of particle @p p (axisymmetric runs only).
+    double
+    radius(const unsigned int p) const
+    {
+      return radius_[p];
+    }
+
+    /// Whether the (r, z) equations are used.
+    bool
+    is_axisymmetric() const
+    {
+      return axisymmetric;
+    }
+
+  private:
+    const bool                  axisymmetric;
+    std::vector<double>         values;
+    std::vector<Tensor<1, dim>> gradients;
+    /// r_p^n = x_p[0] at the start of the step (axisymmetric runs only):
+    /// the hoop terms of P2G and of the stress update must use the same
+    /// radius for the stress power to balance the work of the hoop force.
+    std::vector<double> radius_;
+  };
+} // namespace dcmpm
+
+#endif

@@ -1,0 +1,845 @@
+#include <dcmpm/base/exceptions.h>
+#include <dcmpm/base/expressions.h>
+#include <dcmpm/base/parameter_visitor.h>
+#include <dcmpm/grid/background_grid.h>
+#include <dcmpm/heat/heat_conduction.h>
+#include <dcmpm/heat/temperature_fit.h>
+#include <dcmpm/particles/particle_store.h>
+#include <dcmpm/transfer/node_fields.h>
+#include <dcmpm/transfer/transfer.h>
+
+#include <deal.II/base/function.h>
+#include <deal.II/base/geometry_info.h>
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/patterns.h>
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/symmetric_tensor.h>
+#include <deal.II/base/utilities.h>
+
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_q1.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace dcmpm
+{
+  template <int dim>
+  HeatConduction<dim>::HeatConduction(const Parameters         &all,
+                                      const SmallNodeCriterion &small_nodes,
+                                      ParticleStore<dim>       &particles,
+                                      NodeFields<dim>          &nodes,
+                                      const MPI_Comm            communicator)
+    : parameters(all.heat_conduction)
+    , small_nodes(small_nodes)
+    , communicator(communicator)
+    , axisymmetric(all.simulation.geometry == Geometry::axisymmetric)
+  {
+    for (unsigned int b = 0; b < all.bodies.size(); ++b)
+      {
+        const HeatBodyParameters &heat = all.bodies[b].heat;
+        DCMPM_CHECK_INPUT(heat.specific_heat > 0,
+                          "Body " << b
+                                  << "/Heat/Specific heat must be positive "
+                                     "with heat conduction on, not "
+                                  << heat.specific_heat << ".");
+        bodies.push_back(heat);
+        specific_heats.push_back(heat.specific_heat);
+        // The conductivity: k I, or the tensor given row by row.
+        Tensor<2, dim>             K;
+        const std::vector<double> &entries = heat.conductivity_tensor;
+        isotropic.push_back(entries.empty());
+        if (entries.empty())
+          K = heat.conductivity * unit_symmetric_tensor<dim>();
+        else
+          {
+            DCMPM_CHECK_INPUT(entries.size() == dim * dim,
+                              "Body " << b << "/Heat/Conductivity tensor needs "
+                                      << dim * dim
+                                      << " numbers (row by row) in " << dim
+                                      << "D, not " << entries.size() << ".");
+            for (unsigned int i = 0; i < dim; ++i)
+              for (unsigned int j = 0; j < dim; ++j)
+                K[i][j] = entries[i * dim + j];
+            DCMPM_CHECK_INPUT((K - transpose(K)).norm() <= 1e-12 * K.norm(),
+                              "Body " << b
+                                      << "/Heat/Conductivity tensor must be "
+                                         "symmetric.");
+          }
+        // Positive semi-definite (heat flows down the gradient): every
+        // principal minor >= 0 (no eigenvalue solver: deal.II's 2D one
+        // asserts on a round-off negative discriminant of k I).
+        const double tolerance = 1e-12 * K.norm() * K.norm();
+        bool         definite  = true;
+        for (unsigned int i = 0; i < dim; ++i)
+          {
+            definite = definite && K[i][i] >= 0;
+            for (unsigned int j = i + 1; j < dim; ++j)
+              definite =
+                definite && K[i][i] * K[j][j] - K[i][j] * K[j][i] >= -tolerance;
+          }
+        definite = definite && determinant(K) >= -tolerance * K.norm();
+        DCMPM_CHECK_INPUT(definite,
+                          "Body " << b
+                                  << "/Heat/Conductivity tensor must be "
+                                     "positive semi-definite.");
+        // The step limit and the auto threshold take a bound on the
+        // largest eigenvalue: Gershgorin's (exact for a diagonal tensor).
+        double largest = 0;
+        for (unsigned int i = 0; i < dim; ++i)
+          {
+            double row = 0;
+            for (unsigned int j = 0; j < dim; ++j)
+              row += std::abs(K[i][j]);
+            largest = std::max(largest, row);
+          }
+        max_conductivity.push_back(largest);
+        conductivity_tensors.push_back(K);
+        // A source that is the number 0 costs nothing per particle.
+        bool zero = false;
+        try
+          {
+            std::size_t end = 0;
+            zero =
+              (std::stod(heat.source, &end) == 0 &&
+               heat.source.find_first_not_of(" ", end) == std::string::npos);
+          }
+        catch (...)
+          {}
+        if (zero)
+          sources.emplace_back();
+        else
+          {
+            sources.push_back(parse_expression<dim>(heat.source,
+                                                    heat.constants,
+                                                    1,
+                                                    true,
+                                                    "Body " +
+                                                      std::to_string(b) +
+                                                      "/Heat/Heat source"));
+            has_sources = true;
+          }
+      }
+
+    // A material model with a temperature (J2 plasticity) declared the
+    // field already: conduction carries that one.
+    temperature_field = particles.field_index("temperature");
+    if (temperature_field == numbers::invalid_unsigned_int)
+      temperature_field =
+        particles.template declare_field<double>("temperature",
+                                                 FieldKind::scalar,
+                                                 FieldFlags::persistent |
+                                                   FieldFlags::output);
+
+    using namespace NodeFieldFlags;
+    capacity_field = nodes.template declare_field<double>("heat_capacity",
+                                                          particle_sum | output,
+                                                          "node_heat_capacity");
+    energy_field =
+      nodes.template declare_field<double>("thermal_energy", particle_sum);
+    stiffness_field =
+      small_nodes.automatic() ?
+        nodes.template declare_field<double>("conduction_stiffness",
+                                             particle_sum) :
+        numbers::invalid_unsigned_int;
+    node_temperature_field =
+      nodes.template declare_field<double>("node_temperature",
+                                           output,
+                                           "node_temperature");
+    change_field =
+      nodes.template declare_field<double>("temperature_change", none);
+    flow_field = nodes.template declare_field<double>("heat_flow", none);
+    ratio_field =
+      nodes.template declare_field<double>("conduction_step_ratio", none);
+    if (parameters.temperature_gradient == TemperatureGradient::updated)
+      {
+        gradient_field = particles.template declare_field<Tensor<1, dim>>(
+          "temperature_gradient",
+          FieldKind::vector,
+          FieldFlags::persistent);
+        updated_field =
+          nodes.template declare_field<double>("updated_temperature", none);
+      }
+  }
+
+
+
+  template <int dim>
+  HeatConduction<dim>::~HeatConduction() = default;
+
+
+
+  template <int dim>
+  void
+  HeatConduction<dim>::initialize_particles(ParticleStore<dim> &particles) const
+  {
+    std::vector<double> &T =
+      particles.template field<double>(temperature_field);
+    std::vector<std::unique_ptr<Function<dim, double>>> initial(bodies.size());
+    for (unsigned int b = 0; b < bodies.size(); ++b)
+      if (!bodies[b].initial_temperature.empty())
+        initial[b] = parse_expression<dim>(bodies[b].initial_temperature,
+                                           bodies[b].constants,
+                                           1,
+                                           false,
+                                           "Body " + std::to_string(b) +
+                                             "/Heat/Initial temperature");
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      if (initial[particles.body[p]])
+        {
+          T[p] = initial[particles.body[p]]->value(particles.position[p]);
+          DCMPM_CHECK_INPUT(std::isfinite(T[p]),
+                            "Body " << particles.body[p]
+                                    << "/Heat/Initial temperature is not a "
+                                       "finite number at ("
+                                    << particles.position[p] << ").");
+        }
+  }
+
+
+
+  template <int dim>
+  void
+  HeatConduction<dim>::reinit(const BackgroundGrid<dim> &grid)
+  {
+    fixed_nodes.clear();
+    fixed_values.clear();
+    flux_load.assign(grid.n_nodes(), 0.0);
+    has_flux = !parameters.heat_flux.empty();
+
+    const DoFHandler<dim> &dof_handler = grid.get_dof_handler();
+    MappingQ1<dim>         mapping;
+    FEFaceValues<dim>      face_values(mapping,
+                                  dof_handler.get_fe(),
+                                  QGauss<dim - 1>(2),
+                                  update_values | update_JxW_values |
+                                    update_quadrature_points);
+    std::vector<double>    fixed_value(grid.n_nodes(),
+                                    std::numeric_limits<double>::quiet_NaN());
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      {
+        if (cell->is_artificial() || !cell->at_boundary())
+          continue;
+        const auto &cell_nodes = grid.cell_nodes(cell->active_cell_index());
+        for (const unsigned int f : cell->face_indices())
+          {
+            if (!cell->face(f)->at_boundary())
+              continue;
+            const types::boundary_id id = cell->face(f)->boundary_id();
+            const auto fixed            = parameters.fixed_temperature.find(id);
+            if (fixed != parameters.fixed_temperature.end())
+              for (unsigned int v = 0; v < GeometryInfo<dim>::vertices_per_face;
+                   ++v)
+                fixed_value
+                  [cell_nodes[GeometryInfo<dim>::face_to_cell_vertices(f, v)]] =
+                    fixed->second;
+            const auto flux = parameters.heat_flux.find(id);
+            // The loads of owned cells only: the exchange of the heat flow
+            // adds them up.
+            if (flux == parameters.heat_flux.end() || !cell->is_locally_owned())
+              continue;
+            face_values.reinit(cell, f);
+            for (unsigned int q = 0; q < face_values.n_quadrature_points; ++q)
+              {
+                const double weight =
+                  face_values.JxW(q) *
+                  (axisymmetric ?
+                     2 * numbers::PI * face_values.quadrature_point(q)[0] :
+                     1.0);
+                for (unsigned int i = 0; i < cell_nodes.size(); ++i)
+                  flux_load[cell_nodes[i]] +=
+                    flux->second * face_values.shape_value(i, q) * weight;
+              }
+          }
+      }
+    for (unsigned int i = 0; i < grid.n_nodes(); ++i)
+      if (!std::isnan(fixed_value[i]))
+        {
+          fixed_nodes.push_back(i);
+          fixed_values.push_back(fixed_value[i]);
+        }
+  }
+
+
+
+  template <int dim>
+  double
+  HeatConduction<dim>::step_limit(const BackgroundGrid<dim> &grid,
+                                  const std::vector<double> &densities) const
+  {
+    const double h     = grid.minimum_cell_size();
+    double       limit = std::numeric_limits<double>::infinity();
+    for (unsigned int b = 0; b < bodies.size(); ++b)
+      if (max_conductivity[b] > 0)
+        limit = std::min(limit,
+                         densities[b] * bodies[b].specific_heat * h * h /
+                           (2 * dim * max_conductivity[b]));
+    return limit;
+  }
+
+
+
+  template <int dim>
+  void
+  HeatConduction<dim>::add_particle_sums(const BackgroundGrid<dim> &grid,
+                                         const Transfer<dim>       &transfer,
+                                         const ParticleStore<dim>  &particles,
+                                         NodeFields<dim>           &nodes) const
+  {
+    constexpr unsigned int n_v = Transfer<dim>::nodes_per_cell;
+    double *const          capacity =
+      nodes.template field<double>(capacity_field).data();
+    double *const energy = nodes.template field<double>(energy_field).data();
+    double *const stiffness =
+      stiffness_field != numbers::invalid_unsigned_int ?
+        nodes.template field<double>(stiffness_field).data() :
+        nullptr;
+    const double *const T =
+      particles.template field<double>(temperature_field).data();
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      {
+        const auto   &cell_nodes       = grid.cell_nodes(particles.cell[p]);
+        const double *N                = transfer.shape_values(p);
+        const HeatBodyParameters &body = bodies[particles.body[p]];
+        const double              mc   = particles.mass[p] * body.specific_heat;
+        for (unsigned int v = 0; v < n_v; ++v)
+          {
+            capacity[cell_nodes[v]] += mc * N[v];
+            energy[cell_nodes[v]] += mc * T[p] * N[v];
+          }
+        if (stiffness != nullptr)
+          {
+            // Gershgorin for H dT/dt = -K T: |K_lj| <= sum_p v_p k |g_l|
+            // |g_j| (NodeTimeSteps does the same for the stiffness).
+            const Tensor<1, dim> *dN = transfer.shape_gradients(p);
+            double                norm[n_v];
+            double                sum = 0;
+            for (unsigned int v = 0; v < n_v; ++v)
+              {
+                norm[v] = dN[v].norm();
+                sum += norm[v];
+              }
+            const double weight =
+              particles.volume[p] * max_conductivity[particles.body[p]] * sum;
+            for (unsigned int v = 0; v < n_v; ++v)
+              stiffness[cell_nodes[v]] += weight * norm[v];
+          }
+      }
+  }
+
+
+
+  template <int dim>
+  std::vector<double>
+  HeatConduction<dim>::initial_wall_values(
+    const BackgroundGrid<dim> &grid,
+    const Transfer<dim>       &transfer,
+    const ParticleStore<dim>  &particles,
+    const std::vector<double> &projection) const
+  {
+    // Least squares for the wall node alone, the other nodes at their
+    // (lumped) projections: T_l = sum_p w_p S_l (T_p - sum_{j != l} T_j S_j)
+    // / sum_p w_p S_l^2 with w_p = m_p c_p. It reproduces a field the
+    // shape functions can represent (a linear profile) exactly, where the
+    // lumped projection, one-sided at a wall, does not.
+    constexpr unsigned int n_v = Transfer<dim>::nodes_per_cell;
+    std::vector<char>      is_fixed(grid.n_nodes(), 0);
+    for (const unsigned int i : fixed_nodes)
+      is_fixed[i] = 1;
+    std::vector<double>        sums(2 * grid.n_nodes(), 0.0);
+    const std::vector<double> &T =
+      particles.template field<double>(temperature_field);
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      {
+        const auto   &cell_nodes   = grid.cell_nodes(particles.cell[p]);
+        const double *N            = transfer.shape_values(p);
+        double        interpolated = 0;
+        for (unsigned int v = 0; v < n_v; ++v)
+          interpolated += projection[cell_nodes[v]] * N[v];
+        const double w =
+          particles.mass[p] * bodies[particles.body[p]].specific_heat;
+        for (unsigned int v = 0; v < n_v; ++v)
+          if (is_fixed[cell_nodes[v]])
+            {
+              const unsigned int i = cell_nodes[v];
+              const double rest = T[p] - (interpolated - projection[i] * N[v]);
+              sums[2 * i] += w * N[v] * rest;
+              sums[2 * i + 1] += w * N[v] * N[v];
+            }
+      }
+    if (Utilities::MPI::n_mpi_processes(communicator) > 1)
+      grid.sum_over_processes(sums.data(), 2);
+    std::vector<double> values(fixed_nodes.size());
+    for (unsigned int k = 0; k < fixed_nodes.size(); ++k)
+      {
+        const unsigned int i = fixed_nodes[k];
+        values[k] = (sums[2 * i + 1] > 0 ? sums[2 * i] / sums[2 * i + 1] :
+                                           fixed_values[k]);
+      }
+    return values;
+  }
+
+
+
+  template <int dim>
+  void
+  HeatConduction<dim>::compute_temperature_change(
+    const double               dt,
+    const double               time,
+    const BackgroundGrid<dim> &grid,
+    const Transfer<dim>       &transfer,
+    const ParticleStore<dim>  &particles,
+    NodeFields<dim>           &nodes)
+  {
+    constexpr unsigned int n_v     = Transfer<dim>::nodes_per_cell;
+    const unsigned int     n_nodes = grid.n_nodes();
+    const unsigned int     n_owned = grid.n_owned_nodes();
+    const bool parallel = Utilities::MPI::n_mpi_processes(communicator) > 1;
+    const std::vector<double> &H = nodes.template field<double>(capacity_field);
+    const std::vector<double> &E = nodes.template field<double>(energy_field);
+    std::vector<double>       &T =
+      nodes.template field<double>(node_temperature_field);
+    std::vector<double> &dT = nodes.template field<double>(change_field);
+    std::vector<double> &q  = nodes.template field<double>(flow_field);
+
+    // 1. The node temperatures (projection), the boundary values imposed.
+    for (unsigned int i = 0; i < n_nodes; ++i)
+      T[i] = (H[i] > 0 ? E[i] / H[i] : 0.0);
+    if (parameters.temperature_projection == TemperatureProjection::linear)
+      {
+        fit_linear_temperatures(grid,
+                                transfer,
+                                particles,
+                                particles.template field<double>(
+                                  temperature_field),
+                                specific_heats,
+                                H,
+                                T);
+      }
+    // The fixed nodes' values before this step: on the first step the
+    // value the particles near the wall stand for (initial_wall_values()),
+    // then the boundary value itself, so that dT = T_bc - that is the jump
+    // of the boundary value once and zero after (as the velocity
+    // conditions give du = 0): a steady field stays exactly steady.
+    std::vector<double> previous(fixed_nodes.size());
+    const bool          started_before = started;
+    if (!started)
+      previous = initial_wall_values(grid, transfer, particles, T);
+    else
+      previous = fixed_values;
+    started = true;
+    for (unsigned int k = 0; k < fixed_nodes.size(); ++k)
+      T[fixed_nodes[k]] = fixed_values[k];
+
+    // 2. Small nodes by their heat capacities.
+    std::vector<double> &ratio = nodes.template field<double>(ratio_field);
+    if (stiffness_field != numbers::invalid_unsigned_int)
+      {
+        const std::vector<double> &K =
+          nodes.template field<double>(stiffness_field);
+        // dt / dt_l with the node's own step dt_l = 2 H_l / K_l.
+        for (unsigned int i = 0; i < n_nodes; ++i)
+          ratio[i] = (H[i] > 0 ? 0.5 * dt * K[i] / H[i] : 0.0);
+      }
+    small_nodes.classify(grid,
+                         H,
+                         nodes.touched,
+                         stiffness_field != numbers::invalid_unsigned_int ?
+                           &ratio :
+                           nullptr,
+                         coefficients);
+
+    // 3. The C-weighted temperatures (eq. 29 for T) and the heat flow.
+    // The particles' own gradients after the first step (updated form);
+    // otherwise the gradient of the C-weighted node temperatures.
+    const std::vector<Tensor<1, dim>> *const carried =
+      (gradient_field != numbers::invalid_unsigned_int && started_before) ?
+        &particles.template field<Tensor<1, dim>>(gradient_field) :
+        nullptr;
+    std::vector<double> weighted;
+    if (!carried)
+      {
+        coefficients.weight_velocities(T, weighted);
+        if (parallel)
+          grid.update_ghosts(weighted.data(), 1);
+        // A boundary value holds as given, also at a small node.
+        for (unsigned int k = 0; k < fixed_nodes.size(); ++k)
+          weighted[fixed_nodes[k]] = fixed_values[k];
+      }
+    q.assign(n_nodes, 0.0);
+    for (const auto &source : sources)
+      if (source)
+        source->set_time(time);
+    double source_heat = 0;
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      {
+        const auto           &cell_nodes = grid.cell_nodes(particles.cell[p]);
+        const double         *N          = transfer.shape_values(p);
+        const Tensor<1, dim> *dN         = transfer.shape_gradients(p);
+        const unsigned int    b          = particles.body[p];
+        Tensor<1, dim>        gradient;
+        if (carried)
+          gradient = (*carried)[p];
+        else
+          for (unsigned int v = 0; v < n_v; ++v)
+            gradient += weighted[cell_nodes[v]] * dN[v];
+        const Tensor<1, dim> flux =
+          isotropic[b] ?
+            -particles.volume[p] * bodies[b].conductivity * gradient :
+            -particles.volume[p] * (conductivity_tensors[b] * gradient);
+        for (unsigned int v = 0; v < n_v; ++v)
+          q[cell_nodes[v]] += flux * dN[v];
+        if (sources[b])
+          {
+            const double s =
+              particles.volume[p] * sources[b]->value(particles.position[p]);
+            source_heat += s;
+            for (unsigned int v = 0; v < n_v; ++v)
+              q[cell_nodes[v]] += s * N[v];
+          }
+      }
+    // Boundary flux into nodes that carry material (heat into empty space
+    // has nowhere to go).
+    double flux_heat = 0;
+    if (has_flux)
+      for (unsigned int i = 0; i < n_nodes; ++i)
+        if (flux_load[i] != 0 && H[i] > 0)
+          {
+            q[i] += flux_load[i];
+            flux_heat += flux_load[i];
+          }
+    if (parallel)
+      grid.sum_over_processes(q.data(), 1);
+
+    // The DCA moves the heat flow of small nodes to their neighbours (eq.
+    // 18 for heat); each process moves that of its own small nodes.
+    if (!parallel)
+      coefficients.distribute_forces(q);
+    else
+      coefficients.distribute_forces(q, [&](std::vector<double> &change) {
+        grid.sum_over_processes(change.data(), 1);
+      });
+
+    // 4. The temperature change.
+    for (unsigned int i = 0; i < n_nodes; ++i)
+      dT[i] = (H[i] > 0 ? dt * q[i] / H[i] : 0.0);
+    double boundary_heat = 0;
+    for (unsigned int k = 0; k < fixed_nodes.size(); ++k)
+      {
+        const unsigned int i = fixed_nodes[k];
+        dT[i]                = (H[i] > 0 ? fixed_values[k] - previous[k] : 0.0);
+        // What the fixed temperature put in: the node's change less the
+        // heat flow it got from its neighbours.
+        if (i < n_owned)
+          boundary_heat += H[i] * dT[i] - dt * q[i];
+      }
+    supplied +=
+      Utilities::MPI::sum(dt * (source_heat + flux_heat) + boundary_heat,
+                          communicator);
+
+    // 5. (updated form) The C-weighted updated temperatures T^L = T + dT
+    // the particles take their next gradient from (eq. 29 with T^L for
+    // u^L), the boundary values as given.
+    if (updated_field != numbers::invalid_unsigned_int)
+      {
+        std::vector<double> updated(n_nodes);
+        for (unsigned int i = 0; i < n_nodes; ++i)
+          updated[i] = T[i] + dT[i];
+        std::vector<double> &weighted_updated =
+          nodes.template field<double>(updated_field);
+        coefficients.weight_velocities(updated, weighted_updated);
+        if (parallel)
+          grid.update_ghosts(weighted_updated.data(), 1);
+        for (unsigned int k = 0; k < fixed_nodes.size(); ++k)
+          weighted_updated[fixed_nodes[k]] = fixed_values[k];
+      }
+  }
+
+
+
+  template <int dim>
+  void
+  HeatConduction<dim>::update_particles(const BackgroundGrid<dim> &grid,
+                                        const Transfer<dim>       &transfer,
+                                        const NodeFields<dim>     &nodes,
+                                        ParticleStore<dim> &particles) const
+  {
+    constexpr unsigned int     n_v = Transfer<dim>::nodes_per_cell;
+    const std::vector<double> &dT  = nodes.template field<double>(change_field);
+    std::vector<double>       &T =
+      particles.template field<double>(temperature_field);
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      {
+        const auto   &cell_nodes = grid.cell_nodes(particles.cell[p]);
+        const double *N          = transfer.shape_values(p);
+        double        change     = 0;
+        for (unsigned int v = 0; v < n_v; ++v)
+          change += dT[cell_nodes[v]] * N[v];
+        T[p] += change;
+      }
+    if (gradient_field == numbers::invalid_unsigned_int)
+      return;
+    const std::vector<double> &updated =
+      nodes.template field<double>(updated_field);
+    std::vector<Tensor<1, dim>> &gradient =
+      particles.template field<Tensor<1, dim>>(gradient_field);
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      {
+        const auto           &cell_nodes = grid.cell_nodes(particles.cell[p]);
+        const Tensor<1, dim> *dN         = transfer.shape_gradients(p);
+        Tensor<1, dim>        g;
+        for (unsigned int v = 0; v < n_v; ++v)
+          g += updated[cell_nodes[v]] * dN[v];
+        gradient[p] = g;
+      }
+  }
+
+
+
+  template <int dim>
+  double
+  HeatConduction<dim>::total_heat(const ParticleStore<dim> &particles) const
+  {
+    const std::vector<double> &T =
+      particles.template field<double>(temperature_field);
+    double heat = 0;
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      heat +=
+        particles.mass[p] * bodies[particles.body[p]].specific_heat * T[p];
+    return Utilities::MPI::sum(heat, communicator);
+  }
+
+
+
+  template <int dim>
+  void
+  HeatConduction<dim>::record_initial_range(const ParticleStore<dim> &particles)
+  {
+    const std::vector<double> &T =
+      particles.template field<double>(temperature_field);
+    double low = std::numeric_limits<double>::max(), high = -low;
+    for (const double t : T)
+      {
+        low  = std::min(low, t);
+        high = std::max(high, t);
+      }
+    for (const auto &[id, value] : parameters.fixed_temperature)
+      {
+        low  = std::min(low, value);
+        high = std::max(high, value);
+      }
+    lowest  = Utilities::MPI::min(low, communicator);
+    highest = Utilities::MPI::max(high, communicator);
+  }
+
+
+
+  template <int dim>
+  void
+  HeatConduction<dim>::check_stability(const ParticleStore<dim> &particles,
+                                       const unsigned int        step,
+                                       const double              time,
+                                       const double              dt,
+                                       const double tolerance) const
+  {
+    const std::vector<double> &T =
+      particles.template field<double>(temperature_field);
+    double low = std::numeric_limits<double>::max(), high = -low;
+    bool   finite = true;
+    for (const double t : T)
+      {
+        finite = finite && std::isfinite(t);
+        low    = std::min(low, t);
+        high   = std::max(high, t);
+      }
+    finite = (Utilities::MPI::min(finite ? 1 : 0, communicator) == 1);
+    low    = Utilities::MPI::min(low, communicator);
+    high   = Utilities::MPI::max(high, communicator);
+    const double range = std::max(highest - lowest, 1e-300);
+    // Only conduction alone obeys the maximum principle: material heating
+    // (J2's plastic work), sources and fluxes make new extremes.
+    const bool bounded = parameters.mechanics || has_sources || has_flux ||
+                         (low >= lowest - tolerance * range &&
+                          high <= highest + tolerance * range);
+    if (finite && bounded)
+      return;
+    std::ostringstream message;
+    message << std::setprecision(4) << "Unstable at step " << step
+            << " (t = " << time << ", dt = " << dt << "): ";
+    if (!finite)
+      message << "a particle temperature is not finite";
+    else
+      message << "the temperatures reach [" << low << ", " << high
+              << "], outside the range [" << lowest << ", " << highest
+              << "] of the initial and boundary temperatures that heat "
+                 "conduction keeps";
+    message << ". Use a smaller time step (the conduction limit rho c h^2 / "
+               "(2 dim k) is in the run header).";
+    throw InstabilityError(message.str());
+  }
+
+
+
+  template <int dim>
+  std::string
+  HeatConduction<dim>::description(const BackgroundGrid<dim> &grid,
+                                   const std::vector<double> &densities) const
+  {
+    std::ostringstream text;
+    text << "heat conduction (conduction limit rho c h^2 / (2 dim k) = "
+         << step_limit(grid, densities) << ", " << fixed_nodes.size()
+         << " fixed-temperature nodes here";
+    if (has_flux)
+      text << ", flux boundaries";
+    if (has_sources)
+      text << ", heat sources";
+    text << (parameters.mechanics ? "" : "; conduction only, no mechanics")
+         << ")";
+    return text.str();
+  }
+
+
+
+  template class HeatConduction<1>;
+  template class HeatConduction<2>;
+  template class HeatConduction<3>;
+
+
+
+  namespace
+  {
+    /// "id: value, ..." into a map (the pattern has checked the form).
+    std::map<unsigned int, double>
+    parse_boundary_values(const std::string &text)
+    {
+      std::map<unsigned int, double> values;
+      for (const std::string &pair : Utilities::split_string_list(text, ','))
+        {
+          const std::vector<std::string> key_value =
+            Utilities::split_string_list(pair, ':');
+          values[Utilities::string_to_int(key_value[0])] =
+            Utilities::string_to_double(key_value[1]);
+        }
+      return values;
+    }
+
+    std::string
+    format_boundary_values(const std::map<unsigned int, double> &values)
+    {
+      std::string text;
+      for (const auto &[id, value] : values)
+        text += (text.empty() ? "" : ", ") + std::to_string(id) + ": " +
+                Patterns::Tools::to_string(value);
+      return text;
+    }
+  } // namespace
+
+
+
+  void
+  HeatConductionParameters::visit(ParameterVisitor &v)
+  {
+    v.entry("Enabled",
+            enabled,
+            "Conduct heat between the particles (doc/heat_conduction.md): "
+            "each body's 'Heat' subsection gives its conductivity, specific "
+            "heat, initial temperature and heat source; the particle field "
+            "'temperature' is shared with J2 plasticity's heating. The "
+            "small-mass algorithm and its threshold apply to the node heat "
+            "capacities as to the masses.");
+    v.entry("Mechanics",
+            mechanics,
+            "false: conduction only; the particles keep their positions and "
+            "no stress is computed (for conduction problems and tests).");
+    v.selection(
+      "Temperature gradient",
+      temperature_gradient,
+      {{"projected", TemperatureGradient::projected},
+       {"updated", TemperatureGradient::updated}},
+      "Where the temperature gradient of the heat flow comes from. "
+      "projected: the node temperatures projected from the particles this "
+      "step (stable whatever the node heat capacities). updated: carried by "
+      "the particles and updated at the end of a step from the C-weighted "
+      "updated node temperatures, as the stress is from the updated "
+      "velocities: the form in which a node of small heat capacity limits "
+      "the step without the small-mass algorithm (doc/heat_conduction.md).");
+    v.selection(
+      "Temperature projection",
+      temperature_projection,
+      {{"lumped", TemperatureProjection::lumped},
+       {"linear", TemperatureProjection::linear}},
+      "How the node temperatures come from the particles. lumped: "
+      "sum_p m_p c_p T_p S_i / H_i (as the velocity, eq. 13). linear: the "
+      "value at the node of the S_i-weighted linear least-squares fit to "
+      "the particles around it, which is exact for linear fields on any "
+      "mesh; the lumped value is biased by the gradient times the offset "
+      "of the particles' centroid from the node, an error of first order "
+      "on distorted meshes (doc/heat_conduction.md).");
+    std::string         fixed = format_boundary_values(fixed_temperature);
+    std::string         flux  = format_boundary_values(heat_flux);
+    const Patterns::Map pattern(Patterns::Integer(0, 255),
+                                Patterns::Double(
+                                  -Patterns::Double::max_double_value));
+    v.entry("Fixed temperature",
+            fixed,
+            pattern,
+            "Temperature per boundary id, e.g. '0: 300, 1: 400': the nodes "
+            "of those faces keep it. Ids listed in neither this nor 'Heat "
+            "flux' are insulated.");
+    v.entry("Heat flux",
+            flux,
+            pattern,
+            "Heat flux into the body per unit area per boundary id, e.g. "
+            "'2: 1e4' (power per area; axisymmetric: per area of the "
+            "surface of revolution), applied to the nodes of those faces "
+            "that carry material.");
+    if (v.declaring())
+      return;
+    fixed_temperature = parse_boundary_values(fixed);
+    heat_flux         = parse_boundary_values(flux);
+  }
+
+
+
+  void
+  HeatBodyParameters::visit(ParameterVisitor &v)
+  {
+    v.entry("Conductivity",
+            conductivity,
+            Patterns::Double(0),
+            "Thermal conductivity k (power / (length temperature)); 0: the "
+            "body does not conduct.");
+    v.entry("Conductivity tensor",
+            conductivity_tensor,
+            Patterns::List(Patterns::Double(), 0, 9),
+            "Empty: isotropic, k I with the 'Conductivity' above. Else the "
+            "anisotropic conductivity tensor, dim x dim numbers row by row "
+            "(symmetric, positive semi-definite), e.g. '2, 0, 0, 0.5' in 2D; "
+            "'Conductivity' is then not used.");
+    v.entry("Specific heat",
+            specific_heat,
+            Patterns::Double(0),
+            "Specific heat c (energy / (mass temperature)): the particle's "
+            "heat capacity is m_p c. With J2 plasticity give the model's "
+            "own 'Specific heat'.");
+    v.entry("Initial temperature",
+            initial_temperature,
+            Patterns::Anything(),
+            "The body's initial temperature as a function of x, y, z; "
+            "empty: the material model's (J2 plasticity's 'Initial "
+            "temperature'), else 0.");
+    v.entry("Heat source",
+            source,
+            Patterns::Anything(),
+            "Heat source per unit volume (power / volume) as a function of "
+            "x, y, z and t.");
+    v.entry("Constants",
+            constants,
+            Patterns::Anything(),
+            "Constants for the heat source and the initial temperature, "
+            "as 'q0=1e6, ...'.");
+  }
+} // namespace dcmpm

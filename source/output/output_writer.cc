@@ -1,0 +1,527 @@
+#include <dcmpm/base/exceptions.h>
+#include <dcmpm/base/parameter_visitor.h>
+#include <dcmpm/base/parameters.h>
+#include <dcmpm/dca/distribution_coefficients.h>
+#include <dcmpm/grid/background_grid.h>
+#include <dcmpm/output/output_writer.h>
+#include <dcmpm/output/particle_vtu.h>
+#include <dcmpm/particles/particle_store.h>
+#include <dcmpm/transfer/node_fields.h>
+
+#include <deal.II/base/data_out_base.h>
+#include <deal.II/base/patterns.h>
+
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/lac/la_parallel_vector.h>
+#include <deal.II/lac/vector.h>
+#include <deal.II/numerics/data_out.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace dcmpm
+{
+  namespace
+  {
+    void
+    write_pvd(const std::string                                 &filename,
+              const std::vector<std::pair<double, std::string>> &records)
+    {
+      std::ofstream out(filename);
+      DataOutBase::write_pvd_record(out, records);
+    }
+
+    const char *axes = "xyz";
+
+    // The files a run writes into its directory.
+    bool
+    is_result_file(const std::string &name)
+    {
+      const auto ends_with = [&name](const std::string &suffix) {
+        return name.size() >= suffix.size() &&
+               name.compare(name.size() - suffix.size(),
+                            suffix.size(),
+                            suffix) == 0;
+      };
+      return name == "history.csv" || ends_with(".pvd") ||
+             ((name.rfind("particles-", 0) == 0 ||
+               name.rfind("grid-", 0) == 0) &&
+              (ends_with(".vtu") || ends_with(".pvtu") || ends_with(".csv")));
+    }
+
+    std::string
+    check_writable(const std::string &directory);
+
+    // Create the output directory, or check that it holds no earlier
+    // results (or delete them when overwriting). Returns an error message,
+    // empty on success.
+    std::string
+    prepare_directory(const OutputParameters &parameters)
+    {
+      namespace fs = std::filesystem;
+      std::error_code error;
+      const fs::path  directory(parameters.directory);
+      if (fs::is_directory(directory, error))
+        {
+          std::vector<fs::path> earlier;
+          for (const auto &entry : fs::directory_iterator(directory, error))
+            if (is_result_file(entry.path().filename().string()))
+              earlier.push_back(entry.path());
+          if (!earlier.empty() && !parameters.overwrite)
+            return "Output/Directory <" + parameters.directory +
+                   "> holds an earlier run's results (" +
+                   (fs::exists(directory / "history.csv") ?
+                      std::string("history.csv") :
+                      earlier.front().filename().string()) +
+                   "); choose another directory, remove it, or set "
+                   "'Output/Overwrite = true' (dcmpm --overwrite).";
+          for (const fs::path &file : earlier)
+            fs::remove(file, error);
+          // An earlier run's checkpoints would otherwise outlive it as
+          // checkpoint-previous next to the new run's results.
+          if (!earlier.empty())
+            for (const char *name :
+                 {"checkpoint", "checkpoint-previous", "checkpoint-new"})
+              fs::remove_all(directory / name, error);
+        }
+      else
+        fs::create_directories(directory, error);
+      if (error)
+        return "Cannot use the output directory <" + parameters.directory +
+               ">: " + error.message() + ".";
+      return check_writable(parameters.directory);
+    }
+
+    // Can we write into @p directory at all?
+    std::string
+    check_writable(const std::string &directory)
+    {
+      namespace fs = std::filesystem;
+      std::error_code error;
+      const fs::path  probe = fs::path(directory) / ".dcmpm-write-test";
+      {
+        std::ofstream out(probe);
+        if (!out.good())
+          return "Cannot write into the output directory <" + directory + ">.";
+      }
+      fs::remove(probe, error);
+      return "";
+    }
+
+    // For a resumed run: delete the snapshots that the interrupted run
+    // wrote after its checkpoint (numbers from @p n_written on), so that
+    // the directory holds one consistent series.
+    std::string
+    remove_later_snapshots(const std::string &directory,
+                           const unsigned int n_written)
+    {
+      namespace fs = std::filesystem;
+      std::error_code error;
+      if (!fs::is_directory(directory, error))
+        return "The output directory <" + directory +
+               "> of the resumed run is missing.";
+      for (const auto &entry : fs::directory_iterator(directory, error))
+        {
+          const std::string name = entry.path().filename().string();
+          if (!is_result_file(name) || name.find('-') == std::string::npos)
+            continue;
+          const std::string digits = name.substr(name.find('-') + 1, 5);
+          if (digits.size() == 5 &&
+              digits.find_first_not_of("0123456789") == std::string::npos &&
+              static_cast<unsigned int>(std::stoul(digits)) >= n_written)
+            fs::remove(entry.path(), error);
+        }
+      if (error)
+        return "Cannot clean the output directory <" + directory +
+               ">: " + error.message() + ".";
+      return check_writable(directory);
+    }
+  } // namespace
+
+
+
+  template <int dim>
+  OutputWriter<dim>::OutputWriter(const OutputParameters &parameters,
+                                  const MPI_Comm          communicator)
+    : parameters(parameters)
+    , communicator(communicator)
+    , this_process(Utilities::MPI::this_mpi_process(communicator))
+    , n_processes(Utilities::MPI::n_mpi_processes(communicator))
+  {
+    // Process 0 looks at the directory; every process gets its verdict.
+    std::string message;
+    if (this_process == 0)
+      message = prepare_directory(parameters);
+    message = Utilities::MPI::broadcast(communicator, message, 0);
+    DCMPM_CHECK_INPUT(message.empty(), message);
+  }
+
+
+
+  template <int dim>
+  OutputWriter<dim>::OutputWriter(const OutputParameters &parameters,
+                                  const MPI_Comm          communicator,
+                                  const OutputSeries     &series)
+    : parameters(parameters)
+    , communicator(communicator)
+    , this_process(Utilities::MPI::this_mpi_process(communicator))
+    , n_processes(Utilities::MPI::n_mpi_processes(communicator))
+    , series(series)
+  {
+    std::string message;
+    if (this_process == 0)
+      message = remove_later_snapshots(parameters.directory, series.n_written);
+    message = Utilities::MPI::broadcast(communicator, message, 0);
+    DCMPM_CHECK_INPUT(message.empty(), message);
+  }
+
+
+
+  template <int dim>
+  std::string
+  OutputWriter<dim>::piece_name(const std::string &base,
+                                const unsigned int process,
+                                const char        *extension) const
+  {
+    std::ostringstream name;
+    name << base << '-' << std::setw(5) << std::setfill('0')
+         << series.n_written;
+    if (n_processes > 1)
+      name << '.' << std::setw(4) << std::setfill('0') << process;
+    name << extension;
+    return name.str();
+  }
+
+
+
+  template <int dim>
+  std::string
+  OutputWriter<dim>::write_piece_record(
+    const std::string              &base,
+    const std::vector<std::string> &names,
+    const std::vector<
+      std::tuple<unsigned int,
+                 unsigned int,
+                 std::string,
+                 DataComponentInterpretation::DataComponentInterpretation>>
+      &ranges) const
+  {
+    if (n_processes == 1)
+      return piece_name(base, 0, ".vtu");
+    std::ostringstream record;
+    record << base << '-' << std::setw(5) << std::setfill('0')
+           << series.n_written << ".pvtu";
+    if (this_process == 0)
+      {
+        std::vector<std::string> pieces;
+        for (unsigned int r = 0; r < n_processes; ++r)
+          pieces.push_back(piece_name(base, r, ".vtu"));
+        std::ofstream out(parameters.directory + "/" + record.str());
+        DataOutBase::write_pvtu_record(out,
+                                       pieces,
+                                       names,
+                                       ranges,
+                                       DataOutBase::VtkFlags());
+      }
+    return record.str();
+  }
+
+
+
+  template <int dim>
+  std::string
+  OutputWriter<dim>::write_particle_record(
+    const ParticleStore<dim> &particles) const
+  {
+    if (n_processes == 1)
+      return piece_name("particles", 0, ".vtu");
+    std::ostringstream record;
+    record << "particles-" << std::setw(5) << std::setfill('0')
+           << series.n_written << ".pvtu";
+    if (this_process == 0)
+      {
+        std::vector<std::string> pieces;
+        for (unsigned int r = 0; r < n_processes; ++r)
+          pieces.push_back(piece_name("particles", r, ".vtu"));
+        std::ofstream out(parameters.directory + "/" + record.str());
+        ParticleVtu::write_record(out, pieces, particles);
+      }
+    return record.str();
+  }
+
+
+
+  template <int dim>
+  void
+  OutputWriter<dim>::write(const unsigned int              step,
+                           const double                    time,
+                           const BackgroundGrid<dim>      &grid,
+                           const ParticleStore<dim>       &particles,
+                           const NodeFields<dim>          &nodes,
+                           const DistributionCoefficients &coefficients)
+  {
+    (void)step;
+    // One file per process and a .pvtu record in parallel runs; the .pvd
+    // series lists the records (or, on one process, the files).
+    if (parameters.write_particles)
+      {
+        write_particles(parameters.directory + "/" +
+                          piece_name("particles", this_process, ".vtu"),
+                        particles);
+        series.particle_records.emplace_back(time,
+                                             write_particle_record(particles));
+        if (this_process == 0)
+          write_pvd(parameters.directory + "/particles.pvd",
+                    series.particle_records);
+      }
+    if (parameters.write_particle_table)
+      write_particle_table(parameters.directory + "/" +
+                             piece_name("particles", this_process, ".csv"),
+                           time,
+                           particles);
+    if (parameters.write_grid)
+      {
+        const std::string name = piece_name("grid", this_process, ".vtu");
+        write_grid(parameters.directory + "/" + name,
+                   grid,
+                   nodes,
+                   coefficients);
+        series.grid_records.emplace_back(time,
+                                         write_piece_record("grid",
+                                                            grid_names(nodes),
+                                                            {}));
+        if (this_process == 0)
+          write_pvd(parameters.directory + "/grid.pvd", series.grid_records);
+      }
+    ++series.n_written;
+  }
+
+
+
+  template <int dim>
+  std::vector<std::string>
+  OutputWriter<dim>::grid_names(const NodeFields<dim> &nodes) const
+  {
+    // The node fields flagged for output (a vector as one scalar per
+    // component), the DCA's small-node flag and mass ratio, the partition.
+    std::vector<std::string> names;
+    for (const auto &field : nodes.field_list())
+      if (field->flags & NodeFieldFlags::output)
+        for (unsigned int c = 0; c < field->n_components(); ++c)
+          names.push_back(field->output_name + (field->n_components() > 1 ?
+                                                  std::string("_") + axes[c] :
+                                                  std::string()));
+    names.emplace_back("small_node");
+    names.emplace_back("node_mass_ratio");
+    if (n_processes > 1)
+      names.emplace_back("subdomain");
+    return names;
+  }
+
+
+
+  template <int dim>
+  void
+  OutputWriter<dim>::write_particles(const std::string        &filename,
+                                     const ParticleStore<dim> &particles) const
+  {
+    std::ofstream out(filename);
+    DCMPM_CHECK_INPUT(!Utilities::MPI::logical_or(!out.good(), communicator),
+                      "Cannot write <" << filename << ">.");
+    ParticleVtu::write(out, particles);
+  }
+
+
+
+  template <int dim>
+  void
+  OutputWriter<dim>::write_particle_table(
+    const std::string        &filename,
+    const double              time,
+    const ParticleStore<dim> &particles) const
+  {
+    std::ofstream out(filename);
+    DCMPM_CHECK_INPUT(!Utilities::MPI::logical_or(!out.good(), communicator),
+                      "Cannot write <" << filename << ">.");
+    // time, the position, then every field with the table flag in
+    // declaration order; a symmetric tensor gives its upper triangle.
+    std::vector<std::pair<const ParticleFieldBase *, unsigned int>> columns;
+    out << "time";
+    for (unsigned int d = 0; d < dim; ++d)
+      out << ',' << axes[d];
+    for (const auto &field : particles.field_list())
+      if (field->flags & FieldFlags::table)
+        switch (field->kind)
+          {
+            case FieldKind::vector:
+              for (unsigned int d = 0; d < dim; ++d)
+                {
+                  out << ',' << field->name << '_' << axes[d];
+                  columns.emplace_back(field.get(), d);
+                }
+              break;
+            case FieldKind::symmetric_tensor:
+            case FieldKind::tensor:
+              for (unsigned int a = 0; a < dim; ++a)
+                for (unsigned int b =
+                       (field->kind == FieldKind::tensor ? 0 : a);
+                     b < dim;
+                     ++b)
+                  {
+                    out << ',' << field->name << '_' << axes[a] << axes[b];
+                    columns.emplace_back(field.get(), a * dim + b);
+                  }
+              break;
+            default:
+              out << ',' << field->name;
+              columns.emplace_back(field.get(), 0);
+          }
+    out << '\n' << std::setprecision(17);
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      {
+        out << time;
+        for (unsigned int d = 0; d < dim; ++d)
+          out << ',' << particles.position[p][d];
+        for (const auto &[field, c] : columns)
+          {
+            if (field->kind == FieldKind::index)
+              out << ',' << static_cast<unsigned long>(field->component(p, c));
+            else
+              out << ',' << field->component(p, c);
+          }
+        out << '\n';
+      }
+  }
+
+
+
+  template <int dim>
+  void
+  OutputWriter<dim>::write_grid(
+    const std::string              &filename,
+    const BackgroundGrid<dim>      &grid,
+    const NodeFields<dim>          &nodes,
+    const DistributionCoefficients &coefficients) const
+  {
+    // Distributed vectors: each process stores its locally owned nodes,
+    // fills them, and receives the values of its ghost nodes from their
+    // owners, which are all DataOut reads on its cells. (Global-size
+    // vectors would cost every process memory for every node.)
+    using VectorType = LinearAlgebra::distributed::Vector<double>;
+    const DoFHandler<dim> &dof_handler = grid.get_dof_handler();
+    IndexSet               relevant;
+    DoFTools::extract_locally_relevant_dofs(dof_handler, relevant);
+    const VectorType model(dof_handler.locally_owned_dofs(),
+                           relevant,
+                           grid.get_communicator());
+    // In the order of grid_names(): the node fields, small_node,
+    // node_mass_ratio.
+    const std::vector<std::string> names = grid_names(nodes);
+    std::vector<VectorType>        columns;
+    for (const auto &field : nodes.field_list())
+      if (field->flags & NodeFieldFlags::output)
+        for (unsigned int c = 0; c < field->n_components(); ++c)
+          {
+            columns.push_back(model);
+            for (unsigned int i = 0; i < grid.n_owned_nodes(); ++i)
+              columns.back()[grid.global_node(i)] = field->component(i, c);
+          }
+    columns.push_back(model);
+    columns.push_back(model);
+    VectorType &small = columns[columns.size() - 2];
+    VectorType &ratio = columns.back();
+    for (unsigned int i = 0; i < grid.n_owned_nodes(); ++i)
+      {
+        const auto g = grid.global_node(i);
+        small[g]     = coefficients.is_small(i) ? 1 : 0;
+        ratio[g]     = coefficients.mass_ratio(i);
+      }
+    DataOut<dim> data_out;
+    data_out.attach_dof_handler(grid.get_dof_handler());
+    for (unsigned int k = 0; k < columns.size(); ++k)
+      {
+        columns[k].update_ghost_values();
+        data_out.add_data_vector(columns[k], names[k]);
+      }
+    Vector<float> subdomain(grid.get_triangulation().n_active_cells());
+    if (n_processes > 1)
+      {
+        subdomain = this_process;
+        data_out.add_data_vector(subdomain, "subdomain");
+      }
+    data_out.build_patches();
+    std::ofstream out(filename);
+    DCMPM_CHECK_INPUT(!Utilities::MPI::logical_or(!out.good(), communicator),
+                      "Cannot write <" << filename << ">.");
+    data_out.write_vtu(out);
+  }
+
+
+
+  template class OutputWriter<1>;
+  template class OutputWriter<2>;
+  template class OutputWriter<3>;
+
+
+
+  void
+  OutputParameters::visit(ParameterVisitor &v)
+  {
+    v.entry("Directory",
+            directory,
+            Patterns::Anything(),
+            "Directory for VTU/PVD files and history.csv, "
+            "created if missing, relative to the working "
+            "directory.");
+    v.entry("Overwrite",
+            overwrite,
+            "A run into a directory that holds an earlier run's "
+            "results (history.csv or a .pvd file) stops with a "
+            "message unless this is true (or the command line "
+            "has --overwrite); then the earlier run's files "
+            "(history.csv, *.pvd, particles-*, grid-*, its "
+            "checkpoints) are deleted first.");
+    v.entry("Output interval",
+            output_interval,
+            Patterns::Double(0),
+            "Simulated time between particle and grid "
+            "snapshots; 0 writes only the first and last step.");
+    v.entry("Write particles",
+            write_particles,
+            "Write particles.pvd and particles-NNNNN.vtu.");
+    v.entry("Write particle table",
+            write_particle_table,
+            "Also write particles-NNNNN.csv at every snapshot: "
+            "time, id, body, position, velocity, mass, volume, stress "
+            "(and hoop stress in axisymmetric runs), strain "
+            "energy; for scripts.");
+    v.entry("Write grid",
+            write_grid,
+            "Write grid.pvd and grid-NNNNN.vtu with the node "
+            "mass, velocity and small-node flag.");
+    v.entry("History interval",
+            history_interval,
+            Patterns::Integer(1),
+            "Steps between rows of history.csv; the last step "
+            "is always written.");
+    v.entry("Progress",
+            progress,
+            "Print about ten progress lines during the run.");
+    v.entry("Probe particle",
+            probe_particle,
+            Patterns::Integer(-1),
+            "Id of a particle (its line in a particle file, or "
+            "its order of creation) whose displacement from its "
+            "initial position is written to history.csv as "
+            "probe_displacement_x, ...; -1 for none.");
+    v.entry("Probe point",
+            probe_point,
+            Patterns::List(Patterns::Double(), 0, 3),
+            "Instead of 'Probe particle': the particle nearest "
+            "to this point at the start is the probe. Empty: "
+            "not used.");
+  }
+} // namespace dcmpm

@@ -1,0 +1,173 @@
+#include <dcmpm/transfer/node_stiffness.h>
+#include <dcmpm/grid/background_grid.h>
+#include <dcmpm/particles/particle_store.h>
+#include <dcmpm/transfer/transfer.h>
+
+namespace dcmpm
+{
+  template <int dim>
+  Transfer<dim>::Transfer(const bool axisymmetric)
+    : axisymmetric(axisymmetric)
+  {
+    Assert(!axisymmetric || dim == 2, ExcNotImplemented());
+  }
+
+
+
+  template <int dim>
+  void
+  Transfer<dim>::evaluate_shape_functions(const BackgroundGrid<dim> &grid,
+                                          const ParticleStore<dim>  &particles)
+  {
+    const unsigned int n = particles.size();
+    values.resize(n * nodes_per_cell);
+    gradients.resize(n * nodes_per_cell);
+    grid.shape_values_and_gradients(particles.cell.data(),
+                                    particles.reference_position.data(),
+                                    n,
+                                    values.data(),
+                                    gradients.data());
+    if (axisymmetric)
+      {
+        radius_.resize(n);
+        for (unsigned int p = 0; p < n; ++p)
+          radius_[p] = particles.position[p][0];
+      }
+  }
+
+
+
+  template <int dim>
+  void
+  Transfer<dim>::particles_to_grid(const BackgroundGrid<dim>       &grid,
+                                   const ParticleStore<dim>        &particles,
+                                   NodeFields<dim>                 &nodes,
+                                   const std::vector<unsigned int> *subset,
+                                   const StiffnessSums *stiffness_sums) const
+  {
+    Assert(stiffness_sums == nullptr || !axisymmetric, ExcInternalError());
+    // Plain pointers: the store to the char array 'touched' may alias
+    // anything, and would otherwise make the compiler reload every array's
+    // address after it. One loop body for both the subset and all
+    // particles (a lambda called from two loops was not inlined, and then
+    // reloaded its captures for every particle).
+    double *const               mass            = nodes.mass.data();
+    char *const                 touched         = nodes.touched.data();
+    Tensor<1, dim> *const       momentum_sum    = nodes.momentum.data();
+    Tensor<1, dim> *const       internal_force  = nodes.internal_force.data();
+    const unsigned int *const   cell            = particles.cell.data();
+    const double *const         particle_mass   = particles.mass.data();
+    const double *const         volume          = particles.volume.data();
+    const Tensor<1, dim> *const velocity        = particles.velocity.data();
+    const SymmetricTensor<2, dim> *const stress = particles.stress.data();
+    const double *const         hoop_stress     = particles.hoop_stress.data();
+    const double *const         radius          = radius_.data();
+    const double *const         N_all           = values.data();
+    const Tensor<1, dim> *const dN_all          = gradients.data();
+    const unsigned int *const   body            = particles.body.data();
+    const unsigned int          n_particles =
+      subset != nullptr ? subset->size() : particles.size();
+    for (unsigned int k = 0; k < n_particles; ++k)
+      {
+        const unsigned int    p          = subset != nullptr ? (*subset)[k] : k;
+        const auto           &cell_nodes = grid.cell_nodes(cell[p]);
+        const double         *N          = N_all + p * nodes_per_cell;
+        const Tensor<1, dim> *dN         = dN_all + p * nodes_per_cell;
+        const double          m          = particle_mass[p];
+        const Tensor<1, dim>  momentum   = m * velocity[p];
+        // -v_p sigma_p, so that the force is (v sigma) applied to grad S.
+        const Tensor<2, dim> vs = -volume[p] * Tensor<2, dim>(stress[p]);
+        // Axisymmetric runs: the hoop stress pulls the material towards
+        // the axis, f_i,r -= v_p sigma_thetatheta S_i(x_p) / r_p.
+        const double hoop_force =
+          axisymmetric ? -volume[p] * hoop_stress[p] / radius[p] : 0.0;
+        for (unsigned int v = 0; v < nodes_per_cell; ++v)
+          {
+            const unsigned int i = cell_nodes[v];
+            mass[i] += m * N[v];
+            touched[i] = 1;
+            momentum_sum[i] += N[v] * momentum;
+            internal_force[i] += vs * dN[v];
+            if (axisymmetric)
+              internal_force[i][0] += hoop_force * N[v];
+          }
+        if (stiffness_sums != nullptr)
+          {
+            const double c = stiffness_sums->wave_speed[body[p]];
+            add_planar_particle_stiffness<dim>(dN,
+                                               cell_nodes,
+                                               m * c * c,
+                                               stiffness_sums->stiffness);
+          }
+      }
+  }
+
+
+
+  template <int dim>
+  typename Transfer<dim>::KineticSums
+  Transfer<dim>::grid_to_particles(
+    const BackgroundGrid<dim>         &grid,
+    const NodeFields<dim>             &nodes,
+    const double                       dt,
+    ParticleStore<dim>                &particles,
+    const std::vector<unsigned int>   *subset,
+    const std::vector<Tensor<1, dim>> *position_velocity) const
+  {
+    KineticSums                        sums;
+    const std::vector<Tensor<1, dim>> &u_position =
+      position_velocity != nullptr ? *position_velocity : nodes.velocity;
+    // One loop body for the subset and all particles (see
+    // particles_to_grid()), the arrays as plain pointers.
+    const Tensor<1, dim> *const u_lagrangian = nodes.lagrangian_velocity.data();
+    const Tensor<1, dim> *const u_old        = nodes.velocity.data();
+    const Tensor<1, dim> *const u_x          = u_position.data();
+    const unsigned int *const   cell         = particles.cell.data();
+    const double *const         mass         = particles.mass.data();
+    Tensor<1, dim> *const       velocity     = particles.velocity.data();
+    Point<dim> *const           position     = particles.position.data();
+    const double *const         N_all        = values.data();
+    double                      change_squared = 0, old_times_new = 0;
+    const unsigned int          n_particles =
+      subset != nullptr ? subset->size() : particles.size();
+    for (unsigned int k = 0; k < n_particles; ++k)
+      {
+        const unsigned int p          = subset != nullptr ? (*subset)[k] : k;
+        const auto        &cell_nodes = grid.cell_nodes(cell[p]);
+        const double      *N          = N_all + p * nodes_per_cell;
+        // On the components: GCC's code for the Tensor expressions here
+        // executed 1.6 times the instructions (callgrind).
+        double du[dim] = {}, u_mean[dim] = {};
+        for (unsigned int v = 0; v < nodes_per_cell; ++v)
+          {
+            const unsigned int i = cell_nodes[v];
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                const double uL = u_lagrangian[i][d];
+                du[d] += N[v] * (uL - u_old[i][d]);
+                u_mean[d] += N[v] * (uL + u_x[i][d]);
+              }
+          }
+        double du_squared = 0, old_new = 0;
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            const double u = velocity[p][d];
+            du_squared += du[d] * du[d];
+            old_new += u * (u + du[d]);
+            velocity[p][d] = u + du[d];
+            position[p][d] += (0.5 * dt) * u_mean[d];
+          }
+        change_squared += mass[p] * du_squared;
+        old_times_new += mass[p] * old_new;
+      }
+    sums.change_squared = change_squared;
+    sums.old_times_new  = old_times_new;
+    return sums;
+  }
+
+
+
+  template class Transfer<1>;
+  template class Transfer<2>;
+  template class Transfer<3>;
+} // namespace dcmpm
