@@ -30,8 +30,7 @@ namespace dcmpm
                  0.0)
   {
     Assert(model != ContactModel::none, ExcInternalError());
-    DCMPM_CHECK_INPUT(parameters.algorithm.mass_matrix ==
-                        MassMatrixType::lumped,
+    DCMPM_CHECK_INPUT(parameters.algorithm.mass_matrix == "lumped",
                       "Contact/Model = "
                         << (model == ContactModel::friction ? "friction" :
                                                               "frictionless")

@@ -84,14 +84,18 @@ namespace dcmpm
 
 
     template <int dim>
-    Consistent<dim>::Consistent(const BackgroundGrid<dim>        &grid,
-                                const ConsistentMassParameters   &parameters,
+    Consistent<dim>::Consistent() = default;
+
+
+
+    template <int dim>
+    void
+    Consistent<dim>::initialize(const BackgroundGrid<dim>        &grid,
+                                const Parameters                 &parameters,
                                 const std::vector<unsigned char> &constrained,
                                 const MPI_Comm                    communicator)
-      : grid(&grid)
-      , constrained(constrained)
-      , parameters(parameters)
     {
+      this->parameters = parameters.consistent_mass;
       reinit(grid, constrained, communicator);
     }
 
@@ -528,6 +532,13 @@ namespace dcmpm
     template class Consistent<1>;
     template class Consistent<2>;
     template class Consistent<3>;
+
+    DCMPM_REGISTER_MASS_MATRIX(
+      Consistent,
+      "consistent",
+      "m_ij = sum_p m_p S_i S_j (eq. 4), assembled every step; the velocity "
+      "projection (eq. 12) and the Lagrangian update (eq. 19) solved by CG "
+      "(subsection 'Consistent mass')")
   } // namespace MassMatrix
 
 

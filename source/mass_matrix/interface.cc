@@ -1,5 +1,5 @@
-#include <dcmpm/mass_matrix/consistent.h>
-#include <dcmpm/mass_matrix/lumped.h>
+#include <dcmpm/mass_matrix/interface.h>
+#include <dcmpm/plugins/registry.templates.h>
 
 namespace dcmpm
 {
@@ -23,17 +23,15 @@ namespace dcmpm
     template <int dim>
     std::unique_ptr<Interface<dim>>
     create(const BackgroundGrid<dim>        &grid,
-           const MassMatrixType              type,
-           const ConsistentMassParameters   &parameters,
+           const Parameters                 &parameters,
            const std::vector<unsigned char> &constrained,
            const MPI_Comm                    communicator)
     {
-      if (type == MassMatrixType::consistent)
-        return std::make_unique<Consistent<dim>>(grid,
-                                                 parameters,
-                                                 constrained,
-                                                 communicator);
-      return std::make_unique<Lumped<dim>>(grid);
+      std::unique_ptr<Interface<dim>> matrix =
+        Registry::find(parameters.algorithm.mass_matrix, "mass matrix")
+          .template create<dim>();
+      matrix->initialize(grid, parameters, constrained, communicator);
+      return matrix;
     }
 
 
@@ -44,8 +42,7 @@ namespace dcmpm
 #define DCMPM_INSTANTIATE(dim)                          \
   template std::unique_ptr<Interface<dim>> create<dim>( \
     const BackgroundGrid<dim> &,                        \
-    const MassMatrixType,                               \
-    const ConsistentMassParameters &,                   \
+    const Parameters &,                                 \
     const std::vector<unsigned char> &,                 \
     const MPI_Comm);
     DCMPM_INSTANTIATE(1)
@@ -53,4 +50,6 @@ namespace dcmpm
     DCMPM_INSTANTIATE(3)
 #undef DCMPM_INSTANTIATE
   } // namespace MassMatrix
+
+  template class Plugins::Registry<MassMatrix::Interface>;
 } // namespace dcmpm

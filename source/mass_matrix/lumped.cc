@@ -6,9 +6,14 @@ namespace dcmpm
   namespace MassMatrix
   {
     template <int dim>
-    Lumped<dim>::Lumped(const BackgroundGrid<dim> &grid)
-      : grid(&grid)
-    {}
+    void
+    Lumped<dim>::initialize(const BackgroundGrid<dim> &grid,
+                            const Parameters &,
+                            const std::vector<unsigned char> &,
+                            const MPI_Comm)
+    {
+      this->grid = &grid;
+    }
 
 
 
@@ -85,5 +90,10 @@ namespace dcmpm
     template class Lumped<1>;
     template class Lumped<2>;
     template class Lumped<3>;
+
+    DCMPM_REGISTER_MASS_MATRIX(Lumped,
+                               "lumped",
+                               "the row-sum diagonal (eq. 7): the node solves "
+                               "are divisions")
   } // namespace MassMatrix
 } // namespace dcmpm

@@ -126,8 +126,7 @@ namespace dcmpm
                         "Gas/Enabled: the gas phase with 'Contact/Model' "
                         "other than none is not built (all bodies form one "
                         "material-point phase).");
-      DCMPM_CHECK_INPUT(parameters.algorithm.mass_matrix ==
-                          MassMatrixType::lumped,
+      DCMPM_CHECK_INPUT(parameters.algorithm.mass_matrix == "lumped",
                         "Gas/Enabled needs 'Mass matrix = lumped' (the "
                         "paper's section 6.1: the material-point phases use "
                         "the lumped mass).");

@@ -77,8 +77,7 @@ namespace dcmpm
     , boundary_conditions(grid, parameters.boundary)
     , small_nodes(parameters.algorithm)
     , mass_matrix(MassMatrix::create(grid,
-                                     parameters.algorithm.mass_matrix,
-                                     parameters.consistent_mass,
+                                     parameters,
                                      boundary_conditions.constrained_components(
                                        grid.n_nodes()),
                                      communicator))
@@ -467,16 +466,13 @@ namespace dcmpm
   {
     // 'Small mass algorithm' and 'Small mass threshold', next to the DCA
     SmallNodeCriterion::visit_entries(v, *this);
-    v.selection(
-      "Mass matrix",
-      mass_matrix,
-      {{"lumped", MassMatrixType::lumped},
-       {"consistent", MassMatrixType::consistent}},
-      "The mass matrix of the node equations: 'lumped' (the row-sum "
-      "diagonal, eq. 7) or 'consistent' (m_ij = sum_p m_p S_i S_j, eq. 4, "
-      "assembled every step into a Trilinos matrix; the velocity "
-      "projection, eq. 12, and the Lagrangian update, eq. 19, are solved "
-      "by CG). See subsection 'Consistent mass'.");
+    std::string matrices;
+    for (const auto &entry : MassMatrix::Registry::entries())
+      matrices += " '" + entry.name + "': " + entry.description + ".";
+    v.entry("Mass matrix",
+            mass_matrix,
+            Patterns::Selection(MassMatrix::Registry::names()),
+            "The mass matrix of the node equations:" + matrices);
     v.selection("Particles leaving the mesh",
                 leaving_policy,
                 {{"error", LeavingPolicy::error},

@@ -36,15 +36,6 @@ namespace dcmpm
     distribution_coefficients
   };
 
-  /// The mass matrix of the node equations.
-  enum class MassMatrixType
-  {
-    /// m_ij = m_i delta_ij (eq. 8).
-    lumped,
-    /// m_ij = sum_p m_p S_i(x_p) S_j(x_p) (eq. 4), solved by CG.
-    consistent
-  };
-
   /// The geometry the 2D (or 1D/3D) equations describe.
   enum class Geometry
   {
@@ -155,9 +146,10 @@ namespace dcmpm
     bool automatic_small_mass_threshold = true;
     /// The paper's alpha (a number given for 'Small mass threshold'): a
     /// node is small when m_l < alpha max_{N(l)} m_j.
-    double         small_mass_threshold = 0.04;
-    LeavingPolicy  leaving_policy       = LeavingPolicy::error;
-    MassMatrixType mass_matrix          = MassMatrixType::lumped;
+    double        small_mass_threshold = 0.04;
+    LeavingPolicy leaving_policy       = LeavingPolicy::error;
+    /// The name of a registered mass matrix (MassMatrix::Registry).
+    std::string mass_matrix = "lumped";
 
     /// Declare or read the entries of this subsection (in the component's
     /// own file, source/simulator/simulator.cc).

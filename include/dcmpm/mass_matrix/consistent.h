@@ -35,10 +35,19 @@ namespace dcmpm
     class Consistent : public Interface<dim>
     {
     public:
-      Consistent(const BackgroundGrid<dim>        &grid,
-                 const ConsistentMassParameters   &parameters,
+      Consistent();
+
+      /// Its entries are those of subsection `Consistent mass`
+      /// (ConsistentMassParameters), declared with the other subsections.
+      static void
+      declare_parameters(dealii::ParameterHandler &)
+      {}
+
+      void
+      initialize(const BackgroundGrid<dim>        &grid,
+                 const Parameters                 &parameters,
                  const std::vector<unsigned char> &constrained,
-                 const MPI_Comm                    communicator);
+                 const MPI_Comm                    communicator) override;
 
       ~Consistent() override;
 
@@ -104,11 +113,11 @@ namespace dcmpm
       struct TrilinosObjects;
       std::unique_ptr<TrilinosObjects> trilinos;
       /// The mesh: its local node numbering and the ghost exchange.
-      const BackgroundGrid<dim>     *grid;
-      std::vector<unsigned char>     constrained;
-      const ConsistentMassParameters parameters;
-      unsigned int                   iterations = 0;
-      double                         residual   = 0;
+      const BackgroundGrid<dim> *grid = nullptr;
+      std::vector<unsigned char> constrained;
+      ConsistentMassParameters   parameters;
+      unsigned int               iterations = 0;
+      double                     residual   = 0;
       /// The solutions of the previous step: the CG starting values.
       std::vector<Tensor<1, dim>> previous_velocity, previous_increment;
 

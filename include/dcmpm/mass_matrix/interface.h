@@ -2,6 +2,7 @@
 #define dcmpm_mass_matrix_interface_h
 
 #include <dcmpm/base/parameters.h>
+#include <dcmpm/plugins/registry.h>
 #include <dcmpm/transfer/node_fields.h>
 
 #include <deal.II/base/mpi.h>
@@ -53,6 +54,18 @@ namespace dcmpm
     {
     public:
       virtual ~Interface() = default;
+
+      /**
+       * Set up for @p grid with the run's @p parameters (the matrix reads
+       * what it needs of them, e.g. subsection `Consistent mass`), then as
+       * reinit(). Called once, right after the registry created the
+       * matrix.
+       */
+      virtual void
+      initialize(const BackgroundGrid<dim>        &grid,
+                 const Parameters                 &parameters,
+                 const std::vector<unsigned char> &constrained,
+                 const MPI_Comm                    communicator) = 0;
 
       /**
        * Set up for the mesh's current partition (at the start and after
@@ -139,15 +152,31 @@ namespace dcmpm
       load_node_states(const std::vector<char> &states);
     };
 
-    /// The matrix that `Algorithm/Mass matrix` selects.
+    /// The registry of mass matrices (`Algorithm/Mass matrix` names one).
+    using Registry = Plugins::Registry<Interface>;
+
+    /// The matrix that `Algorithm/Mass matrix` selects, initialized.
     template <int dim>
     std::unique_ptr<Interface<dim>>
     create(const BackgroundGrid<dim>        &grid,
-           const MassMatrixType              type,
-           const ConsistentMassParameters   &parameters,
+           const Parameters                 &parameters,
            const std::vector<unsigned char> &constrained,
            const MPI_Comm                    communicator);
   } // namespace MassMatrix
 } // namespace dcmpm
+
+namespace dcmpm
+{
+  // One registry, in source/mass_matrix/interface.cc.
+  extern template class Plugins::Registry<MassMatrix::Interface>;
+} // namespace dcmpm
+
+/**
+ * Register mass matrix @p Class (a template over dim with a static
+ * `declare_parameters(ParameterHandler &)`) under the name @p name of
+ * `Algorithm/Mass matrix`, with the description @p text, in its .cc file.
+ */
+#define DCMPM_REGISTER_MASS_MATRIX(Class, name, text) \
+  DCMPM_REGISTER_PLUGIN(::dcmpm::MassMatrix::Interface, Class, name, text)
 
 #endif

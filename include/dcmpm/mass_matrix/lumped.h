@@ -16,7 +16,16 @@ namespace dcmpm
     class Lumped : public Interface<dim>
     {
     public:
-      Lumped(const BackgroundGrid<dim> &grid);
+      /// No entries of its own.
+      static void
+      declare_parameters(dealii::ParameterHandler &)
+      {}
+
+      void
+      initialize(const BackgroundGrid<dim>        &grid,
+                 const Parameters                 &parameters,
+                 const std::vector<unsigned char> &constrained,
+                 const MPI_Comm                    communicator) override;
 
       void
       reinit(const BackgroundGrid<dim>        &grid,
@@ -52,7 +61,7 @@ namespace dcmpm
 
     private:
       /// The mesh: its owned nodes and communicator.
-      const BackgroundGrid<dim> *grid;
+      const BackgroundGrid<dim> *grid = nullptr;
     };
   } // namespace MassMatrix
 } // namespace dcmpm
