@@ -2,9 +2,10 @@
 # Byte-for-byte comparison of two dcmpm executables' results: history.csv,
 # the particle and grid VTU files (first and last snapshot) and the
 # particle tables, for the paper's examples (1, 1 in air, 2, 2 in air, 4,
-# 5), the two Taylor bars, the first 20 us of Example 3, the two disks
-# (velocity correction and penalty), the incline and the heat plate, each
-# cut to a few hundred steps, on 1 process and (the 2D cases) on 2.
+# 5; 2 and 5 also with the consistent mass matrix), the two Taylor bars,
+# the first 20 us of Example 3, the two disks (velocity correction and
+# penalty), the incline and the heat plate, each cut to a few hundred
+# steps, on 1 process and (the 2D cases) on 2.
 #
 #   bench/compare_results.sh OLD_DCMPM NEW_DCMPM
 #
@@ -34,6 +35,8 @@ cases=(
   "example_1_air|paper_example_1_air.prm|1|Simulation/Maximum number of steps=400"
   "example_2|vibrating_bar_1d.prm|1|Simulation/Maximum number of steps=300"
   "example_2_air|vibrating_bar_1d_air.prm|1|Simulation/Maximum number of steps=300"
+  "example_2_consistent|vibrating_bar_1d.prm|1|Simulation/Maximum number of steps=300;Algorithm/Mass matrix=consistent"
+  "example_5_consistent|paper_example_5_disk.prm|2|Simulation/Maximum number of steps=150;Algorithm/Mass matrix=consistent"
   "example_4|paper_example_4_shell.prm|2|Simulation/Maximum number of steps=150"
   "example_5|paper_example_5_disk.prm|2|Simulation/Maximum number of steps=150"
   "taylor_bar|taylor_impact_copper.prm|2|Simulation/Maximum number of steps=150"
