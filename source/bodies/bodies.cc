@@ -2,9 +2,9 @@
 #include <dcmpm/base/expressions.h>
 #include <dcmpm/base/parameter_visitor.h>
 #include <dcmpm/base/parameters.h>
+#include <dcmpm/bodies/bodies.h>
 #include <dcmpm/grid/background_grid.h>
 #include <dcmpm/material/interface.h>
-#include <dcmpm/bodies/bodies.h>
 #include <dcmpm/particles/particle_store.h>
 
 #include <deal.II/base/function.h>

@@ -1,6 +1,6 @@
-#include <dcmpm/transfer/node_stiffness.h>
 #include <dcmpm/grid/background_grid.h>
 #include <dcmpm/particles/particle_store.h>
+#include <dcmpm/transfer/node_stiffness.h>
 #include <dcmpm/transfer/transfer.h>
 
 namespace dcmpm

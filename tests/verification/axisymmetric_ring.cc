@@ -17,10 +17,10 @@
 //    volume ratio (1 + dt e)^2.
 
 #include <dcmpm/base/parameters.h>
+#include <dcmpm/bodies/bodies.h>
 #include <dcmpm/grid/background_grid.h>
 #include <dcmpm/material/linear_elastic.h>
 #include <dcmpm/material/stress_update.h>
-#include <dcmpm/bodies/bodies.h>
 #include <dcmpm/particles/particle_store.h>
 #include <dcmpm/transfer/node_fields.h>
 #include <dcmpm/transfer/transfer.h>
