@@ -37,12 +37,9 @@ namespace dcmpm
     public:
       Consistent();
 
-      /// Its entries are those of subsection `Consistent mass`
-      /// (ConsistentMassParameters), declared with the other subsections.
-      static void
-      declare_parameters(dealii::ParameterHandler &)
-      {}
-
+      /// Takes subsection `Consistent mass` (ConsistentMassParameters,
+      /// declared with the other subsections, so the class declares no
+      /// entries of its own), then reinit().
       void
       initialize(const BackgroundGrid<dim>        &grid,
                  const Parameters                 &parameters,

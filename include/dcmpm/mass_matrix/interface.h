@@ -172,8 +172,7 @@ namespace dcmpm
 } // namespace dcmpm
 
 /**
- * Register mass matrix @p Class (a template over dim with a static
- * `declare_parameters(ParameterHandler &)`) under the name @p name of
+ * Register mass matrix @p Class (a template over dim) under the name @p name of
  * `Algorithm/Mass matrix`, with the description @p text, in its .cc file.
  */
 #define DCMPM_REGISTER_MASS_MATRIX(Class, name, text) \

@@ -16,11 +16,6 @@ namespace dcmpm
     class Lumped : public Interface<dim>
     {
     public:
-      /// No entries of its own.
-      static void
-      declare_parameters(dealii::ParameterHandler &)
-      {}
-
       void
       initialize(const BackgroundGrid<dim>        &grid,
                  const Parameters                 &parameters,

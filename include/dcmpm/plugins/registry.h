@@ -54,17 +54,33 @@ namespace dcmpm
       }
     };
 
-    /// The entry of class template @p Class (with a static
-    /// `declare_parameters(ParameterHandler &)`) under @p name.
+    /// Whether @p Class has a static `declare_parameters(ParameterHandler &)`.
+    template <typename Class, typename = void>
+    struct DeclaresParameters : std::false_type
+    {};
+
+    template <typename Class>
+    struct DeclaresParameters<Class,
+                              std::void_t<decltype(Class::declare_parameters(
+                                std::declval<dealii::ParameterHandler &>()))>>
+      : std::true_type
+    {};
+
+    /// The entry of class template @p Class under @p name; its entries are
+    /// those of its static `declare_parameters(ParameterHandler &)`, or
+    /// none if it has no such function.
     template <template <int> class InterfaceT, template <int> class Class>
     Entry<InterfaceT>
     make_entry(const std::string &name, const std::string &description)
     {
       Entry<InterfaceT> entry;
-      entry.name               = name;
-      entry.description        = description;
-      entry.declare_parameters = &Class<2>::declare_parameters;
-      entry.create_1d          = [] {
+      entry.name        = name;
+      entry.description = description;
+      if constexpr (DeclaresParameters<Class<2>>::value)
+        entry.declare_parameters = &Class<2>::declare_parameters;
+      else
+        entry.declare_parameters = [](dealii::ParameterHandler &) {};
+      entry.create_1d = [] {
         return std::unique_ptr<InterfaceT<1>>(std::make_unique<Class<1>>());
       };
       entry.create_2d = [] {
@@ -143,7 +159,8 @@ namespace dcmpm
 /**
  * Register class template @p Class (over dim, derived from
  * @p InterfaceT<dim>, with a static `declare_parameters(ParameterHandler
- * &)`) as an implementation of the family @p InterfaceT under @p name, with
+ * &)` if it has entries of its own) as an implementation of the family @p
+ * InterfaceT under @p name, with
  * @p description for the parameter documentation. Use at namespace scope of
  * the class's .cc file; a file may register several classes.
  */
