@@ -177,12 +177,12 @@ namespace dcmpm
                         const MPI_Comm                  communicator,
                         const std::uint64_t             resume_at,
                         const bool                      heat,
-                        const bool                      contact,
+                        const std::vector<std::string> &interaction_columns,
                         const std::vector<std::string> &plugin_columns)
     : active(Utilities::MPI::this_mpi_process(communicator) == 0)
     , probe(probe)
     , heat(heat)
-    , contact(contact)
+    , n_interaction_columns(interaction_columns.size())
     , n_plugin_columns(plugin_columns.size())
   {
     // Process 0 writes; every process learns whether it could.
@@ -221,13 +221,8 @@ namespace dcmpm
            "staggered_total_energy,plastic_work";
     if (heat)
       out << ",total_heat,heat_supplied";
-    if (contact)
-      {
-        out << ",n_contact_nodes";
-        for (unsigned int d = 0; d < dim; ++d)
-          out << ",rigid_force_" << axes[d];
-        out << ",contact_energy";
-      }
+    for (const std::string &column : interaction_columns)
+      out << ',' << column;
     if (probe)
       for (unsigned int d = 0; d < dim; ++d)
         out << ",probe_displacement_" << axes[d];
@@ -269,13 +264,11 @@ namespace dcmpm
         << record.staggered_total_energy << ',' << energies.plastic_work;
     if (heat)
       out << ',' << record.total_heat << ',' << record.heat_supplied;
-    if (contact)
-      {
-        out << ',' << record.n_contact_nodes;
-        for (unsigned int d = 0; d < dim; ++d)
-          out << ',' << record.rigid_force[d];
-        out << ',' << record.contact_energy;
-      }
+    Assert(record.interaction_values.size() == n_interaction_columns,
+           ExcDimensionMismatch(record.interaction_values.size(),
+                                n_interaction_columns));
+    for (const double value : record.interaction_values)
+      out << ',' << value;
     if (probe)
       for (unsigned int d = 0; d < dim; ++d)
         out << ',' << record.probe_displacement[d];

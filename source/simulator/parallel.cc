@@ -139,22 +139,16 @@ namespace dcmpm
   Simulator<dim>::sum_particle_sums_over_processes()
   {
     // Nodes on partition boundaries got sums from the particles of several
-    // processes: add them up, every particle-sum node field in one
-    // exchange.
+    // processes: add them up, every particle-sum node field of a velocity
+    // field (and of the total) in one exchange.
     std::vector<double> buffer;
-    nodes.pack_particle_sums(buffer, grid.n_nodes());
-    grid.sum_over_processes(buffer.data(), nodes.n_particle_sum_components());
-    nodes.unpack_particle_sums(buffer, grid.n_nodes());
-    // The velocity fields of contact: one exchange per field.
-    if (contact)
-      for (unsigned int k = 0; k < contact->n_fields(); ++k)
-        {
-          NodeFields<dim> &field = contact->field(k);
-          field.pack_particle_sums(buffer, grid.n_nodes());
-          grid.sum_over_processes(buffer.data(),
-                                  field.n_particle_sum_components());
-          field.unpack_particle_sums(buffer, grid.n_nodes());
-        }
+    for (NodeFields<dim> *field : fields->node_data())
+      {
+        field->pack_particle_sums(buffer, grid.n_nodes());
+        grid.sum_over_processes(buffer.data(),
+                                field->n_particle_sum_components());
+        field->unpack_particle_sums(buffer, grid.n_nodes());
+      }
   }
 
 

@@ -61,7 +61,8 @@ namespace dcmpm
                          communicator,
                          resumed ? progress.history_bytes : 0,
                          heat != nullptr,
-                         contact != nullptr,
+                         interaction ? interaction->history_columns() :
+                                       std::vector<std::string>(),
                          plugin_columns);
     std::unique_ptr<checkpoint::SignalHandlers> signal_handlers;
     if (parameters.checkpoint.write_on_signal)
@@ -134,6 +135,13 @@ namespace dcmpm
         map_particles_to_grid();
         apply_distribution_coefficients();
         compute_node_velocities();
+        // With several velocity fields the step projects only the fields'
+        // u^n; the snapshot shows the total's.
+        if (fields->n_fields() > 1)
+          {
+            mass_matrix->project_velocities(nodes);
+            boundary_conditions.apply(nodes.velocity);
+          }
         nodes.lagrangian_velocity = nodes.velocity;
         update_record();
         writer->write(0, 0.0, grid, particles, nodes, coefficients);

@@ -11,6 +11,7 @@
 
 #include <deal.II/grid/tria.h>
 
+#include <algorithm>
 #include <cctype>
 #include <limits>
 #include <set>
@@ -96,16 +97,11 @@ namespace dcmpm
                            Geometry::axisymmetric);
     for (const auto &model : materials)
       model->declare_particle_fields(particles);
-    node_time_steps = small_nodes.make_node_time_steps(nodes);
-    for (unsigned int b = 0; b < parameters.bodies.size(); ++b)
-      DCMPM_CHECK_INPUT(!parameters.bodies[b].contact.rigid ||
-                          parameters.contact.model != ContactModel::none,
-                        "Body " << b
-                                << "/Contact/Rigid = true needs a contact "
-                                   "model: set 'Contact/Model = "
-                                   "frictionless' or 'friction'.");
-    if (parameters.contact.model != ContactModel::none)
-      contact = std::make_unique<Contact<dim>>(parameters, small_nodes, nodes);
+    fields      = std::make_unique<VelocityFields<dim>>(parameters,
+                                                   small_nodes,
+                                                   nodes,
+                                                   coefficients);
+    interaction = FieldInteraction::create(parameters, *fields, nodes);
     constrained_components =
       boundary_conditions.constrained_components(grid.n_nodes());
     if (parameters.heat_conduction.enabled)
@@ -160,8 +156,7 @@ namespace dcmpm
     create_particles(parameters, grid, particles);
     for (unsigned int b = 0; b < materials.size(); ++b)
       materials[b]->initialize_particles(particles, b);
-    if (contact)
-      contact->initialize_particles(particles);
+    fields->initialize_particles(particles);
     if (heat)
       heat->initialize_particles(particles);
     // p4est's first partition balances cells; balance particles at once.
@@ -269,7 +264,7 @@ namespace dcmpm
       return std::numeric_limits<double>::infinity();
     double fastest = 0;
     for (unsigned int b = 0; b < materials.size(); ++b)
-      if (contact && contact->is_rigid(contact->field_of_body(b)))
+      if (fields->is_rigid(fields->field_of_body(b)))
         {
           // A rigid body carries no wave: only its speed counts.
           for (unsigned int p = 0; p < particles.size(); ++p)
@@ -348,31 +343,39 @@ namespace dcmpm
 
 
   template <int dim>
+  double
+  Simulator<dim>::interaction_value(const std::string &column) const
+  {
+    const std::vector<std::string> columns =
+      interaction ? interaction->history_columns() : std::vector<std::string>();
+    const auto found = std::find(columns.begin(), columns.end(), column);
+    DCMPM_CHECK_INPUT(found != columns.end() &&
+                        record.interaction_values.size() == columns.size(),
+                      "This run has no history column '"
+                        << column << "' of a contact law.");
+    return record.interaction_values[found - columns.begin()];
+  }
+
+
+
+  template <int dim>
   void
   Simulator<dim>::update_record()
   {
-    // With contact: the small nodes of the deformable fields, which the
-    // DCA treats (the total field's are not used).
-    double       smallest = coefficients.smallest_mass_ratio();
-    unsigned int n_small  = coefficients.n_small_nodes();
-    if (contact)
-      {
-        smallest = 1;
-        n_small  = 0;
-        for (unsigned int k = 0; k < contact->n_fields(); ++k)
-          if (!contact->is_rigid(k))
-            {
-              const DistributionCoefficients &dca = contact->coefficients(k);
-              smallest = std::min(smallest, dca.smallest_mass_ratio());
-              n_small += dca.n_small_nodes();
-            }
-        record.n_contact_nodes =
-          Utilities::MPI::sum(contact->n_contact_nodes(), communicator);
-        record.rigid_force =
-          Utilities::MPI::sum(contact->reaction_force(), communicator);
-        record.contact_energy =
-          Utilities::MPI::sum(contact->contact_energy(), communicator);
-      }
+    // The small nodes of the deformable fields, which the DCA treats (with
+    // several fields the total's are not used).
+    double       smallest = 1;
+    unsigned int n_small  = 0;
+    for (unsigned int k = 0; k < fields->n_fields(); ++k)
+      if (!fields->is_rigid(k))
+        {
+          const DistributionCoefficients &dca = fields->coefficients(k);
+          smallest = std::min(smallest, dca.smallest_mass_ratio());
+          n_small += dca.n_small_nodes();
+        }
+    record.interaction_values  = interaction ?
+                                   interaction->history_values(communicator) :
+                                   std::vector<double>();
     record.smallest_mass_ratio = Utilities::MPI::min(smallest, communicator);
     record.n_small_nodes       = Utilities::MPI::sum(n_small, communicator);
     record.n_particles   = Utilities::MPI::sum(particles.size(), communicator);

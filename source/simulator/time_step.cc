@@ -77,54 +77,31 @@ namespace dcmpm
     TimerOutput::Scope t(*timer, "1 particles to grid");
     nodes.reinit(grid.n_nodes());
     transfer.evaluate_shape_functions(grid, particles);
-    // The stiffness bound of every node, from each body's fastest wave.
-    // (and of the penalty contact's modulus).
+    // The stiffness bound of every node, from each body's fastest wave
+    // (and a contact law's modulus).
     const std::vector<double> wave_speed =
-      node_time_steps || (contact && contact->uses_penalty()) ?
+      fields->total_time_steps() != nullptr ||
+          (interaction && interaction->needs_wave_speeds()) ?
         body_wave_speeds() :
         std::vector<double>();
-    if (contact)
-      {
-        // P2G per field; the total field is their sum (no second pass
-        // over the particles). Its own small-node test is not used with
-        // contact (the fields' are), so it gets no stiffness bounds.
-        contact->map_particles_to_grid(grid,
-                                       transfer,
-                                       particles,
-                                       wave_speed,
-                                       constrained_components);
-        for (unsigned int k = 0; k < contact->n_fields(); ++k)
-          {
-            const NodeFields<dim> &field = contact->field(k);
-            for (unsigned int i = 0; i < grid.n_nodes(); ++i)
-              if (field.touched[i])
-                {
-                  nodes.mass[i] += field.mass[i];
-                  nodes.touched[i] = 1;
-                  nodes.momentum[i] += field.momentum[i];
-                  nodes.internal_force[i] += field.internal_force[i];
-                }
-          }
-      }
-    else if (node_time_steps && !transfer.is_axisymmetric())
-      {
-        // The stiffness bounds in the same pass as the mass and forces.
-        const typename Transfer<dim>::StiffnessSums sums{
-          wave_speed.data(),
-          node_time_steps->stiffness_values(nodes)};
-        transfer.particles_to_grid(grid, particles, nodes, nullptr, &sums);
-      }
-    else
-      {
-        transfer.particles_to_grid(grid, particles, nodes);
-        if (node_time_steps)
-          node_time_steps->add_particle_stiffness(grid,
-                                                  transfer,
-                                                  particles,
-                                                  wave_speed,
-                                                  constrained_components,
-                                                  nodes);
-      }
+    fields->sort_particles(particles);
+    for (unsigned int k = 0; k < fields->n_fields(); ++k)
+      fields->particles_to_grid(k,
+                                grid,
+                                transfer,
+                                particles,
+                                wave_speed,
+                                constrained_components);
+    if (interaction)
+      interaction->add_particle_sums(*fields,
+                                     grid,
+                                     transfer,
+                                     particles,
+                                     wave_speed,
+                                     constrained_components);
+    // With several fields the total is their sum (no second pass over the
+    // particles).
+    fields->sum_particle_sums();
     if (heat)
       heat->add_particle_sums(grid, transfer, particles, nodes);
     if (n_processes > 1)
@@ -143,19 +120,22 @@ namespace dcmpm
   Simulator<dim>::apply_distribution_coefficients()
   {
     TimerOutput::Scope t(*timer, "2 distribution coefficients");
-    distribute_small_node_forces(nodes, coefficients, node_time_steps.get());
-    // Contact: the penalty forces (if chosen) join each field's internal
-    // forces, then the DCA of every deformable field with its own node
-    // masses (eq. 18 per field), before the contact correction.
-    if (contact)
-      {
-        contact->add_penalty_forces();
-        for (unsigned int k = 0; k < contact->n_fields(); ++k)
-          if (!contact->is_rigid(k))
-            distribute_small_node_forces(contact->field(k),
-                                         contact->coefficients(k),
-                                         contact->time_steps(k));
-      }
+    // With several fields the total's classification is what the node
+    // output and the stability monitor show.
+    if (fields->n_fields() > 1)
+      distribute_small_node_forces(nodes,
+                                   coefficients,
+                                   fields->total_time_steps());
+    // A contact law's forces (the penalty) join each field's internal
+    // forces before the field's DCA, with its own node masses (eq. 18 per
+    // field).
+    if (interaction)
+      interaction->add_forces(*fields);
+    for (unsigned int k = 0; k < fields->n_fields(); ++k)
+      if (!fields->is_rigid(k))
+        distribute_small_node_forces(fields->field(k),
+                                     fields->coefficients(k),
+                                     fields->time_steps(k));
   }
 
 
@@ -200,11 +180,8 @@ namespace dcmpm
   Simulator<dim>::compute_node_velocities()
   {
     TimerOutput::Scope t(*timer, "3 mass solve: node velocities");
-    mass_matrix->assemble(grid, particles, transfer, nodes, coefficients);
-    mass_matrix->project_velocities(nodes);
-    boundary_conditions.apply(nodes.velocity);
-
-    // External force m_i b(x_i, t): stays at its node (not distributed).
+    // External force m_i b(x_i, t) of the total (each field gets its
+    // share): stays at its node (not distributed).
     if (body_force_is_constant)
       {
         if (constant_body_force.norm() > 0)
@@ -223,8 +200,21 @@ namespace dcmpm
                 nodes.external_force[i][d] = nodes.mass[i] * b[d];
             }
       }
-    if (contact)
-      contact->compute_node_velocities(boundary_conditions, time, nodes);
+    for (unsigned int k = 0; k < fields->n_fields(); ++k)
+      {
+        if (!fields->is_rigid(k))
+          mass_matrix->assemble(grid,
+                                particles,
+                                transfer,
+                                fields->field(k),
+                                fields->coefficients(k));
+        fields->compute_node_velocities(k,
+                                        *mass_matrix,
+                                        boundary_conditions,
+                                        time);
+      }
+    if (interaction)
+      interaction->correct_velocities(*fields, boundary_conditions, time);
   }
 
 
@@ -234,20 +224,24 @@ namespace dcmpm
   Simulator<dim>::update_lagrangian_velocities(const double dt)
   {
     TimerOutput::Scope t(*timer, "4 mass solve: Lagrangian velocities");
-    if (contact)
-      // Per field, then the contact correction; the total field gets the
-      // centre-of-mass velocities.
+    for (unsigned int k = 0; k < fields->n_fields(); ++k)
+      fields->update_lagrangian_velocities(k,
+                                           *mass_matrix,
+                                           boundary_conditions,
+                                           time,
+                                           dt);
+    if (interaction)
+      // The rigid fields' work on the others.
       external_work += Utilities::MPI::sum(
-        contact->update_lagrangian_velocities(boundary_conditions,
-                                              time,
-                                              dt,
-                                              nodes),
+        interaction->correct_lagrangian_velocities(*fields,
+                                                   boundary_conditions,
+                                                   time,
+                                                   dt),
         communicator);
-    else
-      {
-        mass_matrix->solve_lagrangian_velocities(nodes, dt);
-        boundary_conditions.apply(nodes.lagrangian_velocity);
-      }
+    // With several fields the total gets the centre-of-mass velocities.
+    fields->sum_velocities();
+    if (interaction)
+      interaction->write_output_fields(nodes);
     if (!plugins.empty())
       {
         for (const auto &plugin : plugins)
@@ -274,11 +268,10 @@ namespace dcmpm
   void
   Simulator<dim>::update_particles(const double dt)
   {
-    TimerOutput::Scope t(*timer, "5 grid to particles");
-    auto               sums =
-      contact ?
-                      contact->grid_to_particles(grid, transfer, time, dt, particles) :
-                      transfer.grid_to_particles(grid, nodes, dt, particles);
+    TimerOutput::Scope                  t(*timer, "5 grid to particles");
+    typename Transfer<dim>::KineticSums sums;
+    for (unsigned int k = 0; k < fields->n_fields(); ++k)
+      fields->grid_to_particles(k, grid, transfer, time, dt, particles, sums);
     if (n_processes > 1)
       {
         double local[2] = {sums.change_squared, sums.old_times_new};
@@ -301,14 +294,17 @@ namespace dcmpm
     // sum_i (u_i^n + du_i/2) . (M du)_i - D, D = (du . M du - sum_p m_p
     // |du_p|^2) / 2, which is zero for the particle-built consistent matrix
     // and the D of eq. (37) for the lumped one.
-    for (unsigned int i = 0; i < grid.n_nodes(); ++i)
-      nodes.velocity_change[i] =
-        nodes.lagrangian_velocity[i] - nodes.velocity[i];
-    record.dissipation =
-      0.5 *
-      ((contact ? contact->energy_norm_of_change(grid) :
-                  mass_matrix->energy_norm(nodes.velocity_change, nodes.mass)) -
-       sums.change_squared);
+    double change_norm = 0;
+    for (unsigned int k = 0; k < fields->n_fields(); ++k)
+      {
+        NodeFields<dim> &field = fields->field(k);
+        for (unsigned int i = 0; i < grid.n_nodes(); ++i)
+          field.velocity_change[i] =
+            field.lagrangian_velocity[i] - field.velocity[i];
+        change_norm +=
+          mass_matrix->energy_norm(field.velocity_change, field.mass);
+      }
+    record.dissipation = 0.5 * (change_norm - sums.change_squared);
     record.cumulative_dissipation += record.dissipation;
   }
 
@@ -319,53 +315,37 @@ namespace dcmpm
   Simulator<dim>::update_stresses(const double dt)
   {
     TimerOutput::Scope t(*timer, "6 stress update");
-    if (contact)
-      {
-        // Each body from its own field's DC-weighted velocities; rigid
-        // bodies keep their stress.
-        for (unsigned int k = 0; k < contact->n_fields(); ++k)
-          {
-            if (contact->is_rigid(k))
-              continue;
-            NodeFields<dim> &field = contact->field(k);
-            contact->coefficients(k).weight_velocities(
-              field.lagrangian_velocity,
-              field.weighted_velocity);
-            if (n_processes > 1)
-              grid.update_ghosts(&field.weighted_velocity[0][0], dim);
-            const Material::StressUpdateData<dim> data{
-              grid,
-              transfer,
-              field,
-              dt,
-              transfer.is_axisymmetric(),
-              false};
-            for (unsigned int b = 0; b < materials.size(); ++b)
-              if (contact->field_of_body(b) == k)
-                materials[b]->update_stresses(data, b, particles);
-          }
-        return;
-      }
-    coefficients.weight_velocities(nodes.lagrangian_velocity,
-                                   nodes.weighted_velocity);
-    // The owners weighted their nodes; the ghost copies follow.
-    if (n_processes > 1)
-      grid.update_ghosts(&nodes.weighted_velocity[0][0], dim);
     // A plugin's correction of the volumetric rate (at most one plugin
-    // gives one: the gas phase's share of the pressure change).
+    // gives one: the gas phase's share of the pressure change; it needs
+    // one velocity field).
     const double *correction = nullptr;
     for (const auto &plugin : plugins)
       if (const std::vector<double> *c = plugin->volumetric_rate_correction())
         correction = c->data();
-    const Material::StressUpdateData<dim> data{grid,
-                                               transfer,
-                                               nodes,
-                                               dt,
-                                               transfer.is_axisymmetric(),
-                                               materials.size() == 1,
-                                               correction};
-    for (unsigned int b = 0; b < materials.size(); ++b)
-      materials[b]->update_stresses(data, b, particles);
+    // Each body from its own field's DC-weighted velocities (eq. 28);
+    // rigid bodies keep their stress.
+    for (unsigned int k = 0; k < fields->n_fields(); ++k)
+      {
+        if (fields->is_rigid(k))
+          continue;
+        NodeFields<dim> &field = fields->field(k);
+        fields->coefficients(k).weight_velocities(field.lagrangian_velocity,
+                                                  field.weighted_velocity);
+        // The owners weighted their nodes; the ghost copies follow.
+        if (n_processes > 1)
+          grid.update_ghosts(&field.weighted_velocity[0][0], dim);
+        const std::vector<unsigned int> &bodies = fields->bodies_of_field(k);
+        const Material::StressUpdateData<dim> data{grid,
+                                                   transfer,
+                                                   field,
+                                                   dt,
+                                                   transfer.is_axisymmetric(),
+                                                   fields->n_fields() == 1 &&
+                                                     bodies.size() == 1,
+                                                   correction};
+        for (const unsigned int b : bodies)
+          materials[b]->update_stresses(data, b, particles);
+      }
   }
 
 

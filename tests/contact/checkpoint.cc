@@ -40,15 +40,16 @@ main(int argc, char **argv)
                                          resumed.get_particles());
   const double energy =
     std::abs(reference.get_energies().total() - resumed.get_energies().total());
-  const double force = (reference.get_step_record().rigid_force -
-                        resumed.get_step_record().rigid_force)
-                         .norm();
+  const auto rigid_force = [](const Simulator<2> &simulator) {
+    return Tensor<1, 2>({simulator.interaction_value("rigid_force_x"),
+                         simulator.interaction_value("rigid_force_y")});
+  };
+  const double force = (rigid_force(reference) - rigid_force(resumed)).norm();
   std::cout << "particle difference " << state << ", energy difference "
             << energy << ", force difference " << force << ", force "
-            << reference.get_step_record().rigid_force << std::endl;
+            << rigid_force(reference) << std::endl;
   deallog << "the resumed run ends in the same state (exactly): "
           << yes_no(resumed.get_step() == 40 && state == 0 && energy == 0 &&
-                    force == 0 &&
-                    reference.get_step_record().rigid_force.norm() > 0)
+                    force == 0 && rigid_force(reference).norm() > 0)
           << std::endl;
 }

@@ -31,11 +31,14 @@ namespace
       Parameters::read_file(SOURCE_DIR "/../../prm/" + prm, overrides));
     double       impulse = 0;
     const double p0      = simulator.get_energies().momentum[1];
+    // The wall run has one velocity field and no contact law.
+    const bool contact = simulator.get_velocity_fields().n_fields() > 1;
     while (!simulator.finished())
       {
         simulator.advance();
-        impulse += simulator.get_step_record().rigid_force[1] *
-                   simulator.get_time_step();
+        if (contact)
+          impulse += simulator.interaction_value("rigid_force_y") *
+                     simulator.get_time_step();
       }
     const auto &particles = simulator.get_particles();
     double      top = -1, bottom = 1, radius = 0;

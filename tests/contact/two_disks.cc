@@ -73,9 +73,11 @@ namespace
         r.largest_pull = std::max(r.largest_pull, p - p_old);
         p_old          = p;
         r.u0           = u0;
-        r.max_contact_nodes =
-          std::max(r.max_contact_nodes,
-                   simulator.get_step_record().n_contact_nodes);
+        if (model != "none")
+          r.max_contact_nodes =
+            std::max(r.max_contact_nodes,
+                     static_cast<unsigned int>(
+                       simulator.interaction_value("n_contact_nodes")));
       }
     r.energy_ratio = simulator.get_energies().total() / e0;
     std::cout << model << ", " << normal << ": largest |p| / disk momentum "

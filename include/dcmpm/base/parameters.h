@@ -281,17 +281,7 @@ namespace dcmpm
     friction
   };
 
-  /// How two fields that meet at a node are kept apart ('Contact/Normal
-  /// contact').
-  enum class ContactNormal
-  {
-    /// The approaching normal velocity is removed (Bardenhagen et al.).
-    velocity_correction,
-    /// A pressure proportional to the fields' volume overlap at the node.
-    penalty
-  };
-
-  /// Subsection "Contact" (entries in source/contact/contact.cc).
+  /// Subsection "Contact" (entries in source/contact/interface.cc).
   struct ContactParameters
   {
     ContactModel model = ContactModel::none;
@@ -299,13 +289,13 @@ namespace dcmpm
     double friction_coefficient = 0.0;
     /// Separation below which two fields at a node touch, in cell sizes.
     double contact_distance = 0;
-    /// The normal law.
-    ContactNormal normal = ContactNormal::velocity_correction;
+    /// The contact law: a name of FieldInteraction::Registry.
+    std::string normal = "velocity correction";
     /// The penalty modulus in units of the stiffer field's rho c^2.
     double penalty_factor = 0.25;
 
     /// Declare or read the entries of this subsection (in the component's
-    /// own file, source/contact/contact.cc).
+    /// own file, source/contact/interface.cc).
     void
     visit(ParameterVisitor &visitor);
   };
@@ -321,7 +311,7 @@ namespace dcmpm
     std::string velocity = "0; 0; 0";
 
     /// Declare or read the entries of this subsection (in the component's
-    /// own file, source/contact/contact.cc).
+    /// own file, source/fields/velocity_fields.cc).
     void
     visit(ParameterVisitor &visitor);
   };

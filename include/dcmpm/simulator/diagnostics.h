@@ -166,14 +166,10 @@ namespace dcmpm
     /// The step plugins' history values (not in checkpoints: a run with
     /// step plugins writes none).
     std::vector<double> plugin_values;
-    /// Contact: the force the rigid bodies exerted on the others in this
-    /// step, and the nodes where a contact correction acted. Values of one
+    /// The field interaction's history values (a contact law's: the nodes
+    /// in contact, the force of the rigid bodies, ...). Values of one
     /// step, recomputed by every step: not part of a checkpoint.
-    Tensor<1, dim> rigid_force;
-    unsigned int   n_contact_nodes = 0;
-    /// The penalty contact's energy, Contact::contact_energy() (0 with the
-    /// velocity correction).
-    double contact_energy = 0;
+    std::vector<double> interaction_values;
 
     /// For Boost serialization (checkpoints).
     template <class Archive>
@@ -201,11 +197,11 @@ namespace dcmpm
     /// bytes (what bytes_written() said at the checkpoint) and continued.
     History(const std::string              &filename,
             const bool                      probe,
-            const MPI_Comm                  communicator   = MPI_COMM_SELF,
-            const std::uint64_t             resume_at      = 0,
-            const bool                      heat           = false,
-            const bool                      contact        = false,
-            const std::vector<std::string> &plugin_columns = {});
+            const MPI_Comm                  communicator        = MPI_COMM_SELF,
+            const std::uint64_t             resume_at           = 0,
+            const bool                      heat                = false,
+            const std::vector<std::string> &interaction_columns = {},
+            const std::vector<std::string> &plugin_columns      = {});
 
     /// The size of the file so far (on process 0; 0 elsewhere).
     std::uint64_t
@@ -225,9 +221,9 @@ namespace dcmpm
     bool          probe;
     /// Columns total_heat and heat_supplied (heat conduction on).
     bool heat;
-    /// Columns n_contact_nodes, rigid_force_x, ..., contact_energy (a
-    /// contact model on).
-    bool contact;
+    /// Columns of the field interaction (StepRecord::interaction_values),
+    /// before the probe's.
+    unsigned int n_interaction_columns;
     /// Columns of the step plugins (StepRecord::plugin_values), last.
     unsigned int n_plugin_columns;
   };

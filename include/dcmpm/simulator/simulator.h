@@ -3,10 +3,11 @@
 
 #include <dcmpm/base/parameters.h>
 #include <dcmpm/boundaries/boundary_conditions.h>
-#include <dcmpm/contact/contact.h>
+#include <dcmpm/contact/interface.h>
 #include <dcmpm/dca/distribution_coefficients.h>
 #include <dcmpm/dca/node_time_steps.h>
 #include <dcmpm/dca/small_node_criterion.h>
+#include <dcmpm/fields/velocity_fields.h>
 #include <dcmpm/grid/background_grid.h>
 #include <dcmpm/heat/heat_conduction.h>
 #include <dcmpm/mass_matrix/interface.h>
@@ -44,7 +45,9 @@ namespace dcmpm
 
   /**
    * The explicit MPM time loop of the paper (doc/algorithm.md), split by
-   * role over source/simulator/:
+   * role over source/simulator/. Steps 1 to 6 loop over the velocity fields
+   * (VelocityFields: one, or one per body with a contact model), and a
+   * field interaction (a contact law) joins steps 1 to 4 where fields meet:
    *  - simulator.cc: set-up (mesh, materials, bodies, probe), the step size;
    *  - time_step.cc: advance(), which calls one member per step in the
    *    paper's order (the numbers are those of the timer and of
@@ -166,11 +169,12 @@ namespace dcmpm
       return heat.get();
     }
 
-    /// The velocity fields of contact ('Contact/Model'), null for 'none'.
-    const Contact<dim> *
-    get_contact() const
+    /// The velocity fields: one, or one per body or group with a contact
+    /// model ('Contact/Model').
+    const VelocityFields<dim> &
+    get_velocity_fields() const
     {
-      return contact.get();
+      return *fields;
     }
 
     /// The enabled step plugins (a gas phase, ...), in the order called.
@@ -193,6 +197,14 @@ namespace dcmpm
     {
       return *mass_matrix;
     }
+
+    /**
+     * The value of the field interaction's history.csv column @p column
+     * (e.g. "rigid_force_y" or "n_contact_nodes" of a contact law) after
+     * the last step. Throws InputError if the run has no such column.
+     */
+    double
+    interaction_value(const std::string &column) const;
 
     /// The history record of the last step (D, CG statistics, probe).
     const StepRecord<dim> &
@@ -273,14 +285,14 @@ namespace dcmpm
     /// Which nodes are small ('Algorithm'), for every field and heat.
     const SmallNodeCriterion small_nodes;
     DistributionCoefficients coefficients;
-    /// The nodes' own stable steps ('Small mass threshold = auto' only).
-    std::unique_ptr<NodeTimeSteps<dim>> node_time_steps;
+    /// The velocity fields (`nodes` and `coefficients` are their total).
+    std::unique_ptr<VelocityFields<dim>> fields;
+    /// What acts where fields meet (a contact law), null with one field.
+    std::unique_ptr<FieldInteraction::Interface<dim>> interaction;
     /// Heat conduction ('Heat conduction/Enabled' only).
     std::unique_ptr<HeatConduction<dim>> heat;
-    /// A velocity field per body and their contact ('Contact/Model').
-    std::unique_ptr<Contact<dim>> contact;
     /// BoundaryConditions::constrained_components() of the current mesh
-    /// partition (for node_time_steps).
+    /// partition (for the node time steps and the normals of contact).
     std::vector<unsigned char>                  constrained_components;
     std::unique_ptr<MassMatrix::Interface<dim>> mass_matrix;
     StepRecord<dim>                             record;
@@ -342,8 +354,8 @@ namespace dcmpm
     sum_particle_sums_over_processes();
 
     /**
-     * Step 2 for one velocity field (the single field, or a contact
-     * field): its small nodes by small_nodes (with the node steps of
+     * Step 2 for one velocity field: its small nodes by small_nodes (with the
+     * node steps of
      * @p steps for 'auto'), @p dca's rows, and its internal forces
      * distributed (eq. 18).
      */
