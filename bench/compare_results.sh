@@ -14,7 +14,11 @@
 # prints the largest relative difference of history.csv instead (with the
 # column), so that it can be checked against the 1e-13 such a change may
 # cost. OLD_DCMPM may be an executable of another checkout: run it with
-# LD_LIBRARY_PATH set to the directory of its libdcmpm_lib.so.
+# LD_LIBRARY_PATH set to the directory of its libdcmpm_lib.so, and, where
+# an entry of the parameter files moved since, with OLD_PRM_DIR set to that
+# checkout's prm/ directory. A history.csv whose columns are the same
+# with the same values in another order (a column group that moved) counts
+# as identical and is reported as reordered.
 # Exit code: the number of cases that differ.
 set -u
 old=$(readlink -f "$1")
@@ -25,6 +29,7 @@ for exe in "$old" "$new"; do
   [ -x "$exe" ] || { echo "compare_results.sh: $exe is not an executable" >&2; exit 2; }
 done
 prm_dir=$(cd "$(dirname "$0")/../prm" && pwd)
+old_prm_dir=$(cd "${OLD_PRM_DIR:-$prm_dir}" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
@@ -48,14 +53,14 @@ cases=(
   "heat_plate|heat_plate_2d.prm|2|Simulation/Maximum number of steps=150"
 )
 
-run() {  # exe lib dir np prm overrides
-  local exe=$1 lib=$2 dir=$3 np=$4 prm=$5 overrides=$6
+run() {  # exe lib dir np prm overrides prm_dir
+  local exe=$1 lib=$2 dir=$3 np=$4 prm=$5 overrides=$6 prms=$7
   local args=(--set "Output/Directory=$dir" --set "Output/Output interval=0"
               --set "Output/Write grid=true" --set "Output/Progress=false")
   local IFS=';'
   for o in $overrides; do args+=(--set "$o"); done
   unset IFS
-  (cd "$prm_dir" && LD_LIBRARY_PATH="$lib" mpirun -np "$np" "$exe" "$prm" "${args[@]}" \
+  (cd "$prms" && LD_LIBRARY_PATH="$lib" mpirun -np "$np" "$exe" "$prm" "${args[@]}" \
      > "$dir.log" 2>&1)
 }
 
@@ -80,6 +85,20 @@ print("history.csv differs by %.2e relative (column %s)" % (worst, column))
 PY
 }
 
+# whether two history.csv files have the same columns with the same values
+# (as written), in another order
+reordered() {
+  python3 - "$1" "$2" <<'PY'
+import csv, sys
+a = list(csv.reader(open(sys.argv[1])))
+b = list(csv.reader(open(sys.argv[2])))
+if sorted(a[0]) != sorted(b[0]) or len(a) != len(b):
+    sys.exit(1)
+columns = lambda rows: {name: [r[j] for r in rows[1:]] for j, name in enumerate(rows[0])}
+sys.exit(0 if columns(a) == columns(b) else 1)
+PY
+}
+
 differing=0
 for np in 1 2; do
   for entry in "${cases[@]}"; do
@@ -87,8 +106,8 @@ for np in 1 2; do
     [ "$np" = 2 ] && [ "$dim" = 1 ] && continue
     label="$name on $np process$([ "$np" = 2 ] && echo es)"
     a="$work/old-$name-$np" b="$work/new-$name-$np"
-    run "$old" "$old_lib" "$a" "$np" "$prm" "$overrides"; sa=$?
-    run "$new" "$new_lib" "$b" "$np" "$prm" "$overrides"; sb=$?
+    run "$old" "$old_lib" "$a" "$np" "$prm" "$overrides" "$old_prm_dir"; sa=$?
+    run "$new" "$new_lib" "$b" "$np" "$prm" "$overrides" "$prm_dir"; sb=$?
     if [ "$sa" != 0 ] || [ "$sb" != 0 ]; then
       echo "$label: a run failed (exit $sa / $sb)"; tail -n 3 "$a.log" "$b.log"
       differing=$((differing + 1)); continue
@@ -98,14 +117,18 @@ for np in 1 2; do
     if [ "$files" != "$files_b" ]; then
       echo "$label: different files written"; differing=$((differing + 1)); continue
     fi
-    same=1
+    same=1 note=""
     # deal.II's VTU writer stamps the wall-clock time into a comment line
     for f in $files; do
       cmp -s <(grep -v '^#This file was generated' "$a/$f") \
-             <(grep -v '^#This file was generated' "$b/$f") || { same=0; break; }
+             <(grep -v '^#This file was generated' "$b/$f") && continue
+      if [ "$(basename "$f")" = history.csv ] && reordered "$a/$f" "$b/$f"; then
+        note=", history.csv columns reordered"; continue
+      fi
+      same=0; break
     done
     if [ "$same" = 1 ]; then
-      echo "$label: identical ($(echo "$files" | wc -l) files, $(($(wc -l < "$a/history.csv") - 1)) history rows)"
+      echo "$label: identical ($(echo "$files" | wc -l) files, $(($(wc -l < "$a/history.csv") - 1)) history rows$note)"
     else
       echo "$label: $f differs; $(history_difference "$a/history.csv" "$b/history.csv")"
       differing=$((differing + 1))

@@ -112,7 +112,6 @@ namespace dcmpm
     visit_subsection(v, "Consistent mass", consistent_mass);
     visit_subsection(v, "Boundary conditions", boundary);
     visit_subsection(v, "Body force", body_force);
-    visit_subsection(v, "Heat conduction", heat_conduction);
     visit_subsection(v, "Contact", contact);
 
     unsigned int n_bodies = bodies.size();

@@ -11,6 +11,7 @@
 #include <deal.II/base/function.h>
 #include <deal.II/base/geometry_info.h>
 #include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/patterns.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/symmetric_tensor.h>
@@ -22,24 +23,62 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iomanip>
 #include <limits>
 #include <sstream>
 
 namespace dcmpm
 {
   template <int dim>
-  HeatConduction<dim>::HeatConduction(const Parameters         &all,
-                                      const SmallNodeCriterion &small_nodes,
-                                      ParticleStore<dim>       &particles,
-                                      NodeFields<dim>          &nodes,
-                                      const MPI_Comm            communicator)
-    : parameters(all.heat_conduction)
-    , small_nodes(small_nodes)
-    , communicator(communicator)
-    , axisymmetric(all.simulation.geometry == Geometry::axisymmetric)
+  void
+  HeatConduction<dim>::declare_parameters(ParameterHandler &prm)
   {
+    HeatConductionParameters defaults;
+    ParameterVisitor         visitor(prm, ParameterVisitor::Mode::declare);
+    defaults.visit(visitor);
+  }
+
+
+
+  template <int dim>
+  void
+  HeatConduction<dim>::parse_parameters(ParameterHandler &prm)
+  {
+    ParameterVisitor visitor(prm, ParameterVisitor::Mode::parse);
+    parameters.visit(visitor);
+  }
+
+
+
+  template <int dim>
+  void
+  HeatConduction<dim>::declare_fields(StepPlugins::StepState<dim> &state)
+  {
+    const Parameters &all = state.parameters;
+    small_nodes           = &state.small_nodes;
+    communicator          = state.communicator;
+    axisymmetric          = (all.simulation.geometry == Geometry::axisymmetric);
+    mechanics             = all.simulation.mechanics;
+    grid                  = &state.grid;
+    ParticleStore<dim> &particles = state.particles;
+    NodeFields<dim>    &nodes     = state.nodes;
+    // One specific heat per body: the heat a material model makes of its
+    // dissipation is the heat conduction counts and moves.
+    for (unsigned int b = 0; b < state.materials.size(); ++b)
+      {
+        const double model  = state.materials[b]->specific_heat();
+        const double heat_c = all.bodies[b].heat.specific_heat;
+        DCMPM_CHECK_INPUT(model == 0 ||
+                            std::abs(model - heat_c) <= 1e-12 * model,
+                          "Body " << b << "/Heat/Specific heat (" << heat_c
+                                  << ") differs from the material "
+                                     "model's Specific heat ("
+                                  << model << "): give both the same value.");
+      }
     for (unsigned int b = 0; b < all.bodies.size(); ++b)
       {
+        densities.push_back(all.bodies[b].density);
         const HeatBodyParameters &heat = all.bodies[b].heat;
         DCMPM_CHECK_INPUT(heat.specific_heat > 0,
                           "Body " << b
@@ -141,7 +180,7 @@ namespace dcmpm
     energy_field =
       nodes.template declare_field<double>("thermal_energy", particle_sum);
     stiffness_field =
-      small_nodes.automatic() ?
+      small_nodes->automatic() ?
         nodes.template declare_field<double>("conduction_stiffness",
                                              particle_sum) :
         numbers::invalid_unsigned_int;
@@ -284,13 +323,14 @@ namespace dcmpm
 
   template <int dim>
   void
-  HeatConduction<dim>::add_particle_sums(const BackgroundGrid<dim> &grid,
-                                         const Transfer<dim>       &transfer,
-                                         const ParticleStore<dim>  &particles,
-                                         NodeFields<dim>           &nodes) const
+  HeatConduction<dim>::add_particle_sums(StepPlugins::StepState<dim> &state)
   {
-    constexpr unsigned int n_v = Transfer<dim>::nodes_per_cell;
-    double *const          capacity =
+    const BackgroundGrid<dim> &grid      = state.grid;
+    const Transfer<dim>       &transfer  = state.transfer;
+    const ParticleStore<dim>  &particles = state.particles;
+    NodeFields<dim>           &nodes     = state.nodes;
+    constexpr unsigned int     n_v       = Transfer<dim>::nodes_per_cell;
+    double *const              capacity =
       nodes.template field<double>(capacity_field).data();
     double *const energy = nodes.template field<double>(energy_field).data();
     double *const stiffness =
@@ -444,13 +484,13 @@ namespace dcmpm
         for (unsigned int i = 0; i < n_nodes; ++i)
           ratio[i] = (H[i] > 0 ? 0.5 * dt * K[i] / H[i] : 0.0);
       }
-    small_nodes.classify(grid,
-                         H,
-                         nodes.touched,
-                         stiffness_field != numbers::invalid_unsigned_int ?
-                           &ratio :
-                           nullptr,
-                         coefficients);
+    small_nodes->classify(grid,
+                          H,
+                          nodes.touched,
+                          stiffness_field != numbers::invalid_unsigned_int ?
+                            &ratio :
+                            nullptr,
+                          coefficients);
 
     // 3. The C-weighted temperatures (eq. 29 for T) and the heat flow.
     // The particles' own gradients after the first step (updated form);
@@ -639,12 +679,13 @@ namespace dcmpm
 
   template <int dim>
   void
-  HeatConduction<dim>::check_stability(const ParticleStore<dim> &particles,
-                                       const unsigned int        step,
-                                       const double              time,
-                                       const double              dt,
-                                       const double tolerance) const
+  HeatConduction<dim>::check_stability(const StepPlugins::StepState<dim> &state,
+                                       const unsigned int step) const
   {
+    const ParticleStore<dim> &particles = state.particles;
+    const double              time      = state.time;
+    const double              dt        = state.dt;
+    const double tolerance = state.parameters.stability.energy_growth_tolerance;
     const std::vector<double> &T =
       particles.template field<double>(temperature_field);
     double low = std::numeric_limits<double>::max(), high = -low;
@@ -661,7 +702,7 @@ namespace dcmpm
     const double range = std::max(highest - lowest, 1e-300);
     // Only conduction alone obeys the maximum principle: material heating
     // (J2's plastic work), sources and fluxes make new extremes.
-    const bool bounded = parameters.mechanics || has_sources || has_flux ||
+    const bool bounded = mechanics || has_sources || has_flux ||
                          (low >= lowest - tolerance * range &&
                           high <= highest + tolerance * range);
     if (finite && bounded)
@@ -685,20 +726,144 @@ namespace dcmpm
 
   template <int dim>
   std::string
-  HeatConduction<dim>::description(const BackgroundGrid<dim> &grid,
-                                   const std::vector<double> &densities) const
+  HeatConduction<dim>::description() const
   {
     std::ostringstream text;
     text << "heat conduction (conduction limit rho c h^2 / (2 dim k) = "
-         << step_limit(grid, densities) << ", " << fixed_nodes.size()
+         << step_limit(*grid, densities) << ", " << fixed_nodes.size()
          << " fixed-temperature nodes here";
     if (has_flux)
       text << ", flux boundaries";
     if (has_sources)
       text << ", heat sources";
-    text << (parameters.mechanics ? "" : "; conduction only, no mechanics")
-         << ")";
+    text << (mechanics ? "" : "; conduction only, no mechanics") << ")";
     return text.str();
+  }
+
+
+
+  template <int dim>
+  void
+  HeatConduction<dim>::initialize(StepPlugins::StepState<dim> &state,
+                                  const bool                   resumed)
+  {
+    if (!resumed)
+      initialize_particles(state.particles);
+    reinit(state.grid);
+    if (!resumed)
+      record_initial_range(state.particles);
+  }
+
+
+
+  template <int dim>
+  void
+  HeatConduction<dim>::after_repartition(StepPlugins::StepState<dim> &state)
+  {
+    grid = &state.grid;
+    reinit(state.grid);
+  }
+
+
+
+  template <int dim>
+  void
+  HeatConduction<dim>::before_grid_to_particles(
+    StepPlugins::StepState<dim> &state)
+  {
+    compute_temperature_change(state.dt,
+                               state.time,
+                               state.grid,
+                               state.transfer,
+                               state.particles,
+                               state.nodes);
+    update_particles(state.grid, state.transfer, state.nodes, state.particles);
+  }
+
+
+
+  template <int dim>
+  double
+  HeatConduction<dim>::cfl_limit(const StepPlugins::StepState<dim> &state) const
+  {
+    return step_limit(state.grid, densities);
+  }
+
+
+
+  template <int dim>
+  std::vector<std::string>
+  HeatConduction<dim>::history_columns() const
+  {
+    return {"total_heat", "heat_supplied"};
+  }
+
+
+
+  template <int dim>
+  std::vector<double>
+  HeatConduction<dim>::history_values(
+    const StepPlugins::StepState<dim> &state) const
+  {
+    return {total_heat(state.particles), supplied};
+  }
+
+
+
+  template <int dim>
+  std::string
+  HeatConduction<dim>::progress_text(
+    const StepPlugins::StepState<dim> &state) const
+  {
+    std::ostringstream text;
+    text << std::scientific << std::setprecision(4)
+         << "  total heat = " << total_heat(state.particles);
+    return text.str();
+  }
+
+
+
+  template <int dim>
+  void
+  HeatConduction<dim>::save_checkpoint(const StepPlugins::StepState<dim> &,
+                                       const std::string &directory) const
+  {
+    // The same on every process: process 0 writes it.
+    if (Utilities::MPI::this_mpi_process(communicator) != 0)
+      return;
+    std::ofstream out(directory + "/heat_conduction.bin", std::ios::binary);
+    const char    magic[16] = "dcmpm-heat-1";
+    const double  values[4] = {supplied, lowest, highest, started ? 1.0 : 0.0};
+    out.write(magic, sizeof(magic));
+    out.write(reinterpret_cast<const char *>(values), sizeof(values));
+    DCMPM_CHECK_INPUT(out.good(),
+                      "Cannot write the heat conduction state into the "
+                      "checkpoint <"
+                        << directory << ">.");
+  }
+
+
+
+  template <int dim>
+  void
+  HeatConduction<dim>::load_checkpoint(StepPlugins::StepState<dim> &,
+                                       const std::string &directory)
+  {
+    std::ifstream in(directory + "/heat_conduction.bin", std::ios::binary);
+    char          magic[16] = {};
+    double        values[4] = {0, 0, 0, 0};
+    in.read(magic, sizeof(magic));
+    in.read(reinterpret_cast<char *>(values), sizeof(values));
+    DCMPM_CHECK_INPUT(in && std::string(magic) == "dcmpm-heat-1",
+                      "The checkpoint <"
+                        << directory
+                        << "> has no heat conduction state heat_conduction.bin "
+                           "(was it written with 'Heat conduction/Enabled = "
+                           "true'?).");
+    supplied = values[0];
+    lowest   = values[1];
+    highest  = values[2];
+    started  = values[3] != 0;
   }
 
 
@@ -706,6 +871,27 @@ namespace dcmpm
   template class HeatConduction<1>;
   template class HeatConduction<2>;
   template class HeatConduction<3>;
+
+  DCMPM_REGISTER_STEP_PLUGIN(
+    HeatConduction,
+    "Heat conduction",
+    "Conduct heat between the particles (doc/heat_conduction.md): each "
+    "body's 'Heat' subsection gives its conductivity, specific heat, "
+    "initial temperature and heat source; the particle field 'temperature' "
+    "is shared with J2 plasticity's heating. The small-mass algorithm and "
+    "its threshold apply to the node heat capacities as to the masses.")
+
+  namespace
+  {
+    // Files written for earlier versions name the switch in this
+    // subsection.
+    const bool mechanics_moved = []() {
+      ParameterExtensions::add_moved_entry(
+        "Mechanics",
+        "'Mechanics' is an entry of subsection 'Simulation'.");
+      return true;
+    }();
+  } // namespace
 
 
 
@@ -742,18 +928,6 @@ namespace dcmpm
   void
   HeatConductionParameters::visit(ParameterVisitor &v)
   {
-    v.entry("Enabled",
-            enabled,
-            "Conduct heat between the particles (doc/heat_conduction.md): "
-            "each body's 'Heat' subsection gives its conductivity, specific "
-            "heat, initial temperature and heat source; the particle field "
-            "'temperature' is shared with J2 plasticity's heating. The "
-            "small-mass algorithm and its threshold apply to the node heat "
-            "capacities as to the masses.");
-    v.entry("Mechanics",
-            mechanics,
-            "false: conduction only; the particles keep their positions and "
-            "no stress is computed (for conduction problems and tests).");
     v.selection(
       "Temperature gradient",
       temperature_gradient,

@@ -286,32 +286,6 @@ namespace dcmpm
 
     template <int dim>
     double
-    J2Plasticity<dim>::max_signal_speed(const ParticleStore<dim> &particles,
-                                        const unsigned int        body) const
-    {
-      return max_signal_speed_of(particles, body, [&](const unsigned int p) {
-        return particle_wave_speed(particles, p);
-      });
-    }
-
-
-
-    template <int dim>
-    double
-    J2Plasticity<dim>::max_wave_speed(const ParticleStore<dim> &particles,
-                                      const unsigned int        body) const
-    {
-      return max_signal_speed_of(
-        particles,
-        body,
-        [&](const unsigned int p) { return particle_wave_speed(particles, p); },
-        false);
-    }
-
-
-
-    template <int dim>
-    double
     J2Plasticity<dim>::particle_wave_speed(const ParticleStore<dim> &particles,
                                            const unsigned int        p) const
     {
@@ -424,6 +398,9 @@ namespace dcmpm
 
 
 
+    template class ParticleWaveSpeeds<1, J2Plasticity<1>>;
+    template class ParticleWaveSpeeds<2, J2Plasticity<2>>;
+    template class ParticleWaveSpeeds<3, J2Plasticity<3>>;
     template class J2Plasticity<1>;
     template class J2Plasticity<2>;
     template class J2Plasticity<3>;

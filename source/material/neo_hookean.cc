@@ -75,32 +75,6 @@ namespace dcmpm
 
     template <int dim>
     double
-    NeoHookean<dim>::max_signal_speed(const ParticleStore<dim> &particles,
-                                      const unsigned int        body) const
-    {
-      return max_signal_speed_of(particles, body, [&](const unsigned int p) {
-        return particle_wave_speed(particles, p);
-      });
-    }
-
-
-
-    template <int dim>
-    double
-    NeoHookean<dim>::max_wave_speed(const ParticleStore<dim> &particles,
-                                    const unsigned int        body) const
-    {
-      return max_signal_speed_of(
-        particles,
-        body,
-        [&](const unsigned int p) { return particle_wave_speed(particles, p); },
-        false);
-    }
-
-
-
-    template <int dim>
-    double
     NeoHookean<dim>::particle_wave_speed(const ParticleStore<dim> &particles,
                                          const unsigned int        p) const
     {
@@ -168,6 +142,9 @@ namespace dcmpm
 
 
 
+    template class ParticleWaveSpeeds<1, NeoHookean<1>>;
+    template class ParticleWaveSpeeds<2, NeoHookean<2>>;
+    template class ParticleWaveSpeeds<3, NeoHookean<3>>;
     template class NeoHookean<1>;
     template class NeoHookean<2>;
     template class NeoHookean<3>;

@@ -33,11 +33,7 @@ namespace dcmpm
       // Format 2: particle fields packed in the order of the ParticleStore
       // field list, material entries in their own subsections.
       const char *format_prefix = "dcmpm checkpoint ";
-      const char *format_line   = "dcmpm checkpoint 6";
-      // Format 6 differs from 5 only in the serial mesh of a run on one
-      // process (cell records instead of p4est's save), which 5 never
-      // wrote in 2D and 3D: a format-5 checkpoint reads as before.
-      const char *also_readable = "dcmpm checkpoint 5";
+      const char *format_line   = "dcmpm checkpoint 7";
 
       // CRC-32 of a whole file, read in blocks.
       std::uint32_t
@@ -86,14 +82,10 @@ namespace dcmpm
                  " (it is not a checkpoint, or its writing was cut short)";
         std::string line;
         std::getline(in, line);
-        if (line == also_readable)
-          line = format_line;
         if (line != format_line && line.rfind(format_prefix, 0) == 0)
           return "is of checkpoint format " +
                  line.substr(std::strlen(format_prefix)) +
-                 ", written by an earlier dcmpm; this dcmpm reads formats " +
-                 std::string(also_readable + std::strlen(format_prefix)) +
-                 " and " +
+                 ", written by an earlier dcmpm; this dcmpm reads format " +
                  std::string(format_line + std::strlen(format_prefix)) +
                  " only (what each format changed: doc/architecture.md): "
                  "run the case again from its start";

@@ -176,12 +176,10 @@ namespace dcmpm
                         const bool                      probe,
                         const MPI_Comm                  communicator,
                         const std::uint64_t             resume_at,
-                        const bool                      heat,
                         const std::vector<std::string> &interaction_columns,
                         const std::vector<std::string> &plugin_columns)
     : active(Utilities::MPI::this_mpi_process(communicator) == 0)
     , probe(probe)
-    , heat(heat)
     , n_interaction_columns(interaction_columns.size())
     , n_plugin_columns(plugin_columns.size())
   {
@@ -219,8 +217,6 @@ namespace dcmpm
     out << ",mass,smallest_mass_ratio,n_small_nodes,n_particles,dissipation,"
            "cumulative_dissipation,cg_iterations,cg_residual,"
            "staggered_total_energy,plastic_work";
-    if (heat)
-      out << ",total_heat,heat_supplied";
     for (const std::string &column : interaction_columns)
       out << ',' << column;
     if (probe)
@@ -262,8 +258,6 @@ namespace dcmpm
         << record.dissipation << ',' << record.cumulative_dissipation << ','
         << record.cg_iterations << ',' << record.cg_residual << ','
         << record.staggered_total_energy << ',' << energies.plastic_work;
-    if (heat)
-      out << ',' << record.total_heat << ',' << record.heat_supplied;
     Assert(record.interaction_values.size() == n_interaction_columns,
            ExcDimensionMismatch(record.interaction_values.size(),
                                 n_interaction_columns));

@@ -127,8 +127,6 @@ namespace dcmpm
     constrained_components =
       boundary_conditions.constrained_components(grid.n_nodes());
     mass_matrix->reinit(grid, constrained_components, communicator);
-    if (heat)
-      heat->reinit(grid);
     nodes.reinit(grid.n_nodes());
   }
 

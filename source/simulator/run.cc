@@ -60,7 +60,6 @@ namespace dcmpm
                          probe_id >= 0,
                          communicator,
                          resumed ? progress.history_bytes : 0,
-                         heat != nullptr,
                          interaction ? interaction->history_columns() :
                                        std::vector<std::string>(),
                          plugin_columns);
@@ -92,8 +91,6 @@ namespace dcmpm
       }
     pcout << mass_matrix->description() << ", ";
     pcout << small_nodes.description();
-    if (heat)
-      pcout << ", " << heat->description(grid, body_densities());
     for (const auto &plugin : plugins)
       pcout << ", " << plugin->description();
     pcout << ", end time " << s.end_time << ", dt ";
@@ -102,10 +99,10 @@ namespace dcmpm
     else
       {
         pcout << "from CFL number " << s.cfl_number;
-        if (heat)
+        if (cfl_limit() < mechanical_limit())
           pcout << " times the smaller of the mechanical limit "
-                << mechanical_limit() << " and the conduction limit "
-                << heat->step_limit(grid, body_densities());
+                << mechanical_limit() << " and the step plugins' limit "
+                << cfl_limit();
         pcout << '\n';
       }
     pcout << "Output in <" << writer->directory() << ">";
@@ -180,8 +177,8 @@ namespace dcmpm
               pcout << "  K+U-W = ";
             pcout << energies.total()
                   << "  small nodes = " << coefficients.n_small_nodes();
-            if (heat)
-              pcout << "  total heat = " << record.total_heat;
+            for (const auto &plugin : plugins)
+              pcout << plugin->progress_text(plugin_state(last_time_step));
             pcout << std::defaultfloat << "  wall " << std::setprecision(3)
                   << wall_timer.wall_time() << " s\n";
             progress.next_progress =

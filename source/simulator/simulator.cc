@@ -102,31 +102,13 @@ namespace dcmpm
                                                    nodes,
                                                    coefficients);
     interaction = FieldInteraction::create(parameters, *fields, nodes);
+    for (const auto &plugin : plugins)
+      {
+        StepPlugins::StepState<dim> state = plugin_state(0);
+        plugin->declare_fields(state);
+      }
     constrained_components =
       boundary_conditions.constrained_components(grid.n_nodes());
-    if (parameters.heat_conduction.enabled)
-      {
-        // One specific heat per body: the heat a material model makes of
-        // its dissipation is the heat conduction counts and moves.
-        for (unsigned int b = 0; b < materials.size(); ++b)
-          {
-            const double model  = materials[b]->specific_heat();
-            const double heat_c = parameters.bodies[b].heat.specific_heat;
-            DCMPM_CHECK_INPUT(model == 0 ||
-                                std::abs(model - heat_c) <= 1e-12 * model,
-                              "Body " << b << "/Heat/Specific heat (" << heat_c
-                                      << ") differs from the material "
-                                         "model's Specific heat ("
-                                      << model
-                                      << "): give both the same value.");
-          }
-        heat = std::make_unique<HeatConduction<dim>>(parameters,
-                                                     small_nodes,
-                                                     particles,
-                                                     nodes,
-                                                     communicator);
-        heat->reinit(grid);
-      }
     timer      = std::make_unique<TimerOutput>(std::cout,
                                           TimerOutput::never,
                                           TimerOutput::wall_times);
@@ -157,8 +139,6 @@ namespace dcmpm
     for (unsigned int b = 0; b < materials.size(); ++b)
       materials[b]->initialize_particles(particles, b);
     fields->initialize_particles(particles);
-    if (heat)
-      heat->initialize_particles(particles);
     // p4est's first partition balances cells; balance particles at once.
     if (n_processes > 1 && parameters.parallel.load_balancing_interval > 0)
       balance_load();
@@ -170,11 +150,6 @@ namespace dcmpm
       }
 
     nodes.reinit(grid.n_nodes());
-    if (heat)
-      {
-        heat->reinit(grid);
-        heat->record_initial_range(particles);
-      }
     energies.evaluate(particles, 0.0, communicator);
     monitor.initialize(energies);
     for (const auto &plugin : plugins)
@@ -260,7 +235,7 @@ namespace dcmpm
   double
   Simulator<dim>::mechanical_limit() const
   {
-    if (!parameters.heat_conduction.mechanics)
+    if (!parameters.simulation.mechanics)
       return std::numeric_limits<double>::infinity();
     double fastest = 0;
     for (unsigned int b = 0; b < materials.size(); ++b)
@@ -284,23 +259,15 @@ namespace dcmpm
   double
   Simulator<dim>::cfl_limit() const
   {
-    // The explicit conduction step: the smaller limit sets the step.
-    const double limit = mechanical_limit();
-    if (heat)
-      return std::min(limit, heat->step_limit(grid, body_densities()));
+    // The plugins' limits that the CFL number scales (the explicit
+    // conduction step): the smallest sets the step.
+    double limit = mechanical_limit();
+    // The state is only read (StepState's references are not const).
+    Simulator<dim> &self = const_cast<Simulator<dim> &>(*this);
+    for (const auto &plugin : plugins)
+      limit =
+        std::min(limit, plugin->cfl_limit(self.plugin_state(last_time_step)));
     return limit;
-  }
-
-
-
-  template <int dim>
-  std::vector<double>
-  Simulator<dim>::body_densities() const
-  {
-    std::vector<double> densities;
-    for (const BodyParameters &body : parameters.bodies)
-      densities.push_back(body.density);
-    return densities;
   }
 
 
@@ -331,6 +298,7 @@ namespace dcmpm
             particles,
             nodes,
             coefficients,
+            small_nodes,
             materials,
             boundary_conditions,
             body_force_is_constant ? &constant_body_force : nullptr,
@@ -344,16 +312,26 @@ namespace dcmpm
 
   template <int dim>
   double
-  Simulator<dim>::interaction_value(const std::string &column) const
+  Simulator<dim>::history_value(const std::string &column) const
   {
-    const std::vector<std::string> columns =
-      interaction ? interaction->history_columns() : std::vector<std::string>();
+    std::vector<std::string> columns;
+    std::vector<double>      values;
+    if (interaction)
+      {
+        columns = interaction->history_columns();
+        values  = record.interaction_values;
+      }
+    for (const auto &plugin : plugins)
+      for (const std::string &name : plugin->history_columns())
+        columns.push_back(name);
+    values.insert(values.end(),
+                  record.plugin_values.begin(),
+                  record.plugin_values.end());
     const auto found = std::find(columns.begin(), columns.end(), column);
-    DCMPM_CHECK_INPUT(found != columns.end() &&
-                        record.interaction_values.size() == columns.size(),
+    DCMPM_CHECK_INPUT(found != columns.end() && values.size() == columns.size(),
                       "This run has no history column '"
-                        << column << "' of a contact law.");
-    return record.interaction_values[found - columns.begin()];
+                        << column << "' of a contact law or step plugin.");
+    return values[found - columns.begin()];
   }
 
 
@@ -381,11 +359,6 @@ namespace dcmpm
     record.n_particles   = Utilities::MPI::sum(particles.size(), communicator);
     record.cg_iterations = mass_matrix->last_iterations();
     record.cg_residual   = mass_matrix->last_residual();
-    if (heat)
-      {
-        record.total_heat    = heat->total_heat(particles);
-        record.heat_supplied = heat->heat_supplied();
-      }
     record.plugin_values.clear();
     for (const auto &plugin : plugins)
       {
@@ -451,6 +424,11 @@ namespace dcmpm
             Patterns::Integer(0),
             "Stop after this many steps even if the end time is "
             "not reached; 0 means no limit.");
+    v.entry("Mechanics",
+            mechanics,
+            "false: no mechanical step; the particles keep their positions, "
+            "velocities and stresses, and only the step plugins (heat "
+            "conduction) act: for conduction problems and tests.");
     v.selection(
       "Geometry",
       geometry,

@@ -33,8 +33,6 @@ namespace dcmpm
   {
     archive &time &step &last_time_step &external_work &n_removed &probe_id
       &probe_origin &balance_due &record &energies &monitor &run_progress;
-    if (heat)
-      archive &*heat;
   }
 
 

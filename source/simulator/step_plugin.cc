@@ -14,8 +14,55 @@ namespace dcmpm
   {
     template <int dim>
     void
+    Interface<dim>::declare_fields(StepState<dim> &)
+    {}
+
+
+
+    template <int dim>
+    void
+    Interface<dim>::add_particle_sums(StepState<dim> &)
+    {}
+
+
+
+    template <int dim>
+    void
     Interface<dim>::after_particles_to_grid(StepState<dim> &)
     {}
+
+
+
+    template <int dim>
+    void
+    Interface<dim>::before_grid_to_particles(StepState<dim> &)
+    {}
+
+
+
+    template <int dim>
+    void
+    Interface<dim>::check_stability(const StepState<dim> &,
+                                    const unsigned int) const
+    {}
+
+
+
+    template <int dim>
+    double
+    Interface<dim>::cfl_limit(const StepState<dim> &) const
+    {
+      return std::numeric_limits<double>::infinity();
+    }
+
+
+
+    template <int dim>
+    std::string
+    Interface<dim>::progress_text(const StepState<dim> &) const
+    {
+      return "";
+    }
 
 
 

@@ -24,7 +24,7 @@ namespace dcmpm
     const double dt = compute_time_step();
     last_time_step  = dt;
 
-    const bool mechanics = parameters.heat_conduction.mechanics;
+    const bool mechanics = parameters.simulation.mechanics;
     map_particles_to_grid();
     if (mechanics)
       {
@@ -32,16 +32,14 @@ namespace dcmpm
         compute_node_velocities();
         update_lagrangian_velocities(dt);
       }
-    if (heat)
+    if (!plugins.empty())
       {
-        TimerOutput::Scope t(*timer, "h heat conduction");
-        heat->compute_temperature_change(dt,
-                                         time,
-                                         grid,
-                                         transfer,
-                                         particles,
-                                         nodes);
-        heat->update_particles(grid, transfer, nodes, particles);
+        TimerOutput::Scope t(*timer, "p step plugins before G2P");
+        for (const auto &plugin : plugins)
+          {
+            StepPlugins::StepState<dim> state = plugin_state(dt);
+            plugin->before_grid_to_particles(state);
+          }
       }
     if (mechanics)
       {
@@ -102,8 +100,11 @@ namespace dcmpm
     // With several fields the total is their sum (no second pass over the
     // particles).
     fields->sum_particle_sums();
-    if (heat)
-      heat->add_particle_sums(grid, transfer, particles, nodes);
+    for (const auto &plugin : plugins)
+      {
+        StepPlugins::StepState<dim> state = plugin_state(last_time_step);
+        plugin->add_particle_sums(state);
+      }
     if (n_processes > 1)
       sum_particle_sums_over_processes();
     for (const auto &plugin : plugins)
@@ -415,12 +416,8 @@ namespace dcmpm
                   grid,
                   coefficients,
                   small_nodes.instability_advice());
-    if (heat)
-      heat->check_stability(particles,
-                            step,
-                            time,
-                            dt,
-                            parameters.stability.energy_growth_tolerance);
+    for (const auto &plugin : plugins)
+      plugin->check_stability(plugin_state(dt), step);
   }
 
 

@@ -33,7 +33,7 @@ main(int argc, char **argv)
       const double t0 = simulator.get_time();
       simulator.advance();
       const double dt    = simulator.get_time_step();
-      const double force = simulator.interaction_value("rigid_force_x");
+      const double force = simulator.history_value("rigid_force_x");
       impulse += force * dt;
       if (force != 0)
         end_of_contact = simulator.get_time();

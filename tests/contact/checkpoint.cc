@@ -41,8 +41,8 @@ main(int argc, char **argv)
   const double energy =
     std::abs(reference.get_energies().total() - resumed.get_energies().total());
   const auto rigid_force = [](const Simulator<2> &simulator) {
-    return Tensor<1, 2>({simulator.interaction_value("rigid_force_x"),
-                         simulator.interaction_value("rigid_force_y")});
+    return Tensor<1, 2>({simulator.history_value("rigid_force_x"),
+                         simulator.history_value("rigid_force_y")});
   };
   const double force = (rigid_force(reference) - rigid_force(resumed)).norm();
   std::cout << "particle difference " << state << ", energy difference "

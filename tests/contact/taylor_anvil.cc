@@ -37,7 +37,7 @@ namespace
       {
         simulator.advance();
         if (contact)
-          impulse += simulator.interaction_value("rigid_force_y") *
+          impulse += simulator.history_value("rigid_force_y") *
                      simulator.get_time_step();
       }
     const auto &particles = simulator.get_particles();

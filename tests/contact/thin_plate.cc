@@ -82,8 +82,8 @@ main(int argc, char **argv)
       {
         simulator.advance();
         const auto &r = simulator.get_step_record();
-        impulse += simulator.interaction_value("rigid_force_y") *
-                   simulator.get_time_step();
+        impulse +=
+          simulator.history_value("rigid_force_y") * simulator.get_time_step();
         // The last step is cut short to end at 2e-3: too short for any
         // node to be small.
         if (!simulator.finished())

@@ -77,7 +77,7 @@ namespace
           r.max_contact_nodes =
             std::max(r.max_contact_nodes,
                      static_cast<unsigned int>(
-                       simulator.interaction_value("n_contact_nodes")));
+                       simulator.history_value("n_contact_nodes")));
       }
     r.energy_ratio = simulator.get_energies().total() / e0;
     std::cout << model << ", " << normal << ": largest |p| / disk momentum "

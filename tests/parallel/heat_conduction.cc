@@ -28,8 +28,8 @@ namespace
     while (!simulator.finished())
       {
         simulator.advance();
-        result.history.push_back({simulator.get_step_record().total_heat,
-                                  simulator.get_step_record().heat_supplied});
+        result.history.push_back({simulator.history_value("total_heat"),
+                                  simulator.history_value("heat_supplied")});
       }
     const auto &particles = simulator.get_particles();
     const auto &T =
@@ -105,9 +105,11 @@ subsection Simulation
   set Time step mode = cfl
   set CFL number = 0.5
 end
+subsection Simulation
+  set Mechanics = false
+end
 subsection Heat conduction
   set Enabled = true
-  set Mechanics = false
   set Fixed temperature = 0: 0, 1: 0, 2: 0, 3: 0
 end
 subsection Body 0

@@ -272,7 +272,7 @@ namespace
           std::min(r.smallest_gap, gap(simulator.get_particles()));
         r.most_stuck = std::max(r.most_stuck,
                                 static_cast<unsigned int>(
-                                  simulator.interaction_value("stuck_nodes")));
+                                  simulator.history_value("stuck_nodes")));
       }
     r.final_gap = gap(simulator.get_particles());
     r.momentum_change =

@@ -26,6 +26,7 @@
 //    + k_yy) / (rho c), within 1 % RMS at t = 0.02; a non-symmetric tensor
 //    is refused.
 
+#include <dcmpm/heat/heat_conduction.h>
 #include <dcmpm/simulator/simulator.h>
 
 #include <cmath>
@@ -38,6 +39,18 @@ using namespace dcmpm;
 
 namespace
 {
+  // The run's heat conduction: a step plugin of the simulator.
+  template <int dim>
+  const HeatConduction<dim> &
+  heat_of(const Simulator<dim> &simulator)
+  {
+    for (const auto &plugin : simulator.get_step_plugins())
+      if (const auto *heat =
+            dynamic_cast<const HeatConduction<dim> *>(plugin.get()))
+        return *heat;
+    throw std::runtime_error("no heat conduction in this run");
+  }
+
   template <int dim>
   std::string
   ball_case(const std::string &algorithm,
@@ -71,10 +84,14 @@ subsection Algorithm
   set Small mass algorithm = )" +
            algorithm + R"(
 end
+subsection Simulation
+  set Mechanics = )" +
+           (mechanics ? "true" : "false") + R"(
+end
 subsection Heat conduction
   set Enabled = true
-  set Mechanics = )" +
-           (mechanics ? "true" : "false") + "\n" + extra_heat + R"(
+)" + extra_heat +
+           R"(
 end
 subsection Body 0
   set Region = sphere
@@ -116,7 +133,7 @@ end
     Simulator<dim> simulator(Parameters::read_string(
       ball_case<dim>(algorithm, mechanics, extra_heat, extra_body_heat)));
     const double   initial =
-      simulator.get_heat_conduction()->total_heat(simulator.get_particles());
+      heat_of(simulator).total_heat(simulator.get_particles());
     double       largest = 0;
     unsigned int n_small = 0;
     while (!simulator.finished())
@@ -124,11 +141,11 @@ end
         simulator.advance();
         largest =
           std::max(largest,
-                   std::abs(simulator.get_step_record().total_heat - initial) /
+                   std::abs(simulator.history_value("total_heat") - initial) /
                      initial);
-        n_small = std::max(
-          n_small,
-          simulator.get_heat_conduction()->get_coefficients().n_small_nodes());
+        n_small =
+          std::max(n_small,
+                   heat_of(simulator).get_coefficients().n_small_nodes());
       }
     std::cout << dim << "D, " << algorithm << variant
               << (mechanics ? ", with mechanics" : "") << ": "
@@ -189,9 +206,11 @@ end
 subsection Mesh
   set Subdivisions = 8
 end
+subsection Simulation
+  set Mechanics = false
+end
 subsection Heat conduction
   set Enabled = true
-  set Mechanics = false
   set Fixed temperature = 0: 0, 1: 1
 end
 subsection Body 0
@@ -246,9 +265,11 @@ subsection Mesh
   set Subdivisions = 8
   set Random distortion = 0.25
 end
+subsection Simulation
+  set Mechanics = false
+end
 subsection Heat conduction
   set Enabled = true
-  set Mechanics = false
   set Fixed temperature = 0: 0, 1: 1
   set Temperature projection = )" +
                                projection +
@@ -304,9 +325,11 @@ end
 subsection Mesh
   set Subdivisions = 24
 end
+subsection Simulation
+  set Mechanics = false
+end
 subsection Heat conduction
   set Enabled = true
-  set Mechanics = false
   set Fixed temperature = 0: 0, 1: 0, 2: 0, 3: 0
 end
 subsection Body 0
@@ -379,9 +402,11 @@ end
 subsection Mesh
   set Subdivisions = 8
 end
+subsection Simulation
+  set Mechanics = false
+end
 subsection Heat conduction
   set Enabled = true
-  set Mechanics = false
   set Heat flux = )") + (flux ? "0: 3" : "") +
                                R"(
 end
@@ -404,12 +429,12 @@ end
 )";
       Simulator<1> simulator(Parameters::read_string(text));
       const double initial =
-        simulator.get_heat_conduction()->total_heat(simulator.get_particles());
+        heat_of(simulator).total_heat(simulator.get_particles());
       while (!simulator.finished())
         simulator.advance();
       const double t        = simulator.get_time();
-      const double gained   = simulator.get_step_record().total_heat - initial;
-      const double supplied = simulator.get_step_record().heat_supplied;
+      const double gained   = simulator.history_value("total_heat") - initial;
+      const double supplied = simulator.history_value("heat_supplied");
       if (flux)
         {
           std::cout << "flux: gained " << gained << ", q t = " << 3 * t

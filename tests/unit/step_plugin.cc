@@ -2,11 +2,13 @@
 // (doc/architecture.md, "How to add a step plugin"): two plugins registered
 // here ('Stage log' and 'Second log', several registrations in one file),
 // each with an entry of its own, selected by `set Enabled = true`, are
-// called by the simulator at their stages in the documented order:
-// after P2G (node mass present, internal force before the DCA), after the
-// Lagrangian velocities, the stress update's volumetric-rate correction,
-// after the stress update, at the end of the step; every step in that
-// order, both plugins in the order of their names. The rate correction is
+// called by the simulator at their stages in the documented order: their
+// fields declared before any particle exists, initialize, then every step
+// their own P2G sums, after P2G (node mass present, internal force before
+// the DCA), after the Lagrangian velocities, before G2P, the stress
+// update's volumetric-rate correction, after the stress update, at the end
+// of the step and after the stability monitor; every step in that order,
+// both plugins in the order of their names. The rate correction is
 // applied: a per-node rate r subtracted from the trace of a body in uniform
 // translation (no velocity gradient of its own) gives every particle the
 // volumetric strain -r dt in its first step (a stress-free elastic body in
@@ -51,6 +53,15 @@ namespace
     }
 
     void
+    declare_fields(StepPlugins::StepState<dim> &state) override
+    {
+      // Before any particle exists.
+      calls.push_back(name() + (state.particles.size() == 0 ?
+                                  ":fields" :
+                                  ":fields with particles"));
+    }
+
+    void
     initialize(StepPlugins::StepState<dim> &state, const bool) override
     {
       correction.assign(state.grid.n_nodes(), rate);
@@ -73,6 +84,12 @@ namespace
     {}
 
     void
+    add_particle_sums(StepPlugins::StepState<dim> &) override
+    {
+      calls.push_back(name() + ":sums");
+    }
+
+    void
     after_particles_to_grid(StepPlugins::StepState<dim> &state) override
     {
       double mass = 0;
@@ -85,6 +102,12 @@ namespace
     after_lagrangian_velocities(StepPlugins::StepState<dim> &) override
     {
       calls.push_back(name() + ":lagrangian");
+    }
+
+    void
+    before_grid_to_particles(StepPlugins::StepState<dim> &) override
+    {
+      calls.push_back(name() + ":g2p");
     }
 
     const std::vector<double> *
@@ -104,6 +127,13 @@ namespace
     end_of_step(StepPlugins::StepState<dim> &) override
     {
       calls.push_back(name() + ":end");
+    }
+
+    void
+    check_stability(const StepPlugins::StepState<dim> &,
+                    const unsigned int) const override
+    {
+      calls.push_back(name() + ":stability");
     }
 
   protected:
@@ -183,18 +213,23 @@ main(int argc, char **argv)
       case_text +
       "subsection Stage log\n  set Enabled = true\n  set Rate = 0.01\nend\n"));
     simulator.advance();
-    const std::vector<std::string> one_step = {"Stage log:initialize",
+    const std::vector<std::string> one_step = {"Stage log:fields",
+                                               "Stage log:initialize",
+                                               "Stage log:sums",
                                                "Stage log:p2g",
                                                "Stage log:lagrangian",
+                                               "Stage log:g2p",
                                                "Stage log:rate",
                                                "Stage log:stress",
-                                               "Stage log:end"};
+                                               "Stage log:end",
+                                               "Stage log:stability"};
     std::cout << "calls of the first step:";
     for (const std::string &call : calls)
       std::cout << ' ' << call;
     std::cout << std::endl;
-    deallog << "first step: initialize, after P2G (with node mass), after "
-               "u^L, rate correction, after the stress update, end: "
+    deallog << "fields before the particles, initialize; first step: sums, "
+               "after P2G (with node mass), after u^L, before G2P, rate "
+               "correction, after the stress update, end, stability: "
             << yes_no(calls == one_step) << std::endl;
     // sigma = E * (volumetric strain) = -E r dt in 1D with nu = 0.
     const double expected  = -100 * 0.01 * 1e-3;
@@ -211,7 +246,7 @@ main(int argc, char **argv)
     calls.clear();
     simulator.advance();
     deallog << "second step: the same stages in the same order: "
-            << yes_no(calls == std::vector<std::string>(one_step.begin() + 1,
+            << yes_no(calls == std::vector<std::string>(one_step.begin() + 2,
                                                         one_step.end()))
             << std::endl;
   }
@@ -225,7 +260,7 @@ main(int argc, char **argv)
                   "true\nend\n"));
     calls.clear();
     simulator.advance();
-    bool ordered = calls.size() == 10;
+    bool ordered = calls.size() == 16;
     for (unsigned int k = 0; ordered && k < calls.size(); k += 2)
       ordered = calls[k].rfind("Second log:", 0) == 0 &&
                 calls[k + 1].rfind("Stage log:", 0) == 0 &&

@@ -93,9 +93,11 @@ subsection Mesh
   set Subdivisions = )" + std::to_string(cells) +
                                R"(
 end
+subsection Simulation
+  set Mechanics = false
+end
 subsection Heat conduction
   set Enabled = true
-  set Mechanics = false
   set Fixed temperature = 0: 1
 end
 subsection Body 0)" + material +
@@ -163,9 +165,11 @@ subsection Mesh
   set Random distortion = )" + distortion +
                                R"(
 end
+subsection Simulation
+  set Mechanics = false
+end
 subsection Heat conduction
   set Enabled = true
-  set Mechanics = false
   set Fixed temperature = 0: 0, 1: 0, 2: 0, 3: 0
   set Temperature projection = )" +
                                run.projection +

@@ -76,9 +76,11 @@ subsection Algorithm
   set Small mass algorithm = )"
                  << algorithm << R"(
 end
+subsection Simulation
+  set Mechanics = false
+end
 subsection Heat conduction
   set Enabled = true
-  set Mechanics = false
   set Temperature gradient = )"
                  << gradient << R"(
 end

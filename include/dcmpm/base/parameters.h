@@ -97,6 +97,8 @@ namespace dcmpm
     unsigned int max_steps = 0;
     /// Planar or axisymmetric (dimension 2 only).
     Geometry geometry = Geometry::planar;
+    /// false: no mechanical step (a conduction problem).
+    bool mechanics = true;
 
     /// Declare or read the entries of this subsection (in the component's
     /// own file, source/simulator/simulator.cc).
@@ -199,50 +201,6 @@ namespace dcmpm
 
     /// Declare or read the entries of this subsection (in the component's
     /// own file, source/simulator/simulator.cc).
-    void
-    visit(ParameterVisitor &visitor);
-  };
-
-  /// Subsection "Heat conduction".
-  /// Where the temperature gradient of a conduction step comes from.
-  enum class TemperatureGradient
-  {
-    /// From the node temperatures projected from the particles this step.
-    projected,
-    /// Carried by the particles, updated at the end of a step from the
-    /// updated node temperatures T + dT (as the stress is updated from the
-    /// updated velocities).
-    updated
-  };
-
-  /// How the node temperatures are projected from the particles.
-  enum class TemperatureProjection
-  {
-    /// T_i = sum_p m_p c_p T_p S_i / H_i (the form of eq. 13).
-    lumped,
-    /// The value at the node of the S_i-weighted linear least-squares fit
-    /// to the particles around it: exact for linear fields on any mesh.
-    linear
-  };
-
-  struct HeatConductionParameters
-  {
-    /// Conduct heat between the particles (HeatConduction).
-    bool enabled = false;
-    /// false: conduction only, no mechanical step.
-    bool mechanics = true;
-    /// Boundary id -> temperature held at the nodes of its faces.
-    std::map<unsigned int, double> fixed_temperature;
-    /// Boundary id -> heat flux into the body per unit area.
-    std::map<unsigned int, double> heat_flux;
-    /// Where the gradient that gives the heat flow comes from.
-    TemperatureGradient temperature_gradient = TemperatureGradient::projected;
-    /// How the node temperatures come from the particles.
-    TemperatureProjection temperature_projection =
-      TemperatureProjection::linear;
-
-    /// Declare or read the entries of this subsection (in the component's
-    /// own file, source/heat/heat_conduction.cc).
     void
     visit(ParameterVisitor &visitor);
   };
@@ -462,7 +420,6 @@ namespace dcmpm
     AlgorithmParameters         algorithm;
     ConsistentMassParameters    consistent_mass;
     BoundaryParameters          boundary;
-    HeatConductionParameters    heat_conduction;
     ContactParameters           contact;
     BodyForceParameters         body_force;
     std::vector<BodyParameters> bodies;

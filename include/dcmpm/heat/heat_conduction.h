@@ -4,7 +4,9 @@
 #include <dcmpm/base/parameters.h>
 #include <dcmpm/dca/distribution_coefficients.h>
 #include <dcmpm/dca/small_node_criterion.h>
+#include <dcmpm/simulator/step_plugin.h>
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -27,6 +29,48 @@ namespace dcmpm
   class ParticleStore;
   template <int dim>
   class Transfer;
+
+  /// Where the temperature gradient of a conduction step comes from.
+  enum class TemperatureGradient
+  {
+    /// From the node temperatures projected from the particles this step.
+    projected,
+    /// Carried by the particles, updated at the end of a step from the
+    /// updated node temperatures T + dT (as the stress is updated from the
+    /// updated velocities).
+    updated
+  };
+
+  /// How the node temperatures are projected from the particles.
+  enum class TemperatureProjection
+  {
+    /// T_i = sum_p m_p c_p T_p S_i / H_i (the form of eq. 13).
+    lumped,
+    /// The value at the node of the S_i-weighted linear least-squares fit
+    /// to the particles around it: exact for linear fields on any mesh.
+    linear
+  };
+
+  /// The entries of subsection "Heat conduction" (its `Enabled` is the
+  /// step plugins' switch; the mechanics switch is `Simulation/Mechanics`).
+  struct HeatConductionParameters
+  {
+    /// Boundary id -> temperature held at the nodes of its faces.
+    std::map<unsigned int, double> fixed_temperature;
+    /// Boundary id -> heat flux into the body per unit area.
+    std::map<unsigned int, double> heat_flux;
+    /// Where the gradient that gives the heat flow comes from.
+    TemperatureGradient temperature_gradient = TemperatureGradient::projected;
+    /// How the node temperatures come from the particles.
+    TemperatureProjection temperature_projection =
+      TemperatureProjection::linear;
+
+    /// Declare or read the entries of this subsection (in the component's
+    /// own file, source/heat/heat_conduction.cc).
+    void
+    visit(ParameterVisitor &visitor);
+  };
+
 
   /**
    * Heat conduction on the particles with the distribution coefficients
@@ -60,31 +104,92 @@ namespace dcmpm
    * The particle temperature is the particle field "temperature", shared
    * with a material model that declares it (J2 plasticity heats it by its
    * plastic work).
+   *
+   * A step plugin (`subsection Heat conduction / set Enabled = true`): step
+   * 1 at the stage add_particle_sums(), steps 2 to 5 at
+   * before_grid_to_particles() (also without mechanics); the conduction
+   * limit is its cfl_limit(), the total heat and the heat supplied its
+   * history columns, its state beyond the particles' temperatures a file
+   * of its own in each checkpoint.
    */
   template <int dim>
-  class HeatConduction
+  class HeatConduction : public StepPlugins::Interface<dim>
   {
   public:
+    ~HeatConduction() override;
+
+    /// The entries of subsection "Heat conduction".
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+
+    void
+    parse_parameters(dealii::ParameterHandler &prm) override;
+
     /**
-     * Declare the particle field "temperature" (if no material model did),
-     * the node fields and read the bodies' heat parameters.
+     * Read the bodies' `Heat` subsections, declare the particle field
+     * "temperature" (if no material model did) and the node fields.
      */
-    HeatConduction(const Parameters         &parameters,
-                   const SmallNodeCriterion &small_nodes,
-                   ParticleStore<dim>       &particles,
-                   NodeFields<dim>          &nodes,
-                   const MPI_Comm            communicator);
-
-    ~HeatConduction();
-
-    /// Set the initial temperature of the particles of every body.
     void
-    initialize_particles(ParticleStore<dim> &particles) const;
+    declare_fields(StepPlugins::StepState<dim> &state) override;
 
-    /// Find the boundary nodes and the flux loads of the current partition
-    /// (after the mesh or its partition changed).
+    /// A new run: the particles' initial temperatures and their range;
+    /// both: the boundary nodes and flux loads of the mesh.
     void
-    reinit(const BackgroundGrid<dim> &grid);
+    initialize(StepPlugins::StepState<dim> &state, const bool resumed) override;
+
+    /// heat_conduction.bin: the heat supplied, the initial temperature
+    /// range and whether a step was taken.
+    void
+    save_checkpoint(const StepPlugins::StepState<dim> &state,
+                    const std::string &directory) const override;
+
+    void
+    load_checkpoint(StepPlugins::StepState<dim> &state,
+                    const std::string           &directory) override;
+
+    /// The boundary nodes and flux loads of the new partition.
+    void
+    after_repartition(StepPlugins::StepState<dim> &state) override;
+
+    /// A part of the run header's line.
+    std::string
+    description() const override;
+
+    /// Step 1: the particles' heat capacities and thermal energies at the
+    /// nodes (P2G sums, exchanged with the mass).
+    void
+    add_particle_sums(StepPlugins::StepState<dim> &state) override;
+
+    /// Steps 2 to 5 below (after the node solves, before G2P).
+    void
+    before_grid_to_particles(StepPlugins::StepState<dim> &state) override;
+
+    /// The conduction limit (below), which the CFL number scales.
+    double
+    cfl_limit(const StepPlugins::StepState<dim> &state) const override;
+
+    /**
+     * Throw InstabilityError if a temperature is not finite or, in a
+     * conduction-only run without sources and flux boundaries (where the
+     * temperature obeys the maximum principle), lies outside the range of
+     * the initial and boundary temperatures by more than
+     * `Stability/Energy growth tolerance` times that range.
+     */
+    void
+    check_stability(const StepPlugins::StepState<dim> &state,
+                    const unsigned int                 step) const override;
+
+    /// total_heat (sum_p m_p c_p T_p) and heat_supplied (through boundaries
+    /// and sources since the start).
+    std::vector<std::string>
+    history_columns() const override;
+
+    std::vector<double>
+    history_values(const StepPlugins::StepState<dim> &state) const override;
+
+    /// "  total heat = ...".
+    std::string
+    progress_text(const StepPlugins::StepState<dim> &state) const override;
 
     /**
      * The conduction limit min_b rho_b c_b h_min^2 / (2 dim k_b) over the
@@ -96,13 +201,34 @@ namespace dcmpm
     step_limit(const BackgroundGrid<dim> &grid,
                const std::vector<double> &densities) const;
 
-    /// Step 1: add the particles' heat capacities and thermal energies to
-    /// the node fields (P2G sums, exchanged with the mass).
+    /// Total heat sum_p m_p c_p T_p over all processes.
+    double
+    total_heat(const ParticleStore<dim> &particles) const;
+
+    /// Heat put in since the start through boundaries and sources, over
+    /// all processes.
+    double
+    heat_supplied() const
+    {
+      return supplied;
+    }
+
+    /// The coefficients of the last step (for output and tests).
+    const DistributionCoefficients &
+    get_coefficients() const
+    {
+      return coefficients;
+    }
+
+  private:
+    /// Set the initial temperature of the particles of every body.
     void
-    add_particle_sums(const BackgroundGrid<dim> &grid,
-                      const Transfer<dim>       &transfer,
-                      const ParticleStore<dim>  &particles,
-                      NodeFields<dim>           &nodes) const;
+    initialize_particles(ParticleStore<dim> &particles) const;
+
+    /// Find the boundary nodes and the flux loads of the current partition
+    /// (after the mesh or its partition changed).
+    void
+    reinit(const BackgroundGrid<dim> &grid);
 
     /// Steps 2 to 4 over the step @p dt from @p time.
     void
@@ -120,57 +246,10 @@ namespace dcmpm
                      const NodeFields<dim>     &nodes,
                      ParticleStore<dim>        &particles) const;
 
-    /// Total heat sum_p m_p c_p T_p over all processes.
-    double
-    total_heat(const ParticleStore<dim> &particles) const;
-
-    /// Heat put in since the start through boundaries and sources, over
-    /// all processes.
-    double
-    heat_supplied() const
-    {
-      return supplied;
-    }
-
-    /**
-     * Throw InstabilityError if a temperature is not finite or, in a
-     * conduction-only run without sources and flux boundaries (where the
-     * temperature obeys the maximum principle), lies outside the range of the
-     * initial and boundary temperatures by more than @p tolerance times that
-     * range.
-     */
-    void
-    check_stability(const ParticleStore<dim> &particles,
-                    const unsigned int        step,
-                    const double              time,
-                    const double              dt,
-                    const double              tolerance) const;
-
     /// Remember the initial temperature range (for check_stability()).
     void
     record_initial_range(const ParticleStore<dim> &particles);
 
-    /// The coefficients of the last step (for output and tests).
-    const DistributionCoefficients &
-    get_coefficients() const
-    {
-      return coefficients;
-    }
-
-    /// A line for the run header.
-    std::string
-    description(const BackgroundGrid<dim> &grid,
-                const std::vector<double> &densities) const;
-
-    /// For checkpoints.
-    template <class Archive>
-    void
-    serialize(Archive &archive, const unsigned int)
-    {
-      archive &supplied &lowest &highest &started;
-    }
-
-  private:
     /// The fixed nodes' values the particles stand for at the start.
     std::vector<double>
     initial_wall_values(const BackgroundGrid<dim> &grid,
@@ -178,12 +257,16 @@ namespace dcmpm
                         const ParticleStore<dim>  &particles,
                         const std::vector<double> &projection) const;
 
-    /// A copy: the parameters the simulator was given may be a temporary.
-    const HeatConductionParameters parameters;
+    HeatConductionParameters parameters;
     /// The simulator's choice of small nodes, applied to heat capacities.
-    const SmallNodeCriterion        small_nodes;
-    const MPI_Comm                  communicator;
-    const bool                      axisymmetric;
+    const SmallNodeCriterion *small_nodes  = nullptr;
+    MPI_Comm                  communicator = MPI_COMM_SELF;
+    bool                      axisymmetric = false;
+    /// `Simulation/Mechanics`.
+    bool mechanics = true;
+    /// The mesh and the bodies' densities (the run header's limit).
+    const BackgroundGrid<dim>      *grid = nullptr;
+    std::vector<double>             densities;
     std::vector<HeatBodyParameters> bodies;
     /// Per body, its specific heat c (for the linear fit's weights).
     std::vector<double> specific_heats;
@@ -195,15 +278,15 @@ namespace dcmpm
     std::vector<double>         max_conductivity;
     /// Per body, the source expression (null where it is zero).
     std::vector<std::unique_ptr<dealii::Function<dim, double>>> sources;
-    bool         has_sources = false;
-    unsigned int temperature_field;
-    unsigned int capacity_field;
-    unsigned int energy_field;
-    unsigned int stiffness_field;
-    unsigned int node_temperature_field;
-    unsigned int change_field;
-    unsigned int flow_field;
-    unsigned int ratio_field;
+    bool         has_sources            = false;
+    unsigned int temperature_field      = numbers::invalid_unsigned_int;
+    unsigned int capacity_field         = numbers::invalid_unsigned_int;
+    unsigned int energy_field           = numbers::invalid_unsigned_int;
+    unsigned int stiffness_field        = numbers::invalid_unsigned_int;
+    unsigned int node_temperature_field = numbers::invalid_unsigned_int;
+    unsigned int change_field           = numbers::invalid_unsigned_int;
+    unsigned int flow_field             = numbers::invalid_unsigned_int;
+    unsigned int ratio_field            = numbers::invalid_unsigned_int;
     /// With TemperatureGradient::updated: the particles' grad T and the
     /// C-weighted updated node temperatures it is computed from.
     unsigned int             gradient_field = numbers::invalid_unsigned_int;

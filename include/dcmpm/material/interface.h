@@ -194,6 +194,28 @@ namespace dcmpm
     template <int dim>
     std::vector<std::unique_ptr<Interface<dim>>>
     create_models(const Parameters &parameters);
+
+    /**
+     * The base of a model whose wave speed varies from particle to
+     * particle: max_signal_speed() and max_wave_speed() from
+     * `Model::particle_wave_speed(particles, p)` (c_p of particle p), the
+     * particle loop compiled with it inlined. Derive as `class MyModel :
+     * public ParticleWaveSpeeds<dim, MyModel<dim>>`; the members are
+     * defined in material/stress_update.h and instantiated in the model's
+     * file (`template class ParticleWaveSpeeds<dim, MyModel<dim>>`).
+     */
+    template <int dim, class Model>
+    class ParticleWaveSpeeds : public Interface<dim>
+    {
+    public:
+      double
+      max_signal_speed(const ParticleStore<dim> &particles,
+                       const unsigned int        body) const override;
+
+      double
+      max_wave_speed(const ParticleStore<dim> &particles,
+                     const unsigned int        body) const override;
+    };
   } // namespace Material
 } // namespace dcmpm
 

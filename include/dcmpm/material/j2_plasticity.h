@@ -141,7 +141,7 @@ namespace dcmpm
      * damage (with damage), out_of_plane_stress (1D, 2D).
      */
     template <int dim>
-    class J2Plasticity : public Interface<dim>
+    class J2Plasticity : public ParticleWaveSpeeds<dim, J2Plasticity<dim>>
     {
     public:
       static void
@@ -158,14 +158,6 @@ namespace dcmpm
       void
       initialize_particles(ParticleStore<dim> &particles,
                            const unsigned int  body) const override;
-
-      double
-      max_signal_speed(const ParticleStore<dim> &particles,
-                       const unsigned int        body) const override;
-
-      double
-      max_wave_speed(const ParticleStore<dim> &particles,
-                     const unsigned int        body) const override;
 
       double
       bulk_modulus() const override
@@ -200,6 +192,8 @@ namespace dcmpm
       J2Integrator integrator;
 
     private:
+      friend class ParticleWaveSpeeds<dim, J2Plasticity<dim>>;
+
       /// The dilatational wave speed of particle @p p at its current J.
       double
       particle_wave_speed(const ParticleStore<dim> &particles,

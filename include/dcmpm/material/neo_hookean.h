@@ -28,7 +28,7 @@ namespace dcmpm
      * give mu and lambda as in linear elasticity (the small-strain limit).
      */
     template <int dim>
-    class NeoHookean : public Interface<dim>
+    class NeoHookean : public ParticleWaveSpeeds<dim, NeoHookean<dim>>
     {
     public:
       /// rho^0.
@@ -48,14 +48,6 @@ namespace dcmpm
 
       void
       declare_particle_fields(ParticleStore<dim> &particles) override;
-
-      double
-      max_signal_speed(const ParticleStore<dim> &particles,
-                       const unsigned int        body) const override;
-
-      double
-      max_wave_speed(const ParticleStore<dim> &particles,
-                     const unsigned int        body) const override;
 
       double
       update_stresses(const StressUpdateData<dim> &data,
@@ -83,6 +75,8 @@ namespace dcmpm
       }
 
     private:
+      friend class ParticleWaveSpeeds<dim, NeoHookean<dim>>;
+
       /// The dilatational wave speed bound of particle @p p (from its F).
       double
       particle_wave_speed(const ParticleStore<dim> &particles,

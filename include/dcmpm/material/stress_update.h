@@ -2,6 +2,7 @@
 #define dcmpm_material_stress_update_h
 
 #include <dcmpm/grid/background_grid.h>
+#include <dcmpm/material/interface.h>
 #include <dcmpm/particles/particle_store.h>
 #include <dcmpm/transfer/node_fields.h>
 #include <dcmpm/transfer/transfer.h>
@@ -59,6 +60,38 @@ namespace dcmpm
                      wave_speed(p) +
                        (with_velocity ? particles.velocity[p].norm() : 0.0));
       return fastest;
+    }
+
+
+
+    template <int dim, class Model>
+    double
+    ParticleWaveSpeeds<dim, Model>::max_signal_speed(
+      const ParticleStore<dim> &particles,
+      const unsigned int        body) const
+    {
+      const Model &model = static_cast<const Model &>(*this);
+      return max_signal_speed_of(particles, body, [&](const unsigned int p) {
+        return model.particle_wave_speed(particles, p);
+      });
+    }
+
+
+
+    template <int dim, class Model>
+    double
+    ParticleWaveSpeeds<dim, Model>::max_wave_speed(
+      const ParticleStore<dim> &particles,
+      const unsigned int        body) const
+    {
+      const Model &model = static_cast<const Model &>(*this);
+      return max_signal_speed_of(
+        particles,
+        body,
+        [&](const unsigned int p) {
+          return model.particle_wave_speed(particles, p);
+        },
+        false);
     }
 
 

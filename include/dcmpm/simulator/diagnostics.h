@@ -154,10 +154,6 @@ namespace dcmpm
     /// conserves it (exactly for a linear oscillator, like leapfrog), while
     /// K + U - W at one instant oscillates about it by O(omega dt).
     double staggered_total_energy = 0;
-    /// Heat conduction: total heat sum_p m_p c_p T_p and the heat put in
-    /// through boundaries and sources since the start.
-    double total_heat    = 0;
-    double heat_supplied = 0;
     /// CG iterations of the step (consistent mass) and largest residual.
     unsigned int cg_iterations = 0;
     double       cg_residual   = 0;
@@ -177,8 +173,8 @@ namespace dcmpm
     serialize(Archive &archive, const unsigned int)
     {
       archive &smallest_mass_ratio &n_small_nodes &n_particles &dissipation
-        &cumulative_dissipation &staggered_total_energy &total_heat
-          &heat_supplied &cg_iterations &cg_residual &probe_displacement;
+        &cumulative_dissipation &staggered_total_energy &cg_iterations
+          &cg_residual &probe_displacement;
     }
   };
 
@@ -199,7 +195,6 @@ namespace dcmpm
             const bool                      probe,
             const MPI_Comm                  communicator        = MPI_COMM_SELF,
             const std::uint64_t             resume_at           = 0,
-            const bool                      heat                = false,
             const std::vector<std::string> &interaction_columns = {},
             const std::vector<std::string> &plugin_columns      = {});
 
@@ -219,8 +214,6 @@ namespace dcmpm
     std::ofstream out;
     bool          active;
     bool          probe;
-    /// Columns total_heat and heat_supplied (heat conduction on).
-    bool heat;
     /// Columns of the field interaction (StepRecord::interaction_values),
     /// before the probe's.
     unsigned int n_interaction_columns;

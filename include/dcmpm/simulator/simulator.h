@@ -9,7 +9,6 @@
 #include <dcmpm/dca/small_node_criterion.h>
 #include <dcmpm/fields/velocity_fields.h>
 #include <dcmpm/grid/background_grid.h>
-#include <dcmpm/heat/heat_conduction.h>
 #include <dcmpm/mass_matrix/interface.h>
 #include <dcmpm/material/interface.h>
 #include <dcmpm/output/output_writer.h>
@@ -58,10 +57,6 @@ namespace dcmpm
    *     3. compute_node_velocities(): mass matrix, u^n (12 or 13), BCs,
    *                                   body force
    *     4. update_lagrangian_velocities(): u^L = u^n + M^-1 dt f (9, 19), BCs
-   *     h. heat conduction (if on): the node temperature rate from the heat
-   *        capacities and thermal energies summed in step 1, with the DCA
-   *        on small capacities, and the particles' temperatures
-   *        (doc/heat_conduction.md)
    *     5. update_particles():       velocities (10), positions (11), D
    *     6. update_stresses():        from C u^L (28, 29), one call per body
    *     7. relocate_particles():     new cells, the leaving policy, migration
@@ -76,8 +71,11 @@ namespace dcmpm
    *    (manifest, CRC, rotation) are in source/output/checkpoint_directory.cc,
    * which does not know the simulator.
    *
-   * Step plugins (StepPlugins::Interface, e.g. the gas phase) join after
-   * steps 1, 4, 6 and 7 and adjust the stress update of step 6.
+   * Step plugins (StepPlugins::Interface: the gas phase, heat conduction)
+   * join in step 1 (their particle sums, then after the exchange), after
+   * step 4 (after u^L, and before G2P: heat conduction's node update and
+   * G2P), in and after step 6 and after steps 7 and 8; steps 2 to 6 run
+   * only with `Simulation/Mechanics = true`.
    *
    * Steps 2 and 3 only need the node masses of step 1, so the order between
    * them is free; the DCA comes first because the consistent mass matrix's
@@ -162,13 +160,6 @@ namespace dcmpm
       return nodes;
     }
 
-    /// Heat conduction, null unless 'Heat conduction/Enabled'.
-    const HeatConduction<dim> *
-    get_heat_conduction() const
-    {
-      return heat.get();
-    }
-
     /// The velocity fields: one, or one per body or group with a contact
     /// model ('Contact/Model').
     const VelocityFields<dim> &
@@ -199,12 +190,13 @@ namespace dcmpm
     }
 
     /**
-     * The value of the field interaction's history.csv column @p column
-     * (e.g. "rigid_force_y" or "n_contact_nodes" of a contact law) after
-     * the last step. Throws InputError if the run has no such column.
+     * The value of history.csv's column @p column of a contact law or a
+     * step plugin (e.g. "rigid_force_y", "n_contact_nodes", "total_heat")
+     * after the last step. Throws InputError if the run has no such
+     * column.
      */
     double
-    interaction_value(const std::string &column) const;
+    history_value(const std::string &column) const;
 
     /// The history record of the last step (D, CG statistics, probe).
     const StepRecord<dim> &
@@ -289,8 +281,6 @@ namespace dcmpm
     std::unique_ptr<VelocityFields<dim>> fields;
     /// What acts where fields meet (a contact law), null with one field.
     std::unique_ptr<FieldInteraction::Interface<dim>> interaction;
-    /// Heat conduction ('Heat conduction/Enabled' only).
-    std::unique_ptr<HeatConduction<dim>> heat;
     /// BoundaryConditions::constrained_components() of the current mesh
     /// partition (for the node time steps and the normals of contact).
     std::vector<unsigned char>                  constrained_components;
@@ -333,10 +323,6 @@ namespace dcmpm
     /// h_min / max_p (c_p + |u_p|) (infinite without mechanics).
     double
     mechanical_limit() const;
-
-    /// The bodies' densities (for the conduction limit).
-    std::vector<double>
-    body_densities() const;
 
     /// Send the particles that entered cells of other processes to their
     /// owners; returns whether any particle came or went.

@@ -3,6 +3,7 @@
 
 #include <dcmpm/boundaries/boundary_conditions.h>
 #include <dcmpm/dca/distribution_coefficients.h>
+#include <dcmpm/dca/small_node_criterion.h>
 #include <dcmpm/grid/background_grid.h>
 #include <dcmpm/material/interface.h>
 #include <dcmpm/particles/particle_store.h>
@@ -50,11 +51,13 @@ namespace dcmpm
       ParticleStore<dim>             &particles;
       NodeFields<dim>                &nodes;
       const DistributionCoefficients &coefficients;
+      /// Which nodes are small ('Algorithm'), for a plugin's own DCA.
+      const SmallNodeCriterion                                     &small_nodes;
       const std::vector<std::unique_ptr<Material::Interface<dim>>> &materials;
       const BoundaryConditions<dim> &boundary_conditions;
       /// The body force if it is constant in space and time, else null.
       const Tensor<1, dim> *constant_body_force;
-      /// Time at the start of the step.
+      /// Time at the start of the step (in check_stability(): at its end).
       double time;
       /// The step size (0 before the first step).
       double dt;
@@ -67,19 +70,29 @@ namespace dcmpm
     /**
      * The stages of Simulator::advance() a plugin joins; each default does
      * nothing. In the order the simulator calls them:
-     *  1. after_particles_to_grid(): node mass, momentum and internal force
+     *  1. add_particle_sums(): the velocity fields' P2G is done, the sums
+     *     of nodes shared with other processes are not yet added up: a
+     *     plugin adds its own particle sums to node fields it declared
+     *     with NodeFieldFlags::particle_sum (they are exchanged with the
+     *     mass);
+     *  2. after_particles_to_grid(): node mass, momentum and internal force
      *     are the particles' sums, before the DCA distributes the force (a
      *     plugin may add to the internal force here);
-     *  2. after_lagrangian_velocities(): u^n and u^L are final for the
+     *  3. after_lagrangian_velocities(): u^n and u^L are final for the
      *     mechanics (velocity conditions applied); a plugin may change
      *     u^L, and the simulator applies the velocity conditions again;
-     *  3. the stress update subtracts volumetric_rate_correction() (per
+     *  4. before_grid_to_particles(): after the node solves (without
+     *     mechanics, `Simulation/Mechanics = false`, in their place): a
+     *     plugin's own node update and G2P (heat conduction);
+     *  5. the stress update subtracts volumetric_rate_correction() (per
      *     node, interpolated to the particles) from the trace of the
      *     velocity gradient;
-     *  4. after_stress_update(): particle stresses and volumes are those of
+     *  6. after_stress_update(): particle stresses and volumes are those of
      *     the step's end, the particles have not moved to new cells yet;
-     *  5. end_of_step(): after relocation (the step is complete; output
-     *     and history read the state from here).
+     *  7. end_of_step(): after relocation (the step is complete; output
+     *     and history read the state from here);
+     *  8. check_stability(): after the stability monitor's check.
+     * Stages 3, 5 and 6 run only with mechanics.
      */
     template <int dim>
     class Interface
@@ -90,6 +103,15 @@ namespace dcmpm
       /// Read the entries of the plugin's subsection (entered).
       virtual void
       parse_parameters(dealii::ParameterHandler &prm) = 0;
+
+      /**
+       * Declare the plugin's particle fields (ParticleStore::declare_field)
+       * and node fields (NodeFields::declare_field): called once, before
+       * any particle exists or a checkpoint's particles are loaded (the
+       * mesh exists). Throws InputError for a value the plugin cannot use.
+       */
+      virtual void
+      declare_fields(StepState<dim> &state);
 
       /**
        * Check what the run asks against what the plugin supports and set
@@ -146,10 +168,16 @@ namespace dcmpm
       description() const = 0;
 
       virtual void
+      add_particle_sums(StepState<dim> &state);
+
+      virtual void
       after_particles_to_grid(StepState<dim> &state);
 
       virtual void
       after_lagrangian_velocities(StepState<dim> &state);
+
+      virtual void
+      before_grid_to_particles(StepState<dim> &state);
 
       /// Per node, or null for none (the default).
       virtual const std::vector<double> *
@@ -161,9 +189,34 @@ namespace dcmpm
       virtual void
       end_of_step(StepState<dim> &state);
 
-      /// The largest step the plugin allows (infinite by default).
+      /**
+       * Throw InstabilityError if the plugin's state blew up in the step
+       * that ended (@p step: the number of steps completed; state.time the
+       * time reached).
+       */
+      virtual void
+      check_stability(const StepState<dim> &state,
+                      const unsigned int    step) const;
+
+      /**
+       * The largest step the plugin allows, as it stands (infinite by
+       * default): a limit with its own Courant number.
+       */
       virtual double
       time_step_limit(const StepState<dim> &state) const;
+
+      /**
+       * A limit at Courant number 1 that `Simulation/CFL number` scales as
+       * it scales the mechanical limit (the conduction limit; infinite by
+       * default); Simulator::cfl_limit() is the smallest of them.
+       */
+      virtual double
+      cfl_limit(const StepState<dim> &state) const;
+
+      /// What the progress line adds (e.g. "  total heat = 1.5e3"; empty
+      /// by default).
+      virtual std::string
+      progress_text(const StepState<dim> &state) const;
 
       /**
        * An energy of the plugin's physics (e.g. a gas's P_0 times the
