@@ -159,8 +159,8 @@ namespace dcmpm
     double       cg_residual   = 0;
     /// Displacement of the probe particle, if there is one.
     Tensor<1, dim> probe_displacement;
-    /// The step plugins' history values (not in checkpoints: a run with
-    /// step plugins writes none).
+    /// The step plugins' history values, recomputed after every step from
+    /// the plugins' state (not part of a checkpoint).
     std::vector<double> plugin_values;
     /// The field interaction's history values (a contact law's: the nodes
     /// in contact, the force of the rigid bodies, ...). Values of one
