@@ -35,9 +35,10 @@ namespace dcmpm
       field_modulus.assign(fields.n_fields(), 0.0);
       // sum_p v_p S_i(x_p): the field's volume at the node.
       for (unsigned int k = 0; k < fields.n_fields(); ++k)
-        volume_field.push_back(fields.field(k).template declare_field<double>(
-          "volume",
-          NodeFieldFlags::particle_sum));
+        this->volume_field.push_back(
+          fields.field(k).template declare_field<double>(
+            "volume",
+            NodeFieldFlags::particle_sum));
     }
 
 
@@ -67,19 +68,9 @@ namespace dcmpm
                                                  particles,
                                                  wave_speed,
                                                  constrained);
-      constexpr unsigned int n_v = Transfer<dim>::nodes_per_cell;
       Assert(wave_speed.size() == body_density.size(), ExcInternalError());
       for (unsigned int k = 0; k < fields.n_fields(); ++k)
         {
-          double *const volume =
-            fields.field(k).template field<double>(volume_field[k]).data();
-          for (const unsigned int p : *fields.particles_of_field(k))
-            {
-              const auto   &cell_nodes = grid.cell_nodes(particles.cell[p]);
-              const double *N          = transfer.shape_values(p);
-              for (unsigned int v = 0; v < n_v; ++v)
-                volume[cell_nodes[v]] += N[v] * particles.volume[p];
-            }
           // The modulus rho c^2 of the field's stiffest body, with the
           // current wave speeds.
           field_modulus[k] = 0;
@@ -124,9 +115,11 @@ namespace dcmpm
             continue;
           NodeFields<dim> &f_k = fields.field(k);
           NodeFields<dim> &f_j = fields.field(j);
-          const double     v_k = f_k.template field<double>(volume_field[k])[i];
-          const double     v_j = f_j.template field<double>(volume_field[j])[i];
-          const double     overlap = (v_k + v_j) / node_volume[i] - 1;
+          const double     v_k =
+            f_k.template field<double>(this->volume_field[k])[i];
+          const double v_j =
+            f_j.template field<double>(this->volume_field[j])[i];
+          const double overlap = (v_k + v_j) / node_volume[i] - 1;
           if (!(overlap > 0))
             continue;
           const unsigned int rigid =

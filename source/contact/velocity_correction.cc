@@ -77,6 +77,12 @@ namespace dcmpm
             f.template field<Tensor<1, dim>>(gradient_field[k]);
           std::vector<Tensor<1, dim>> &moment =
             f.template field<Tensor<1, dim>>(moment_field[k]);
+          // The penalty's volumes, in the same pass over the cached shape
+          // values.
+          double *const volume =
+            volume_field.empty() ?
+              nullptr :
+              f.template field<double>(volume_field[k]).data();
           for (const unsigned int p : *fields.particles_of_field(k))
             {
               const auto   &cell_nodes = grid.cell_nodes(particles.cell[p]);
@@ -89,6 +95,9 @@ namespace dcmpm
                   gradient[cell_nodes[v]] += m * dN[v];
                   moment[cell_nodes[v]] += N[v] * mx;
                 }
+              if (volume != nullptr)
+                for (unsigned int v = 0; v < n_v; ++v)
+                  volume[cell_nodes[v]] += N[v] * particles.volume[p];
             }
         }
     }

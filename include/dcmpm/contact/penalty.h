@@ -37,7 +37,8 @@ namespace dcmpm
       bool
       needs_wave_speeds() const override;
 
-      /// Also the fields' volumes sum_p v_p S_i(x_p) and moduli.
+      /// Also the fields' moduli and the node volumes V_i (the fields'
+      /// volumes sum_p v_p S_i(x_p) are summed in the base's pass).
       void
       add_particle_sums(VelocityFields<dim>              &fields,
                         const BackgroundGrid<dim>        &grid,
@@ -59,8 +60,6 @@ namespace dcmpm
       std::vector<double> body_density;
       /// Per field: the largest rho c^2 of its bodies this step.
       std::vector<double> field_modulus;
-      /// Per field: the index of its node field "volume".
-      std::vector<unsigned int> volume_field;
       /// V_i = int S_i (2 pi r S_i axisymmetric), locally relevant nodes.
       std::vector<double> node_volume;
     };

@@ -40,7 +40,8 @@ namespace dcmpm
                  NodeFields<dim>     &total) override;
 
       /// The mass gradients sum_p m_p grad S_i(x_p) (the normals) and
-      /// moments sum_p m_p x_p S_i(x_p) (the separation test) per field.
+      /// moments sum_p m_p x_p S_i(x_p) (the separation test) per field;
+      /// in the same pass the volumes of volume_field, if declared.
       void
       add_particle_sums(VelocityFields<dim>              &fields,
                         const BackgroundGrid<dim>        &grid,
@@ -85,6 +86,9 @@ namespace dcmpm
       /// Per field: the indices of its node fields "mass_gradient",
       /// "mass_moment" and "corrected_velocity".
       std::vector<unsigned int> gradient_field, moment_field, corrected_field;
+      /// Per field: the index of its node field "volume", sum_p v_p
+      /// S_i(x_p) (declared by Penalty; empty: none).
+      std::vector<unsigned int> volume_field;
       /// The output field "contact" in the total.
       unsigned int output_contact = 0;
       /// Per node: the penalty force p_i A_i of this step (0: none), along
