@@ -243,6 +243,24 @@ namespace dcmpm
       unsigned int      line_number = 0;
       bool              has_more    = false;
     };
+
+    /**
+     * The centre of sub-cell @p k of the n^dim equal sub-cells of the
+     * reference cell (index k = k_0 + n k_1 + n^2 k_2): where a cell's k-th
+     * particle is seeded.
+     */
+    template <int dim>
+    Point<dim>
+    sub_cell_center(unsigned int k, const unsigned int n)
+    {
+      Point<dim> xi;
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          xi[d] = (k % n + 0.5) / n;
+          k /= n;
+        }
+      return xi;
+    }
   } // namespace
 
 
@@ -418,16 +436,8 @@ namespace dcmpm
                    ++c)
                 if (grid.is_locally_owned(c) && ++n_counted > 0)
                   for (unsigned int k = 0; k < n_sub; ++k)
-                    {
-                      Point<dim>   xi;
-                      unsigned int rest = k;
-                      for (unsigned int d = 0; d < dim; ++d)
-                        {
-                          xi[d] = (rest % n + 0.5) / n;
-                          rest /= n;
-                        }
-                      count += inside(grid.map_to_real(c, xi));
-                    }
+                    count +=
+                      inside(grid.map_to_real(c, sub_cell_center<dim>(k, n)));
               // Stopped early: the whole request, extrapolated from the
               // cells counted.
               if (count > limit)
@@ -443,14 +453,8 @@ namespace dcmpm
               if (grid.is_locally_owned(c))
                 for (unsigned int k = 0; k < n_sub; ++k)
                   {
-                    Point<dim>   xi;
-                    unsigned int rest = k;
-                    for (unsigned int d = 0; d < dim; ++d)
-                      {
-                        xi[d] = (rest % n + 0.5) / n;
-                        rest /= n;
-                      }
-                    const Point<dim> x = grid.map_to_real(c, xi);
+                    const Point<dim> xi = sub_cell_center<dim>(k, n);
+                    const Point<dim> x  = grid.map_to_real(c, xi);
                     if (!inside(x))
                       continue;
                     const double jacobian =

@@ -3,15 +3,11 @@
 #include <dcmpm/base/parameters.h>
 #include <dcmpm/boundaries/boundary_conditions.h>
 #include <dcmpm/grid/background_grid.h>
+#include <dcmpm/grid/boundary_faces.h>
 
 #include <deal.II/base/patterns.h>
-#include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/utilities.h>
 
-#include <deal.II/dofs/dof_handler.h>
-#include <deal.II/fe/fe_q.h>
-#include <deal.II/fe/fe_values.h>
-#include <deal.II/fe/mapping_q1.h>
 #include <deal.II/grid/tria.h>
 
 #include <algorithm>
@@ -44,57 +40,36 @@ namespace dcmpm
                            list.str() + ").");
         }
 
-    const DoFHandler<dim> &dof_handler = grid.get_dof_handler();
-    MappingQ1<dim>         mapping;
-    FEFaceValues<dim>      face_values(mapping,
-                                  dof_handler.get_fe(),
-                                  QGauss<dim - 1>(1),
-                                  update_normal_vectors);
-
-    std::vector<bool> is_fixed(grid.n_nodes());
+    BoundaryFaces<dim> boundary(grid);
+    std::vector<bool>  is_fixed(grid.n_nodes());
     std::map<unsigned int, std::vector<Tensor<1, dim>>> node_normals;
 
     // Owned and ghost cells: the conditions must hold at every node this
     // process computes a velocity for.
-    for (const auto &cell : dof_handler.active_cell_iterators())
+    for (const BoundaryFace<dim> &face : boundary.faces())
       {
-        if (cell->is_artificial() || !cell->at_boundary())
+        const auto condition = parameters.conditions.find(face.boundary_id);
+        if (condition == parameters.conditions.end() ||
+            condition->second == BoundaryType::free)
           continue;
-        const auto &cell_nodes = grid.cell_nodes(cell->active_cell_index());
-        for (const unsigned int f : cell->face_indices())
+        boundary.reinit(face);
+        Tensor<1, dim> normal = boundary.normal_vector(0);
+        if (condition->second == BoundaryType::axis)
           {
-            if (!cell->face(f)->at_boundary())
-              continue;
-            const auto condition =
-              parameters.conditions.find(cell->face(f)->boundary_id());
-            if (condition == parameters.conditions.end() ||
-                condition->second == BoundaryType::free)
-              continue;
-            face_values.reinit(cell, f);
-            Tensor<1, dim> normal = face_values.normal_vector(0);
-            if (condition->second == BoundaryType::axis)
-              {
-                DCMPM_CHECK_INPUT(std::abs(cell->face(f)->center()[0]) <=
-                                    1e-8 * cell->diameter(),
-                                  "Boundary id "
-                                    << condition->first
-                                    << " is 'axis' but has a face at x = "
-                                    << cell->face(f)->center()[0]
-                                    << ", not on the axis r = x = 0.");
-                // Exactly radial, whatever the face's round-off.
-                normal    = Tensor<1, dim>();
-                normal[0] = 1;
-              }
-            for (const unsigned int v : cell->face(f)->vertex_indices())
-              {
-                const unsigned int node =
-                  cell_nodes[GeometryInfo<dim>::face_to_cell_vertices(f, v)];
-                if (condition->second == BoundaryType::fixed)
-                  is_fixed[node] = true;
-                else
-                  node_normals[node].push_back(normal);
-              }
+            DCMPM_CHECK_INPUT(
+              std::abs(face.center[0]) <= 1e-8 * face.cell_diameter,
+              "Boundary id "
+                << condition->first << " is 'axis' but has a face at x = "
+                << face.center[0] << ", not on the axis r = x = 0.");
+            // Exactly radial, whatever the face's round-off.
+            normal    = Tensor<1, dim>();
+            normal[0] = 1;
           }
+        for (const unsigned int node : face.nodes)
+          if (condition->second == BoundaryType::fixed)
+            is_fixed[node] = true;
+          else
+            node_normals[node].push_back(normal);
       }
 
     for (unsigned int i = 0; i < grid.n_nodes(); ++i)

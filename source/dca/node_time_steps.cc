@@ -71,11 +71,10 @@ namespace dcmpm
     const unsigned int *const cell = particles.cell.data();
     const unsigned int *const body = particles.body.data();
     const double *const       mass = particles.mass.data();
-    const unsigned int        n_particles =
-      subset != nullptr ? subset->size() : particles.size();
-    for (unsigned int k = 0; k < n_particles; ++k)
+    const ParticleSelection   selected(subset, particles.size());
+    for (unsigned int k = 0; k < selected.size(); ++k)
       {
-        const unsigned int p = subset != nullptr ? (*subset)[k] : k;
+        const unsigned int p = selected[k];
         const double       c = wave_speed[body[p]];
         add_planar_particle_stiffness<dim>(transfer.shape_gradients(p),
                                            grid.cell_nodes(cell[p]),

@@ -2,6 +2,7 @@
 #include <dcmpm/base/expressions.h>
 #include <dcmpm/base/parameter_visitor.h>
 #include <dcmpm/grid/background_grid.h>
+#include <dcmpm/grid/boundary_faces.h>
 #include <dcmpm/heat/heat_conduction.h>
 #include <dcmpm/heat/temperature_fit.h>
 #include <dcmpm/particles/particle_store.h>
@@ -13,13 +14,8 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/patterns.h>
-#include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/utilities.h>
-
-#include <deal.II/dofs/dof_handler.h>
-#include <deal.II/fe/fe_values.h>
-#include <deal.II/fe/mapping_q1.h>
 
 #include <algorithm>
 #include <cmath>
@@ -73,49 +69,32 @@ namespace dcmpm
     flux_load.assign(grid.n_nodes(), 0.0);
     has_flux = !parameters.heat_flux.empty();
 
-    const DoFHandler<dim> &dof_handler = grid.get_dof_handler();
-    MappingQ1<dim>         mapping;
-    FEFaceValues<dim>      face_values(mapping,
-                                  dof_handler.get_fe(),
-                                  QGauss<dim - 1>(2),
-                                  update_values | update_JxW_values |
-                                    update_quadrature_points);
-    std::vector<double>    fixed_value(grid.n_nodes(),
+    BoundaryFaces<dim>  boundary(grid, 2);
+    std::vector<double> fixed_value(grid.n_nodes(),
                                     std::numeric_limits<double>::quiet_NaN());
-    for (const auto &cell : dof_handler.active_cell_iterators())
+    for (const BoundaryFace<dim> &face : boundary.faces())
       {
-        if (cell->is_artificial() || !cell->at_boundary())
+        const auto fixed = parameters.fixed_temperature.find(face.boundary_id);
+        if (fixed != parameters.fixed_temperature.end())
+          for (const unsigned int node : face.nodes)
+            fixed_value[node] = fixed->second;
+        const auto flux = parameters.heat_flux.find(face.boundary_id);
+        // The loads of owned cells only: the exchange of the heat flow adds
+        // them up.
+        if (flux == parameters.heat_flux.end() || !face.locally_owned)
           continue;
-        const auto &cell_nodes = grid.cell_nodes(cell->active_cell_index());
-        for (const unsigned int f : cell->face_indices())
+        boundary.reinit(face);
+        const auto &cell_nodes = grid.cell_nodes(face.cell);
+        for (unsigned int q = 0; q < boundary.n_quadrature_points(); ++q)
           {
-            if (!cell->face(f)->at_boundary())
-              continue;
-            const types::boundary_id id = cell->face(f)->boundary_id();
-            const auto fixed            = parameters.fixed_temperature.find(id);
-            if (fixed != parameters.fixed_temperature.end())
-              for (unsigned int v = 0; v < GeometryInfo<dim>::vertices_per_face;
-                   ++v)
-                fixed_value
-                  [cell_nodes[GeometryInfo<dim>::face_to_cell_vertices(f, v)]] =
-                    fixed->second;
-            const auto flux = parameters.heat_flux.find(id);
-            // The loads of owned cells only: the exchange of the heat flow
-            // adds them up.
-            if (flux == parameters.heat_flux.end() || !cell->is_locally_owned())
-              continue;
-            face_values.reinit(cell, f);
-            for (unsigned int q = 0; q < face_values.n_quadrature_points; ++q)
-              {
-                const double weight =
-                  face_values.JxW(q) *
-                  (axisymmetric ?
-                     2 * numbers::PI * face_values.quadrature_point(q)[0] :
-                     1.0);
-                for (unsigned int i = 0; i < cell_nodes.size(); ++i)
-                  flux_load[cell_nodes[i]] +=
-                    flux->second * face_values.shape_value(i, q) * weight;
-              }
+            const double weight =
+              boundary.JxW(q) *
+              (axisymmetric ?
+                 2 * numbers::PI * boundary.quadrature_point(q)[0] :
+                 1.0);
+            for (unsigned int i = 0; i < cell_nodes.size(); ++i)
+              flux_load[cell_nodes[i]] +=
+                flux->second * boundary.shape_value(i, q) * weight;
           }
       }
     for (unsigned int i = 0; i < grid.n_nodes(); ++i)
@@ -218,11 +197,10 @@ namespace dcmpm
       particles.template field<double>(temperature_field);
     for (unsigned int p = 0; p < particles.size(); ++p)
       {
-        const auto   &cell_nodes   = grid.cell_nodes(particles.cell[p]);
-        const double *N            = transfer.shape_values(p);
-        double        interpolated = 0;
-        for (unsigned int v = 0; v < n_v; ++v)
-          interpolated += projection[cell_nodes[v]] * N[v];
+        const auto   &cell_nodes = grid.cell_nodes(particles.cell[p]);
+        const double *N          = transfer.shape_values(p);
+        const double  interpolated =
+          transfer.interpolate(p, cell_nodes, projection);
         const double w =
           particles.mass[p] * bodies[particles.body[p]].specific_heat;
         for (unsigned int v = 0; v < n_v; ++v)
@@ -436,14 +414,7 @@ namespace dcmpm
     std::vector<double>       &T =
       particles.template field<double>(temperature_field);
     for (unsigned int p = 0; p < particles.size(); ++p)
-      {
-        const auto   &cell_nodes = grid.cell_nodes(particles.cell[p]);
-        const double *N          = transfer.shape_values(p);
-        double        change     = 0;
-        for (unsigned int v = 0; v < n_v; ++v)
-          change += dT[cell_nodes[v]] * N[v];
-        T[p] += change;
-      }
+      T[p] += transfer.interpolate(p, grid.cell_nodes(particles.cell[p]), dT);
     if (gradient_field == numbers::invalid_unsigned_int)
       return;
     const std::vector<double> &updated =

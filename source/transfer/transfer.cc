@@ -65,11 +65,10 @@ namespace dcmpm
     const double *const         N_all           = values.data();
     const Tensor<1, dim> *const dN_all          = gradients.data();
     const unsigned int *const   body            = particles.body.data();
-    const unsigned int          n_particles =
-      subset != nullptr ? subset->size() : particles.size();
-    for (unsigned int k = 0; k < n_particles; ++k)
+    const ParticleSelection     selected(subset, particles.size());
+    for (unsigned int k = 0; k < selected.size(); ++k)
       {
-        const unsigned int    p          = subset != nullptr ? (*subset)[k] : k;
+        const unsigned int    p          = selected[k];
         const auto           &cell_nodes = grid.cell_nodes(cell[p]);
         const double         *N          = N_all + p * nodes_per_cell;
         const Tensor<1, dim> *dN         = dN_all + p * nodes_per_cell;
@@ -128,11 +127,10 @@ namespace dcmpm
     Point<dim> *const           position     = particles.position.data();
     const double *const         N_all        = values.data();
     double                      change_squared = 0, old_times_new = 0;
-    const unsigned int          n_particles =
-      subset != nullptr ? subset->size() : particles.size();
-    for (unsigned int k = 0; k < n_particles; ++k)
+    const ParticleSelection     selected(subset, particles.size());
+    for (unsigned int k = 0; k < selected.size(); ++k)
       {
-        const unsigned int p          = subset != nullptr ? (*subset)[k] : k;
+        const unsigned int p          = selected[k];
         const auto        &cell_nodes = grid.cell_nodes(cell[p]);
         const double      *N          = N_all + p * nodes_per_cell;
         // On the components: GCC's code for the Tensor expressions here

@@ -176,6 +176,42 @@ namespace dcmpm
   };
 
 
+
+  /**
+   * The particles a loop visits: all @p n_all particles of the store, or the
+   * indices in @p subset (one velocity field's particles) where it is not
+   * nullptr. Index it as the loop counts, k = 0 ... size() - 1.
+   */
+  class ParticleSelection
+  {
+  public:
+    ParticleSelection(const std::vector<unsigned int> *subset,
+                      const unsigned int               n_all)
+      : subset(subset)
+      , n(subset != nullptr ? subset->size() : n_all)
+    {}
+
+    /// The number of particles visited.
+    unsigned int
+    size() const
+    {
+      return n;
+    }
+
+    /// The index in the store of the @p k-th particle visited.
+    unsigned int
+    operator[](const unsigned int k) const
+    {
+      return subset != nullptr ? (*subset)[k] : k;
+    }
+
+  private:
+    const std::vector<unsigned int> *subset;
+    unsigned int                     n;
+  };
+
+
+
   /**
    * dcmpm's particle handler: the material points as a structure of arrays,
    * kept sorted by cell so that the particles of a cell are contiguous and

@@ -99,6 +99,23 @@ namespace dcmpm
       return &values[p * nodes_per_cell];
     }
 
+    /**
+     * The value at particle @p p of the node field @p f: sum_i S_i(x_p) f_i
+     * over the nodes @p cell_nodes of the particle's cell.
+     */
+    template <typename CellNodes>
+    double
+    interpolate(const unsigned int         p,
+                const CellNodes           &cell_nodes,
+                const std::vector<double> &f) const
+    {
+      const double *N     = shape_values(p);
+      double        value = 0;
+      for (unsigned int v = 0; v < nodes_per_cell; ++v)
+        value += f[cell_nodes[v]] * N[v];
+      return value;
+    }
+
     /// grad S_i(x_p) for particle @p p (nodes_per_cell values).
     const Tensor<1, dim> *
     shape_gradients(const unsigned int p) const
