@@ -182,12 +182,13 @@ namespace dcmpm
   {
     TimerOutput::Scope t(*timer, "3 mass solve: node velocities");
     // External force m_i b(x_i, t) of the total (each field gets its
-    // share): stays at its node (not distributed).
+    // share): stays at its node (not distributed). Added to the loads the
+    // step plugins put there after P2G (tractions).
     if (body_force_is_constant)
       {
         if (constant_body_force.norm() > 0)
           for (unsigned int i = 0; i < grid.n_nodes(); ++i)
-            nodes.external_force[i] = nodes.mass[i] * constant_body_force;
+            nodes.external_force[i] += nodes.mass[i] * constant_body_force;
       }
     else
       {
@@ -198,7 +199,7 @@ namespace dcmpm
             {
               body_force->vector_value(grid.node_position(i), b);
               for (unsigned int d = 0; d < dim; ++d)
-                nodes.external_force[i][d] = nodes.mass[i] * b[d];
+                nodes.external_force[i][d] += nodes.mass[i] * b[d];
             }
       }
     for (unsigned int k = 0; k < fields->n_fields(); ++k)

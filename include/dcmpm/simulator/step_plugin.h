@@ -77,7 +77,9 @@ namespace dcmpm
      *     mass);
      *  2. after_particles_to_grid(): node mass, momentum and internal force
      *     are the particles' sums, before the DCA distributes the force (a
-     *     plugin may add to the internal force here);
+     *     plugin may add to the internal force here, which the DCA then
+     *     distributes, or to the external force, a load that stays at its
+     *     node, to which the body force is added);
      *  3. after_lagrangian_velocities(): u^n and u^L are final for the
      *     mechanics (velocity conditions applied); a plugin may change
      *     u^L, and the simulator applies the velocity conditions again;
