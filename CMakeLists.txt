@@ -10,6 +10,16 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Debug CACHE STRING "Debug or Release" FORCE)
 endif()
 
+# Debug builds keep deal.II's flags (every Assert, DEBUG defined) but
+# optimize with -Og instead of its -O0: GCC's level for debugging, with the
+# variables and the line numbers intact, at which the particle loops and
+# deal.II's inline Tensor code run several times faster, which is most of
+# the test suite's time. -DDCMPM_DEBUG_OPTIMIZATION=-O0 for deal.II's own.
+set(DCMPM_DEBUG_OPTIMIZATION "-Og" CACHE STRING
+  "Optimization of Debug builds (replaces deal.II's -O0)")
+string(REPLACE "-O0" "${DCMPM_DEBUG_OPTIMIZATION}" DEAL_II_CXX_FLAGS_DEBUG
+  "${DEAL_II_CXX_FLAGS_DEBUG}")
+
 # AddressSanitizer and UndefinedBehaviorSanitizer for everything built here
 # (library, executable, tests); deal.II itself stays uninstrumented. .ci/run
 # runs the unit tests in such a build.
