@@ -173,22 +173,6 @@ namespace dcmpm
 
 
     template <int dim>
-    void
-    ParticleTraction<dim>::save_checkpoint(const StepPlugins::StepState<dim> &,
-                                           const std::string &) const
-    {}
-
-
-
-    template <int dim>
-    void
-    ParticleTraction<dim>::load_checkpoint(StepPlugins::StepState<dim> &,
-                                           const std::string &)
-    {}
-
-
-
-    template <int dim>
     std::string
     ParticleTraction<dim>::description() const
     {

@@ -2,6 +2,7 @@
 #include <dcmpm/base/expressions.h>
 #include <dcmpm/base/parameters.h>
 #include <dcmpm/grid/boundary_faces.h>
+#include <dcmpm/loads/boundary_ids.h>
 #include <dcmpm/loads/prescribed_velocity.h>
 #include <dcmpm/particles/particle_store.h>
 #include <dcmpm/transfer/transfer.h>
@@ -35,11 +36,9 @@ namespace dcmpm
     void
     PrescribedVelocity<dim>::declare_parameters(dealii::ParameterHandler &prm)
     {
-      prm.declare_entry("Boundary ids",
-                        "",
-                        Patterns::List(Patterns::Integer(0, 255)),
-                        "The boundary ids whose faces' nodes move with the "
-                        "prescribed velocity, e.g. '3'.");
+      declare_boundary_ids(prm,
+                           "The boundary ids whose faces' nodes move with the "
+                           "prescribed velocity, e.g. '3'.");
       prm.declare_entry(
         "Velocity",
         "0; 0; 0",
@@ -65,13 +64,7 @@ namespace dcmpm
     void
     PrescribedVelocity<dim>::parse_parameters(dealii::ParameterHandler &prm)
     {
-      boundary_ids.clear();
-      for (const std::string &id :
-           Utilities::split_string_list(prm.get("Boundary ids")))
-        boundary_ids.push_back(Utilities::string_to_int(id));
-      DCMPM_CHECK_INPUT(!boundary_ids.empty(),
-                        "Prescribed velocity/Boundary ids is empty: name the "
-                        "boundary ids whose nodes move.");
+      boundary_ids = read_boundary_ids(prm, "Prescribed velocity");
       components.clear();
       for (const std::string &c :
            Utilities::split_string_list(prm.get("Components")))
@@ -121,22 +114,11 @@ namespace dcmpm
                         "Prescribed velocity with Contact/Model (a velocity "
                         "field per body) is not available: it would act on "
                         "the centre-of-mass velocity only.");
-      const std::vector<types::boundary_id> ids =
-        state.grid.get_triangulation().get_boundary_ids();
-      for (const unsigned int id : boundary_ids)
-        {
-          DCMPM_CHECK_INPUT(std::find(ids.begin(), ids.end(), id) != ids.end(),
-                            "Prescribed velocity/Boundary ids: boundary id "
-                              << id << " does not occur on the mesh.");
-          const auto condition = parameters.boundary.conditions.find(id);
-          DCMPM_CHECK_INPUT(condition == parameters.boundary.conditions.end() ||
-                              condition->second == BoundaryType::free,
-                            "Boundary id "
-                              << id
-                              << " has a prescribed velocity and a "
-                                 "condition in 'Boundary conditions/Velocity "
-                                 "conditions': give it one of them.");
-        }
+      check_boundary_ids(state.grid,
+                         parameters,
+                         boundary_ids,
+                         "Prescribed velocity",
+                         "has a prescribed velocity");
       find_nodes(state);
     }
 
@@ -147,12 +129,10 @@ namespace dcmpm
     PrescribedVelocity<dim>::find_nodes(
       const StepPlugins::StepState<dim> &state)
     {
-      std::vector<bool> on_boundary(state.grid.n_nodes(), false);
-      for (const BoundaryFace<dim> &face :
-           BoundaryFaces<dim>(state.grid).faces())
-        if (std::find(boundary_ids.begin(),
-                      boundary_ids.end(),
-                      face.boundary_id) != boundary_ids.end())
+      std::vector<bool>        on_boundary(state.grid.n_nodes(), false);
+      const BoundaryFaces<dim> faces(state.grid);
+      for (const BoundaryFace<dim> &face : faces.faces())
+        if (contains(boundary_ids, face.boundary_id))
           for (const unsigned int i : face.nodes)
             on_boundary[i] = true;
       nodes.clear();
@@ -172,23 +152,6 @@ namespace dcmpm
 
     template <int dim>
     void
-    PrescribedVelocity<dim>::save_checkpoint(
-      const StepPlugins::StepState<dim> &,
-      const std::string &) const
-    {}
-
-
-
-    template <int dim>
-    void
-    PrescribedVelocity<dim>::load_checkpoint(StepPlugins::StepState<dim> &,
-                                             const std::string &)
-    {}
-
-
-
-    template <int dim>
-    void
     PrescribedVelocity<dim>::after_repartition(
       StepPlugins::StepState<dim> &state)
     {
@@ -201,9 +164,7 @@ namespace dcmpm
     std::string
     PrescribedVelocity<dim>::description() const
     {
-      std::string ids;
-      for (const unsigned int id : boundary_ids)
-        ids += (ids.empty() ? "" : ", ") + std::to_string(id);
+      const std::string ids = format_boundary_ids(boundary_ids);
       return "prescribed velocity v = (" + velocity + ") on boundary ids " +
              ids;
     }

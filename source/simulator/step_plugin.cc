@@ -134,6 +134,21 @@ namespace dcmpm
 
     template <int dim>
     void
+    Interface<dim>::save_checkpoint(const StepState<dim> &,
+                                    const std::string &) const
+    {}
+
+
+
+    template <int dim>
+    void
+    Interface<dim>::load_checkpoint(StepState<dim> &, const std::string &)
+    {}
+
+
+
+    template <int dim>
+    void
     Interface<dim>::after_repartition(StepState<dim> &)
     {}
 

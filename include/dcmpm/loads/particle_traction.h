@@ -64,14 +64,6 @@ namespace dcmpm
       initialize(StepPlugins::StepState<dim> &state,
                  const bool                   resumed) override;
 
-      /// Nothing to write: the areas are a particle field.
-      void
-      save_checkpoint(const StepPlugins::StepState<dim> &state,
-                      const std::string &directory) const override;
-
-      void
-      load_checkpoint(StepPlugins::StepState<dim> &state,
-                      const std::string           &directory) override;
 
       std::string
       description() const override;

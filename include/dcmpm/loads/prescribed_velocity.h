@@ -56,15 +56,6 @@ namespace dcmpm
       initialize(StepPlugins::StepState<dim> &state,
                  const bool                   resumed) override;
 
-      /// Nothing to write: the work of the reaction so far is part of W,
-      /// which the simulator keeps.
-      void
-      save_checkpoint(const StepPlugins::StepState<dim> &state,
-                      const std::string &directory) const override;
-
-      void
-      load_checkpoint(StepPlugins::StepState<dim> &state,
-                      const std::string           &directory) override;
 
       /// The node numbering changed: the boundary's nodes again.
       void

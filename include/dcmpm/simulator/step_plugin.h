@@ -127,18 +127,20 @@ namespace dcmpm
        * Write the plugin's state (what the particles and the mesh do not
        * hold) into the checkpoint directory @p directory, as files of its
        * own (the manifest then covers them); called on every process.
-       * Throw InputError if the plugin cannot.
+       * Throw InputError if the plugin cannot. The default writes nothing:
+       * a plugin whose state is all in particle and mesh fields.
        */
       virtual void
       save_checkpoint(const StepState<dim> &state,
-                      const std::string    &directory) const = 0;
+                      const std::string    &directory) const;
 
       /**
        * Read what save_checkpoint() wrote, after initialize(state, true);
-       * the number of processes may differ from the saving run's.
+       * the number of processes may differ from the saving run's. The
+       * default reads nothing.
        */
       virtual void
-      load_checkpoint(StepState<dim> &state, const std::string &directory) = 0;
+      load_checkpoint(StepState<dim> &state, const std::string &directory);
 
       /**
        * Bytes of node state the plugin keeps per cell through a
