@@ -1,6 +1,5 @@
 #include <dcmpm/base/exceptions.h>
 #include <dcmpm/base/parameters.h>
-#include <dcmpm/grid/boundary_faces.h>
 #include <dcmpm/loads/absorbing_boundary.h>
 #include <dcmpm/loads/boundary_ids.h>
 
@@ -13,7 +12,7 @@
 
 #include <algorithm>
 #include <limits>
-#include <map>
+#include <utility>
 
 namespace dcmpm
 {
@@ -100,43 +99,11 @@ namespace dcmpm
     void
     AbsorbingBoundary<dim>::find_nodes(const StepPlugins::StepState<dim> &state)
     {
-      // Owned and ghost faces: every node of an owned cell sees all the
-      // faces around it.
-      BoundaryFaces<dim> faces(state.grid, 2);
-      std::map<unsigned int, std::pair<double, Tensor<1, dim>>> sums;
-      for (const BoundaryFace<dim> &face : faces.faces())
-        if (contains(boundary_ids, face.boundary_id))
-          {
-            faces.reinit(face);
-            const auto &cell_nodes = state.grid.cell_nodes(face.cell);
-            for (unsigned int q = 0; q < faces.n_quadrature_points(); ++q)
-              {
-                const double weight =
-                  faces.JxW(q) *
-                  (axisymmetric ?
-                     2 * numbers::PI * faces.quadrature_point(q)[0] :
-                     1.0);
-                for (unsigned int i = 0; i < cell_nodes.size(); ++i)
-                  {
-                    const double w = faces.shape_value(i, q) * weight;
-                    if (w == 0)
-                      continue;
-                    auto &sum = sums[cell_nodes[i]];
-                    sum.first += w;
-                    sum.second += w * faces.normal_vector(q);
-                  }
-              }
-          }
-      nodes.clear();
-      areas.clear();
-      normals.clear();
-      for (const auto &[node, sum] : sums)
-        if (sum.first > 0)
-          {
-            nodes.push_back(node);
-            areas.push_back(sum.first);
-            normals.push_back(sum.second / sum.second.norm());
-          }
+      BoundaryNodes<dim> boundary =
+        boundary_nodes(state.grid, boundary_ids, axisymmetric);
+      nodes   = std::move(boundary.nodes);
+      areas   = std::move(boundary.areas);
+      normals = std::move(boundary.normals);
     }
 
 

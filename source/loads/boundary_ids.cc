@@ -1,6 +1,7 @@
 #include <dcmpm/base/exceptions.h>
 #include <dcmpm/base/parameters.h>
 #include <dcmpm/grid/background_grid.h>
+#include <dcmpm/grid/boundary_faces.h>
 #include <dcmpm/loads/boundary_ids.h>
 
 #include <deal.II/base/parameter_handler.h>
@@ -8,6 +9,8 @@
 #include <deal.II/base/utilities.h>
 
 #include <deal.II/grid/tria.h>
+
+#include <map>
 
 namespace dcmpm
 {
@@ -83,6 +86,50 @@ namespace dcmpm
 
 
 
+    template <int dim>
+    BoundaryNodes<dim>
+    boundary_nodes(const BackgroundGrid<dim>       &grid,
+                   const std::vector<unsigned int> &ids,
+                   const bool                       axisymmetric)
+    {
+      BoundaryFaces<dim> faces(grid, 2);
+      std::map<unsigned int, std::pair<double, dealii::Tensor<1, dim>>> sums;
+      for (const BoundaryFace<dim> &face : faces.faces())
+        if (contains(ids, face.boundary_id))
+          {
+            faces.reinit(face);
+            const auto &cell_nodes = grid.cell_nodes(face.cell);
+            for (unsigned int q = 0; q < faces.n_quadrature_points(); ++q)
+              {
+                const double weight =
+                  faces.JxW(q) *
+                  (axisymmetric ?
+                     2 * dealii::numbers::PI * faces.quadrature_point(q)[0] :
+                     1.0);
+                for (unsigned int i = 0; i < cell_nodes.size(); ++i)
+                  {
+                    const double w = faces.shape_value(i, q) * weight;
+                    if (w == 0)
+                      continue;
+                    auto &sum = sums[cell_nodes[i]];
+                    sum.first += w;
+                    sum.second += w * faces.normal_vector(q);
+                  }
+              }
+          }
+      BoundaryNodes<dim> result;
+      for (const auto &[node, sum] : sums)
+        if (sum.first > 0)
+          {
+            result.nodes.push_back(node);
+            result.areas.push_back(sum.first);
+            result.normals.push_back(sum.second / sum.second.norm());
+          }
+      return result;
+    }
+
+
+
     template void
     check_boundary_ids<1>(const BackgroundGrid<1> &,
                           const Parameters &,
@@ -101,5 +148,17 @@ namespace dcmpm
                           const std::vector<unsigned int> &,
                           const std::string &,
                           const std::string &);
+    template BoundaryNodes<1>
+    boundary_nodes<1>(const BackgroundGrid<1> &,
+                      const std::vector<unsigned int> &,
+                      const bool);
+    template BoundaryNodes<2>
+    boundary_nodes<2>(const BackgroundGrid<2> &,
+                      const std::vector<unsigned int> &,
+                      const bool);
+    template BoundaryNodes<3>
+    boundary_nodes<3>(const BackgroundGrid<3> &,
+                      const std::vector<unsigned int> &,
+                      const bool);
   } // namespace Loads
 } // namespace dcmpm

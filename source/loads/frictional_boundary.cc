@@ -1,6 +1,5 @@
 #include <dcmpm/base/exceptions.h>
 #include <dcmpm/base/parameters.h>
-#include <dcmpm/grid/boundary_faces.h>
 #include <dcmpm/loads/boundary_ids.h>
 #include <dcmpm/loads/frictional_boundary.h>
 
@@ -12,7 +11,7 @@
 #include <deal.II/grid/tria.h>
 
 #include <algorithm>
-#include <map>
+#include <utility>
 
 namespace dcmpm
 {
@@ -76,24 +75,10 @@ namespace dcmpm
     FrictionalBoundary<dim>::find_nodes(
       const StepPlugins::StepState<dim> &state)
     {
-      // The normal at a node: the sum of its faces' normals (a flat wall:
-      // the wall's; a corner: the bisector).
-      BoundaryFaces<dim>                     faces(state.grid);
-      std::map<unsigned int, Tensor<1, dim>> sums;
-      for (const BoundaryFace<dim> &face : faces.faces())
-        if (contains(boundary_ids, face.boundary_id))
-          {
-            faces.reinit(face);
-            for (const unsigned int i : face.nodes)
-              sums[i] += faces.normal_vector(0);
-          }
-      nodes.clear();
-      normals.clear();
-      for (const auto &[node, sum] : sums)
-        {
-          nodes.push_back(node);
-          normals.push_back(sum / sum.norm());
-        }
+      BoundaryNodes<dim> boundary =
+        boundary_nodes(state.grid, boundary_ids, false);
+      nodes   = std::move(boundary.nodes);
+      normals = std::move(boundary.normals);
     }
 
 

@@ -1,7 +1,6 @@
 #include <dcmpm/base/exceptions.h>
 #include <dcmpm/base/expressions.h>
 #include <dcmpm/base/parameters.h>
-#include <dcmpm/grid/boundary_faces.h>
 #include <dcmpm/loads/boundary_ids.h>
 #include <dcmpm/loads/prescribed_velocity.h>
 #include <dcmpm/particles/particle_store.h>
@@ -17,6 +16,7 @@
 #include <deal.II/lac/vector.h>
 
 #include <algorithm>
+#include <utility>
 
 namespace dcmpm
 {
@@ -129,20 +129,10 @@ namespace dcmpm
     PrescribedVelocity<dim>::find_nodes(
       const StepPlugins::StepState<dim> &state)
     {
-      std::vector<bool>        on_boundary(state.grid.n_nodes(), false);
-      const BoundaryFaces<dim> faces(state.grid);
-      for (const BoundaryFace<dim> &face : faces.faces())
-        if (contains(boundary_ids, face.boundary_id))
-          for (const unsigned int i : face.nodes)
-            on_boundary[i] = true;
-      nodes.clear();
-      slot.assign(on_boundary.size(), numbers::invalid_unsigned_int);
-      for (unsigned int i = 0; i < on_boundary.size(); ++i)
-        if (on_boundary[i])
-          {
-            slot[i] = nodes.size();
-            nodes.push_back(i);
-          }
+      nodes = boundary_nodes(state.grid, boundary_ids, false).nodes;
+      slot.assign(state.grid.n_nodes(), numbers::invalid_unsigned_int);
+      for (unsigned int k = 0; k < nodes.size(); ++k)
+        slot[nodes[k]] = k;
       inertia.resize(nodes.size());
       start_reaction.resize(nodes.size());
       mid_velocity.resize(nodes.size());

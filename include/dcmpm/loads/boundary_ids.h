@@ -1,6 +1,8 @@
 #ifndef dcmpm_loads_boundary_ids_h
 #define dcmpm_loads_boundary_ids_h
 
+#include <deal.II/base/tensor.h>
+
 #include <algorithm>
 #include <string>
 #include <vector>
@@ -49,6 +51,28 @@ namespace dcmpm
     /// The ids as "0, 2".
     std::string
     format_boundary_ids(const std::vector<unsigned int> &ids);
+
+    /**
+     * The nodes of the faces with the boundary ids @p ids, in the owned and
+     * ghost cells (so that every node of an owned cell sees all the faces
+     * around it), each once, in increasing order, with its lumped face
+     * area A_i = int S_i dA (2 pi r dA where @p axisymmetric) and its unit
+     * normal n_i, the direction of int S_i n dA (at a corner the weighted
+     * bisector).
+     */
+    template <int dim>
+    struct BoundaryNodes
+    {
+      std::vector<unsigned int>           nodes;
+      std::vector<double>                 areas;
+      std::vector<dealii::Tensor<1, dim>> normals;
+    };
+
+    template <int dim>
+    BoundaryNodes<dim>
+    boundary_nodes(const BackgroundGrid<dim>       &grid,
+                   const std::vector<unsigned int> &ids,
+                   const bool                       axisymmetric);
 
     /// Whether @p id is one of @p ids.
     inline bool
