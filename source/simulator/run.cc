@@ -8,6 +8,7 @@
 
 #include <deal.II/grid/tria.h>
 
+#include <algorithm>
 #include <cmath>
 #include <csignal>
 #include <iomanip>
@@ -203,7 +204,12 @@ namespace dcmpm
     summary.wall_time           = progress.wall_time + wall_timer.wall_time();
     summary.particle_steps      = progress.particle_steps;
     summary.n_removed_particles = n_removed;
-    const double scale = std::max(std::abs(progress.initial_total), 1e-300);
+    // Relative to the initial energy, or to the energy the loads put in
+    // when the run starts at rest with no stress (K + U - W = 0 at t = 0).
+    const double scale = std::max({std::abs(progress.initial_total),
+                                   std::abs(energies.external_work),
+                                   energies.kinetic + energies.strain,
+                                   1e-300});
     summary.relative_energy_drift =
       (energies.total() - progress.initial_total) / scale;
 

@@ -34,12 +34,14 @@ namespace dcmpm
   /// What a finished run reports.
   struct RunSummary
   {
-    unsigned int n_steps               = 0;
-    double       final_time            = 0;
-    double       wall_time             = 0;
-    double       particle_steps        = 0;
-    unsigned int n_removed_particles   = 0;
-    double       relative_energy_drift = 0;
+    unsigned int n_steps             = 0;
+    double       final_time          = 0;
+    double       wall_time           = 0;
+    double       particle_steps      = 0;
+    unsigned int n_removed_particles = 0;
+    /// Change of K + U - W over the run, relative to its initial value or,
+    /// for a run from rest, to the largest of W and the final K + U.
+    double relative_energy_drift = 0;
   };
 
   /**
