@@ -127,6 +127,12 @@ add_test(NAME checkpoint/restart
           $<TARGET_FILE:dcmpm> ${DCMPM_SYSTEM_PYTHON} ${CMAKE_SOURCE_DIR})
 set_tests_properties(checkpoint/restart PROPERTIES TIMEOUT 900)
 
+# The load and boundary cases of prm/benchmarks/ resumed from a checkpoint
+# partway through equal the uninterrupted runs.
+add_test(NAME checkpoint/restart_loads
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint/restart_loads.sh
+          $<TARGET_FILE:dcmpm> ${DCMPM_SYSTEM_PYTHON} ${CMAKE_SOURCE_DIR})
+
 # checkpoint/restart stops runs with SIGTERM a quarter of the way in; with
 # the 3-process runs of parallel/particle_files beside it on two cores its
 # polling can fall behind a fast run. The two never run at the same time.

@@ -27,6 +27,17 @@ compare_runs() {
   verdict "$1 equals the reference run (1e-12)" $status
 }
 
+# forget_end DIR: drop the last history row and the last particle table
+# of a copied output directory, so that a resumed run that does not reach
+# the end cannot compare equal to the run it was copied from.
+forget_end() {
+  sed -i '$d' "$1/history.csv"
+  local last
+  last=$(ls "$1"/particles-*.csv 2> /dev/null | sed 's/.*particles-\([0-9]*\).*/\1/' | sort -n | tail -1)
+  [ -n "$last" ] && rm -f "$1"/particles-"$last"*.csv
+  return 0
+}
+
 # check_error LABEL CODE PATTERN COMMAND...: COMMAND fails with exit code
 # CODE, prints exactly one line on stderr, that line matches the extended
 # regular expression PATTERN, and leaves no results behind (no

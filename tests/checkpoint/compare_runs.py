@@ -2,8 +2,8 @@
 """Compare two dcmpm runs: history.csv row by row and the particle table
 of the last snapshot (all pieces of a parallel run, sorted by id). Prints
 the largest difference of each, relative to the largest magnitude of its
-column (momenta relative to sqrt(2 m K), since a spinning body's momentum
-is zero up to round-off), and exits with 1 if one is above the tolerance
+column, or of its vector's or tensor's components (momenta relative to
+sqrt(2 m K), since a spinning body's momentum is zero up to round-off), and exits with 1 if one is above the tolerance
 (default 1e-12).
 
     compare_runs.py REFERENCE_DIR RUN_DIR [TOLERANCE]
@@ -42,8 +42,27 @@ def difference(a, b, label):
               % (label, len(rows_a), len(rows_b)))
         return float("inf")
     worst, column = 0.0, ""
+    # The components of a vector or tensor (velocity_x, stress_xy,
+    # dashpot_force_y) share the scale of the largest one: a component
+    # that stays at round-off (the lateral force on a column loaded along
+    # its axis) is measured against the others.
+    groups = {}
+    for j, name in enumerate(header_a):
+        match = re.match(r"(.*)_[xyz]{1,2}$", name)
+        groups.setdefault(match[1] if match else name, []).append(j)
+    group_scale = {}
+    for members in groups.values():
+        largest = max(abs(r[j]) for r in rows_a for j in members)
+        for j in members:
+            group_scale[j] = largest
     for j in range(len(header_a)):
-        scale = max(abs(r[j]) for r in rows_a) or 1.0
+        scale = group_scale[j] or 1.0
+        if header_a[j].endswith("total_energy") and \
+                "kinetic_energy" in header_a:
+            # K + U - W, zero up to the scheme's error: against K + U.
+            k, u = (header_a.index(n) for n in ("kinetic_energy",
+                                                 "strain_energy"))
+            scale = max(scale, max(abs(r[k]) + abs(r[u]) for r in rows_a))
         if header_a[j].startswith("momentum_"):
             # The momentum of a spinning body is zero up to round-off:
             # measure it against m v = sqrt(2 m K) instead.

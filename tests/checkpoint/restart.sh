@@ -158,8 +158,10 @@ settings=(--set "Checkpoint/Interval (steps)=200" --set "Output/Write particle t
 "$dcmpm" "$bar" "${settings[@]}" --set "Output/Directory=$work/bar" > bar.out 2>&1
 verdict "1D reference run" $?
 cp -r bar bar_resumed
+forget_end bar_resumed
 "$dcmpm" "$bar" "${settings[@]}" --set "Checkpoint/Resume from=$work/bar_resumed/checkpoint-previous" > bar_resumed.out 2>&1
-verdict "1D run resumed through 'Checkpoint/Resume from' (step $(sed -n 's/^step //p' bar/checkpoint-previous/manifest.txt))" $?
+status=$?
+verdict "1D run resumed through 'Checkpoint/Resume from' (step $(sed -n 's/^step //p' bar/checkpoint-previous/manifest.txt))" $status
 compare_runs "1D, resumed" bar bar_resumed
 
 # 5. J2 plasticity.
@@ -171,9 +173,12 @@ settings=(--set "Mesh/Subdivisions=24, 84" --set "Simulation/End time=2e-5"
 "$dcmpm" "$taylor" "${settings[@]}" --set "Output/Directory=$work/taylor" > taylor.out 2>&1
 verdict "J2 reference run" $?
 cp -r taylor taylor_resumed
+forget_end taylor_resumed
 cp -r taylor taylor_resumed2
+forget_end taylor_resumed2
 "$dcmpm" "$taylor" "${settings[@]}" --set "Checkpoint/Resume from=$work/taylor_resumed/checkpoint-previous" > taylor_resumed.out 2>&1
-verdict "J2 run resumed (step $(sed -n 's/^step //p' taylor/checkpoint-previous/manifest.txt))" $?
+status=$?
+verdict "J2 run resumed (step $(sed -n 's/^step //p' taylor/checkpoint-previous/manifest.txt))" $status
 compare_runs "J2, resumed" taylor taylor_resumed
 mpirun -np 2 "$dcmpm" "$taylor" "${settings[@]}" --set "Checkpoint/Resume from=$work/taylor_resumed2/checkpoint-previous" > taylor_resumed2.out 2>&1
 verdict "J2 run resumed on 2 processes" $?
@@ -186,8 +191,10 @@ settings=(--set "Heat conduction/Enabled=true" --set "Body 0/Heat/Conductivity=1
 "$dcmpm" rotating_disk.prm "${settings[@]}" --set "Output/Directory=$work/heat" > heat.out 2>&1
 verdict "heat conduction reference run" $?
 cp -r heat heat_resumed
+forget_end heat_resumed
 "$dcmpm" rotating_disk.prm "${settings[@]}" --set "Checkpoint/Resume from=$work/heat_resumed/checkpoint-previous" > heat_resumed.out 2>&1
-verdict "heat conduction run resumed (step $(sed -n 's/^step //p' heat/checkpoint-previous/manifest.txt))" $?
+status=$?
+verdict "heat conduction run resumed (step $(sed -n 's/^step //p' heat/checkpoint-previous/manifest.txt))" $status
 compare_runs "heat conduction, resumed" heat heat_resumed
 
 exit $failures

@@ -22,12 +22,14 @@
 //    particles and 3/4 T in the last cell (its outer node carries
 //    S_i(x_p) = 3/4 of the load), within 1 %; sigma_yy = 0 (1e-3 T); the
 //    energy balance K + U - W closes to 1 % of W.
-//  - a step traction T into a bar with an absorbing end (the dashpot
-//    rho c of Lysmer and Kuhlemeyer), at 1.5 L / c: on x < L / 2, where a
-//    reflection would have arrived, sigma = T and v = T / (rho c) (2 %),
-//    the bar's energy K + U = T^2 L / E (2 %: nothing reflected), the
-//    energy balance closes (1 % of K + U); with the end fixed the
-//    reflection doubles the stress and stops the material there (5 %).
+//  - a step traction T into a bar (1D) and a pressure on a column in
+//    uniaxial strain (2D) with an absorbing end (the dashpots rho c of
+//    Lysmer and Kuhlemeyer), at 1.5 L / c: on the half next to the end,
+//    where a reflection would have arrived, sigma = T and v = T / (rho c)
+//    (2 %), the energy that came back below 2 % of the energy that
+//    arrived at the end, the energy balance closes (1 % of K + U); with
+//    the end fixed the reflection doubles the stress and stops the
+//    material there (5 %) and all the energy comes back (5 %).
 //  - a block on a frictional wall of the mesh under gravity at 30 degrees
 //    to the wall's normal (CB-Geo's sliding block, the slope in the
 //    gravity, ramped up over 0.1 s): with mu = 0.3 it slides with
@@ -37,10 +39,11 @@
 //  - CB-Geo's hydrostatic column with Cundall's local damping: at rest,
 //    every particle has settled by rho g (H y - y^2 / 2) / E (0.5 % of the
 //    top's, rho g H^2 / 2E) and carries the stress of its cell's centre,
-//    -rho g (H - y_c) (1 % of rho g H); without damping, started from the
-//    geostatic stress sigma_yy = -rho g (H - y) (Initial stress), it stays
-//    at rest: its largest speed below 2 % of that of a start without
-//    stress, which falls into equilibrium.
+//    -rho g (H - y_c) (1 % of rho g H); undamped, as CB-Geo runs it, the
+//    same within 1 % averaged over 20 periods of the column; undamped and
+//    started from the geostatic stress sigma_yy = -rho g (H - y) (Initial
+//    stress), it stays at rest: its largest speed below 2 % of that of a start
+//    without stress, which falls into equilibrium.
 // Measured values go to stdout.
 
 #include <dcmpm/simulator/simulator.h>
@@ -196,40 +199,37 @@ namespace
 
 
 
-  // The step load into the bar with an absorbing or a fixed end at x = 0,
-  // at 1.5 L / c: the means of sigma and v on x < L / 2 (behind the
-  // reflection, if any), and K + U.
+  // The step load into the bar (1D) or the column (2D, along y) with an
+  // absorbing or (@p fixed: the settings that fix it) a fixed end at 0, at
+  // 1.5 L / c: the means of the stress and the velocity along the axis on
+  // the half next to that end (behind the reflection, if any), and K + U.
   struct BarState
   {
     double sigma, velocity, energy, balance, work;
   };
 
+  template <int dim>
   BarState
-  loaded_bar(const bool absorbing)
+  loaded_bar(const std::string &file, const std::vector<std::string> &fixed)
   {
     std::vector<std::string> settings = {"Output/Write particles=false",
                                          "Output/Write grid=false",
                                          "Output/Write particle table=false",
                                          "Output/Progress=false"};
-    if (!absorbing)
-      {
-        settings.emplace_back("Absorbing boundary/Enabled=false");
-        settings.emplace_back(
-          "Boundary conditions/Velocity conditions=0: fixed");
-      }
-    Simulator<1> simulator(
-      Parameters::read_file(SOURCE_DIR
-                            "/../../prm/benchmarks/absorbing_bar_1d.prm",
+    settings.insert(settings.end(), fixed.begin(), fixed.end());
+    Simulator<dim> simulator(
+      Parameters::read_file(SOURCE_DIR "/../../prm/benchmarks/" + file,
                             settings));
     while (!simulator.finished())
       simulator.advance();
-    const ParticleStore<1> &particles = simulator.get_particles();
-    double                  sigma = 0, velocity = 0, n = 0;
+    const ParticleStore<dim> &particles = simulator.get_particles();
+    const unsigned int        axis      = dim - 1;
+    double                    sigma = 0, velocity = 0, n = 0;
     for (unsigned int p = 0; p < particles.size(); ++p)
-      if (particles.position[p][0] < 0.5)
+      if (particles.position[p][axis] < 0.5)
         {
-          sigma += particles.stress[p][0][0];
-          velocity += particles.velocity[p][0];
+          sigma += particles.stress[p][axis][axis];
+          velocity += particles.velocity[p][axis];
           ++n;
         }
     const auto &energies = simulator.get_energies();
@@ -242,31 +242,50 @@ namespace
 
 
 
+  // The bar (1D, pulled by T = 1 Pa, E = 1 MPa) and the column (2D,
+  // pressed by 1 Pa, uniaxial strain, M = 1.2 MPa), rho = 1000, L = 1, a
+  // width w, run to t = 1.5 L / c: the energy that came back from the end,
+  // K + U - T^2 L w / M, against the energy that arrived there,
+  // T^2 (c t - L) w / M: none with the dashpots, all with a fixed end.
+  template <int dim>
   void
-  absorbing_boundary()
+  absorbing_boundary(const std::string              &file,
+                     const std::vector<std::string> &fixed_settings,
+                     const double                    T,
+                     const double                    M,
+                     const double                    w,
+                     const double                    end_time)
   {
-    const double   T = 1, E = 1e6, rho = 1000, L = 1;
-    const double   c = std::sqrt(E / rho), v = T / (rho * c), e = T * T * L / E;
-    const BarState absorbed = loaded_bar(true), fixed = loaded_bar(false);
-    std::cout << "absorbing end: sigma " << absorbed.sigma << ", v "
+    const double   rho = 1000, L = 1, c = std::sqrt(M / rho);
+    const double   v = T / (rho * c), e = T * T * L * w / M;
+    const double   arrived       = T * T * (c * end_time - L) * w / M;
+    const BarState absorbed      = loaded_bar<dim>(file, {}),
+                   fixed         = loaded_bar<dim>(file, fixed_settings);
+    const double reflected       = (absorbed.energy - e) / arrived;
+    const double fixed_reflected = (fixed.energy - e) / arrived;
+    std::cout << file << ": absorbing end: sigma " << absorbed.sigma << ", v "
               << absorbed.velocity << " (1D: " << T << ", " << v
-              << "), K + U = " << absorbed.energy << " (T^2 L / E = " << e
-              << "), K + U - W = " << absorbed.balance << "; fixed end: sigma "
-              << fixed.sigma << ", v " << fixed.velocity
-              << ", K + U = " << fixed.energy << std::endl;
-    deallog << "absorbing end: sigma = T and v = T / (rho c) behind where "
-               "the reflection would be (2 %): "
-            << yes_no(std::abs(absorbed.sigma - T) < 0.02 * T &&
-                      std::abs(absorbed.velocity - v) < 0.02 * v)
+              << "), K + U = " << absorbed.energy << " (T^2 L w / M = " << e
+              << "), reflected " << reflected << " of the arrived energy "
+              << arrived << ", K + U - W = " << absorbed.balance
+              << "; fixed end: sigma " << fixed.sigma << ", v "
+              << fixed.velocity << ", K + U = " << fixed.energy
+              << ", reflected " << fixed_reflected << std::endl;
+    deallog << dim << "D absorbing end: sigma = T and v = T / (rho c) "
+            << "behind where the reflection would be (2 %): "
+            << yes_no(std::abs(absorbed.sigma - T) < 0.02 * std::abs(T) &&
+                      std::abs(absorbed.velocity - v) < 0.02 * std::abs(v))
             << std::endl;
-    deallog << "energy in the bar T^2 L / E, nothing reflected (2 %): "
-            << yes_no(std::abs(absorbed.energy - e) < 0.02 * e) << std::endl;
+    deallog << "the energy reflected below 2 % of the energy that arrived: "
+            << yes_no(std::abs(reflected) < 0.02) << std::endl;
     deallog << "energy balance K + U - W within 1 % of K + U: "
             << yes_no(std::abs(absorbed.balance) < 0.01 * absorbed.energy)
             << std::endl;
-    deallog << "fixed end: sigma = 2 T, v = 0 behind the reflection (5 %): "
-            << yes_no(std::abs(fixed.sigma - 2 * T) < 0.05 * T &&
-                      std::abs(fixed.velocity) < 0.05 * v)
+    deallog << "fixed end: sigma = 2 T, v = 0 behind the reflection (5 %), "
+            << "all the energy reflected (5 %): "
+            << yes_no(std::abs(fixed.sigma - 2 * T) < 0.05 * std::abs(T) &&
+                      std::abs(fixed.velocity) < 0.05 * std::abs(v) &&
+                      std::abs(fixed_reflected - 1) < 0.05)
             << std::endl;
   }
 
@@ -373,6 +392,73 @@ namespace
 
 
 
+  // CB-Geo's run of the hydrostatic column, undamped, from rest without
+  // stress: it oscillates about the equilibrium. Averaged over 20 periods
+  // of its fundamental mode, 4 H / c = 16.97 ms (the higher modes of a
+  // fixed-free column have periods T / 3, T / 5, ...): the settlement and
+  // the stress at the cell centres of the damped run.
+  void
+  hydrostatic_column_undamped()
+  {
+    const double            rho = 1800, g = 9.81, H = 0.1, E = 1e6, h = 0.01;
+    const double            period = 4 * H / std::sqrt(E / rho);
+    Simulator<2>            simulator(Parameters::read_file(
+      SOURCE_DIR "/../../prm/benchmarks/hydrostatic_column_2d.prm",
+      {"Output/Write particles=false",
+                  "Output/Write grid=false",
+                  "Output/Write particle table=false",
+                  "Output/Progress=false",
+                  "Local damping/Enabled=false",
+                  "Simulation/End time=" + std::to_string(20 * period)}));
+    const ParticleStore<2> &particles = simulator.get_particles();
+    std::vector<double> start(particles.size()), settlement(particles.size()),
+      stress(particles.size());
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      start[particles.id[p]] = particles.position[p][1];
+    double duration = 0;
+    while (!simulator.finished())
+      {
+        const double t0 = simulator.get_time();
+        simulator.advance();
+        const double dt = simulator.get_time() - t0;
+        duration += dt;
+        for (unsigned int p = 0; p < particles.size(); ++p)
+          {
+            const unsigned int id = particles.id[p];
+            settlement[id] += dt * (start[id] - particles.position[p][1]);
+            stress[id] += dt * particles.stress[p][1][1];
+          }
+      }
+    const double top              = rho * g * H * H / (2 * E);
+    double       settlement_error = 0, stress_error = 0, top_settlement = 0;
+    for (unsigned int id = 0; id < start.size(); ++id)
+      {
+        const double y0 = start[id];
+        const double u  = rho * g * (H * y0 - y0 * y0 / 2) / E;
+        top_settlement  = std::max(top_settlement, settlement[id] / duration);
+        settlement_error =
+          std::max(settlement_error,
+                   std::abs(settlement[id] / duration - u) / top);
+        const double centre = (std::floor(y0 / h) + 0.5) * h;
+        stress_error =
+          std::max(stress_error,
+                   std::abs(stress[id] / duration + rho * g * (H - centre)) /
+                     (rho * g * H));
+      }
+    std::cout << "hydrostatic column undamped, averaged over " << duration
+              << " s: top settlement " << top_settlement << " m (" << top
+              << "), settlement error " << settlement_error
+              << " of the top's, stress error " << stress_error << " of rho g H"
+              << std::endl;
+    deallog << "hydrostatic column undamped, time-averaged: the settlement "
+               "of every particle (1 % of the top's): "
+            << yes_no(settlement_error < 0.01) << std::endl;
+    deallog << "sigma_yy at the cell centres (1 % of rho g H): "
+            << yes_no(stress_error < 0.01) << std::endl;
+  }
+
+
+
   // The hydrostatic column without damping for 0.05 s (three periods),
   // from rest with no stress (it falls into equilibrium) or with the
   // geostatic stress (@p geostatic): the largest particle speed.
@@ -431,8 +517,23 @@ main(int argc, char **argv)
   prescribed_velocity();
   pulled_bar("uniaxial_traction_2d.prm", true, "traction_force_x");
   pulled_bar("uniaxial_traction_boundary_2d.prm", false, "boundary_force_x");
-  absorbing_boundary();
+  absorbing_boundary<1>("absorbing_bar_1d.prm",
+                        {"Absorbing boundary/Enabled=false",
+                         "Boundary conditions/Velocity conditions=0: fixed"},
+                        1,
+                        1e6,
+                        1,
+                        0.04743);
+  absorbing_boundary<2>("absorbing_column_2d.prm",
+                        {"Absorbing boundary/Enabled=false",
+                         "Boundary conditions/Velocity conditions=0: slip, "
+                         "1: slip, 2: fixed"},
+                        -1,
+                        1.2e6,
+                        0.04,
+                        0.0433);
   frictional_boundary();
   hydrostatic_column();
+  hydrostatic_column_undamped();
   initial_stress();
 }

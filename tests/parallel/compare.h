@@ -99,12 +99,17 @@ namespace parallel_compare
   /// and the momenta relative to the mass (speeds are of order 1), the
   /// counts exactly. The step plugins' columns (after the momenta) are not
   /// compared here: their scales are the plugin's (see gas_phase.cc).
+  /// @p energy_floor: the energy scale of a run whose K + U stays at
+  /// round-off (a body at rest in its initial stress).
   inline double
-  history_difference(const Run &a, const Run &b, const unsigned int dim = 3)
+  history_difference(const Run         &a,
+                     const Run         &b,
+                     const unsigned int dim          = 3,
+                     const double       energy_floor = 0)
   {
     if (a.rows.size() != b.rows.size())
       return 1e300;
-    double energy = 0;
+    double energy = energy_floor;
     for (const auto &row : a.rows)
       energy = std::max(energy, std::abs(row[1]) + std::abs(row[2]));
     double worst = 0;
