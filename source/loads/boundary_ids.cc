@@ -58,8 +58,14 @@ namespace dcmpm
         {
           DCMPM_CHECK_INPUT(std::find(mesh_ids.begin(), mesh_ids.end(), id) !=
                               mesh_ids.end(),
-                            subsection << "/Boundary ids: boundary id " << id
-                                       << " does not occur on the mesh.");
+                            subsection
+                              << "/Boundary ids: boundary id " << id
+                              << " does not occur on the mesh (its boundary "
+                                 "ids: "
+                              << format_boundary_ids(
+                                   std::vector<unsigned int>(mesh_ids.begin(),
+                                                             mesh_ids.end()))
+                              << ").");
           if (role.empty())
             continue;
           const auto condition = parameters.boundary.conditions.find(id);
