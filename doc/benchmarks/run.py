@@ -287,6 +287,28 @@ def plate(dcmpm, work):
                                              pct(peak / 3.14 - 1)))
         row(case, "sigma_yy at the side of the hole: -T (Kirsch)",
             "%.3f Pa" % side, pct(-side - 1))
+    for around, out in ((24, 16), (48, 32)):
+        mesh = os.path.join(work, "plate_%d.msh" % around)
+        subprocess.run([sys.executable,
+                        os.path.join(BENCHMARKS, "plate_with_hole_mesh.py"),
+                        mesh, str(around), str(out)], check=True)
+        t = tables(run(dcmpm, work, "plate_gmsh%d" % around,
+                       "plate_with_hole_gmsh_2d.prm",
+                       ("Mesh/Gmsh file=" + mesh,)))[-1]
+        band = 0.75 * 0.5 * (math.pi / 2) / around
+        peak = max(r["stress_xx"] for r in t if r["x"] < band)
+        side = min(r["stress_yy"] for r in t if r["y"] < band)
+        far = [r["stress_xx"] for r in t if 3 < r["x"] < 3.9]
+        case = ("`2d/plate_with_hole`, body-fitted Gmsh mesh, %d cells "
+                "around the quarter hole, 2 x 2 particles per cell" % around)
+        row(case, "far field sigma_xx = T = 1 Pa",
+            "%.5f Pa" % (sum(far) / len(far)), pct(sum(far) / len(far) - 1))
+        row(case, "sigma_xx at the top of the hole: 3 T (Kirsch), 3.14 T "
+            "(Howland, d / W = 0.2)", "%.3f Pa" % peak,
+            "%s of Kirsch, %s of Howland" % (pct(peak / 3 - 1),
+                                             pct(peak / 3.14 - 1)))
+        row(case, "sigma_yy at the side of the hole: -T (Kirsch)",
+            "%.3f Pa" % side, pct(-side - 1))
 
 
 def main():
