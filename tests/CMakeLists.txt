@@ -66,6 +66,7 @@ add_subdirectory(parallel)
 add_subdirectory(contact)
 add_subdirectory(multiphase)
 add_subdirectory(loads)
+add_subdirectory(transfer)
 
 # Errors under MPI: reported once, the right exit code on every process, no
 # hang (a script, since the harness compares output files only).

@@ -90,6 +90,7 @@ namespace dcmpm
                                      << parameters.simulation.dimension);
     if (parameters.simulation.geometry == Geometry::axisymmetric)
       check_half_plane(grid);
+    transfer.set_flip_fraction(parameters.algorithm.flip_fraction);
     // The particle fields: the hoop stress is written only where it means
     // something; the models add their state before any particle exists.
     particles.set_output("hoop_stress",
@@ -454,6 +455,16 @@ namespace dcmpm
             mass_matrix,
             Patterns::Selection(MassMatrix::Registry::names()),
             "The mass matrix of the node equations:" + matrices);
+    v.entry("FLIP fraction",
+            flip_fraction,
+            Patterns::Double(0, 1),
+            "The particle velocity update of G2P, FLIP blended with PIC: "
+            "u_p = alpha (u_p + sum_i (u_i^L - u_i^n) S_i) + (1 - alpha) "
+            "sum_i u_i^L S_i. 1: FLIP (the paper's eq. 10, no numerical "
+            "dissipation of its own); 0: PIC (the particle velocity is the "
+            "grid's, which damps the motion the grid cannot represent); "
+            "values between blend them (0.95 to 0.99 is common against "
+            "FLIP's velocity noise).");
     v.selection("Particles leaving the mesh",
                 leaving_policy,
                 {{"error", LeavingPolicy::error},

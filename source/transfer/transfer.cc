@@ -16,6 +16,16 @@ namespace dcmpm
 
   template <int dim>
   void
+  Transfer<dim>::set_flip_fraction(const double alpha)
+  {
+    Assert(alpha >= 0 && alpha <= 1, ExcIndexRange(alpha, 0, 1));
+    flip_fraction = alpha;
+  }
+
+
+
+  template <int dim>
+  void
   Transfer<dim>::evaluate_shape_functions(const BackgroundGrid<dim> &grid,
                                           const ParticleStore<dim>  &particles)
   {
@@ -113,6 +123,34 @@ namespace dcmpm
     const std::vector<unsigned int>   *subset,
     const std::vector<Tensor<1, dim>> *position_velocity) const
   {
+    // FLIP, the default, keeps a loop without the blend's terms.
+    return flip_fraction < 1 ? update_particles<true>(grid,
+                                                      nodes,
+                                                      dt,
+                                                      particles,
+                                                      subset,
+                                                      position_velocity) :
+                               update_particles<false>(grid,
+                                                       nodes,
+                                                       dt,
+                                                       particles,
+                                                       subset,
+                                                       position_velocity);
+  }
+
+
+
+  template <int dim>
+  template <bool blend>
+  typename Transfer<dim>::KineticSums
+  Transfer<dim>::update_particles(
+    const BackgroundGrid<dim>         &grid,
+    const NodeFields<dim>             &nodes,
+    const double                       dt,
+    ParticleStore<dim>                &particles,
+    const std::vector<unsigned int>   *subset,
+    const std::vector<Tensor<1, dim>> *position_velocity) const
+  {
     KineticSums                        sums;
     const std::vector<Tensor<1, dim>> &u_position =
       position_velocity != nullptr ? *position_velocity : nodes.velocity;
@@ -126,6 +164,7 @@ namespace dcmpm
     Tensor<1, dim> *const       velocity     = particles.velocity.data();
     Point<dim> *const           position     = particles.position.data();
     const double *const         N_all        = values.data();
+    const double                alpha        = flip_fraction;
     double                      change_squared = 0, old_times_new = 0;
     const ParticleSelection     selected(subset, particles.size());
     for (unsigned int k = 0; k < selected.size(); ++k)
@@ -135,7 +174,7 @@ namespace dcmpm
         const double      *N          = N_all + p * nodes_per_cell;
         // On the components: GCC's code for the Tensor expressions here
         // executed 1.6 times the instructions (callgrind).
-        double du[dim] = {}, u_mean[dim] = {};
+        double du[dim] = {}, u_mean[dim] = {}, u_pic[dim] = {};
         for (unsigned int v = 0; v < nodes_per_cell; ++v)
           {
             const unsigned int i = cell_nodes[v];
@@ -144,8 +183,15 @@ namespace dcmpm
                 const double uL = u_lagrangian[i][d];
                 du[d] += N[v] * (uL - u_old[i][d]);
                 u_mean[d] += N[v] * (uL + u_x[i][d]);
+                if constexpr (blend)
+                  u_pic[d] += N[v] * uL;
               }
           }
+        // The blend's change: alpha of FLIP's plus 1 - alpha of the one
+        // that takes u_p to PIC's sum_i u_i^L S_i.
+        if constexpr (blend)
+          for (unsigned int d = 0; d < dim; ++d)
+            du[d] = alpha * du[d] + (1 - alpha) * (u_pic[d] - velocity[p][d]);
         double du_squared = 0, old_new = 0;
         for (unsigned int d = 0; d < dim; ++d)
           {

@@ -152,6 +152,9 @@ namespace dcmpm
     LeavingPolicy leaving_policy       = LeavingPolicy::error;
     /// The name of a registered mass matrix (MassMatrix::Registry).
     std::string mass_matrix = "lumped";
+    /// alpha of the G2P velocity update, FLIP blended with PIC
+    /// (Transfer::set_flip_fraction()): 1 is FLIP, the paper's update.
+    double flip_fraction = 1;
 
     /// Declare or read the entries of this subsection (in the component's
     /// own file, source/simulator/simulator.cc).

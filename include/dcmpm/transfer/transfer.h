@@ -32,6 +32,14 @@ namespace dcmpm
      */
     explicit Transfer(const bool axisymmetric = false);
 
+    /**
+     * The G2P velocity update: v_p^{n+1} = alpha (v_p^n + sum_i (u_i^L -
+     * u_i^n) S_i) + (1 - alpha) sum_i u_i^L S_i, FLIP blended with PIC.
+     * alpha = 1 (the default, the paper's eq. 10) is FLIP, 0 is PIC.
+     */
+    void
+    set_flip_fraction(const double alpha);
+
     /// Cache S_i(x_p) and grad S_i(x_p) for every particle.
     void
     evaluate_shape_functions(const BackgroundGrid<dim> &grid,
@@ -76,7 +84,8 @@ namespace dcmpm
     };
 
     /**
-     * G2P: u_p += sum_i (u_i^L - u_i^n) S_i(x_p^n) (eq. 10) and
+     * G2P: u_p += sum_i (u_i^L - u_i^n) S_i(x_p^n) (eq. 10; blended with
+     * PIC's u_p = sum_i u_i^L S_i(x_p^n) by set_flip_fraction()) and
      * x_p += dt/2 sum_i (u_i^L + u_i^n) S_i(x_p^n) (eq. 11): positions move
      * with the unweighted velocities. Returns the sums the energy
      * bookkeeping needs. With @p subset, only those particles; with
@@ -138,7 +147,20 @@ namespace dcmpm
     }
 
   private:
-    const bool                  axisymmetric;
+    /// grid_to_particles() with or without the PIC blend.
+    template <bool blend>
+    KineticSums
+    update_particles(
+      const BackgroundGrid<dim>         &grid,
+      const NodeFields<dim>             &nodes,
+      const double                       dt,
+      ParticleStore<dim>                &particles,
+      const std::vector<unsigned int>   *subset,
+      const std::vector<Tensor<1, dim>> *position_velocity) const;
+
+    const bool axisymmetric;
+    /// alpha of set_flip_fraction().
+    double                      flip_fraction = 1;
     std::vector<double>         values;
     std::vector<Tensor<1, dim>> gradients;
     /// r_p^n = x_p[0] at the start of the step (axisymmetric runs only):

@@ -1,0 +1,2 @@
+DEAL_II_PICKUP_TESTS()
+dcmpm_share_precompiled_headers()
