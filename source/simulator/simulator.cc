@@ -91,6 +91,20 @@ namespace dcmpm
     if (parameters.simulation.geometry == Geometry::axisymmetric)
       check_half_plane(grid);
     transfer.set_flip_fraction(parameters.algorithm.flip_fraction);
+    if (parameters.algorithm.velocity_transfer == "apic")
+      {
+        DCMPM_CHECK_INPUT(parameters.algorithm.flip_fraction == 1,
+                          "Algorithm/FLIP fraction = "
+                            << parameters.algorithm.flip_fraction
+                            << " blends FLIP with PIC; with 'Velocity "
+                               "transfer = apic' there is no FLIP update to "
+                               "blend: leave it at 1.");
+        transfer.set_affine_field(
+          particles.template declare_field<Tensor<2, dim>>(
+            "affine_velocity",
+            FieldKind::tensor,
+            FieldFlags::persistent));
+      }
     // The particle fields: the hoop stress is written only where it means
     // something; the models add their state before any particle exists.
     particles.set_output("hoop_stress",
@@ -455,6 +469,17 @@ namespace dcmpm
             mass_matrix,
             Patterns::Selection(MassMatrix::Registry::names()),
             "The mass matrix of the node equations:" + matrices);
+    v.entry("Velocity transfer",
+            velocity_transfer,
+            Patterns::Selection("flip|apic"),
+            "The particle velocity of G2P. 'flip': the paper's update "
+            "(eq. 10), blended with PIC by 'FLIP fraction'. 'apic': the "
+            "affine particle-in-cell transfer of Jiang et al. (2015): each "
+            "particle carries an affine velocity C_p (the particle field "
+            "affine_velocity, in checkpoints), P2G's momentum is sum_p m_p "
+            "S_i (u_p + C_p (x_i - x_p)) and G2P sets u_p = sum_i u_i^L S_i, "
+            "C_p = sum_i u_i^L grad S_i^T: PIC without its loss of "
+            "rotation. C_p starts at zero.");
     v.entry("FLIP fraction",
             flip_fraction,
             Patterns::Double(0, 1),

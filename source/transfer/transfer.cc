@@ -26,6 +26,15 @@ namespace dcmpm
 
   template <int dim>
   void
+  Transfer<dim>::set_affine_field(const unsigned int field)
+  {
+    affine_field = field;
+  }
+
+
+
+  template <int dim>
+  void
   Transfer<dim>::evaluate_shape_functions(const BackgroundGrid<dim> &grid,
                                           const ParticleStore<dim>  &particles)
   {
@@ -109,6 +118,26 @@ namespace dcmpm
                                                stiffness_sums->stiffness);
           }
       }
+    // APIC: C_p (x_i - x_p) joins the particle's velocity at node i (a
+    // pass of its own, which leaves the loop above as it is without it).
+    if (affine_field != numbers::invalid_unsigned_int)
+      {
+        const std::vector<Tensor<2, dim>> &affine =
+          particles.template field<Tensor<2, dim>>(affine_field);
+        for (unsigned int k = 0; k < selected.size(); ++k)
+          {
+            const unsigned int p          = selected[k];
+            const auto        &cell_nodes = grid.cell_nodes(cell[p]);
+            const double      *N          = N_all + p * nodes_per_cell;
+            for (unsigned int v = 0; v < nodes_per_cell; ++v)
+              {
+                const unsigned int i = cell_nodes[v];
+                momentum_sum[i] +=
+                  (N[v] * particle_mass[p]) *
+                  (affine[p] * (grid.node_position(i) - particles.position[p]));
+              }
+          }
+      }
   }
 
 
@@ -123,6 +152,13 @@ namespace dcmpm
     const std::vector<unsigned int>   *subset,
     const std::vector<Tensor<1, dim>> *position_velocity) const
   {
+    if (affine_field != numbers::invalid_unsigned_int)
+      return update_particles_affine(grid,
+                                     nodes,
+                                     dt,
+                                     particles,
+                                     subset,
+                                     position_velocity);
     // FLIP, the default, keeps a loop without the blend's terms.
     return flip_fraction < 1 ? update_particles<true>(grid,
                                                       nodes,
@@ -206,6 +242,50 @@ namespace dcmpm
       }
     sums.change_squared = change_squared;
     sums.old_times_new  = old_times_new;
+    return sums;
+  }
+
+
+
+  template <int dim>
+  typename Transfer<dim>::KineticSums
+  Transfer<dim>::update_particles_affine(
+    const BackgroundGrid<dim>         &grid,
+    const NodeFields<dim>             &nodes,
+    const double                       dt,
+    ParticleStore<dim>                &particles,
+    const std::vector<unsigned int>   *subset,
+    const std::vector<Tensor<1, dim>> *position_velocity) const
+  {
+    const std::vector<Tensor<1, dim>> &u_position =
+      position_velocity != nullptr ? *position_velocity : nodes.velocity;
+    std::vector<Tensor<2, dim>> &affine =
+      particles.template field<Tensor<2, dim>>(affine_field);
+    KineticSums             sums;
+    const ParticleSelection selected(subset, particles.size());
+    for (unsigned int k = 0; k < selected.size(); ++k)
+      {
+        const unsigned int    p          = selected[k];
+        const auto           &cell_nodes = grid.cell_nodes(particles.cell[p]);
+        const double         *N          = &values[p * nodes_per_cell];
+        const Tensor<1, dim> *dN         = &gradients[p * nodes_per_cell];
+        Tensor<1, dim>        u, u_mean;
+        Tensor<2, dim>        C;
+        for (unsigned int v = 0; v < nodes_per_cell; ++v)
+          {
+            const unsigned int    i  = cell_nodes[v];
+            const Tensor<1, dim> &uL = nodes.lagrangian_velocity[i];
+            u += N[v] * uL;
+            u_mean += N[v] * (uL + u_position[i]);
+            C += outer_product(uL, dN[v]);
+          }
+        const Tensor<1, dim> u_old = particles.velocity[p];
+        sums.change_squared += particles.mass[p] * (u - u_old).norm_square();
+        sums.old_times_new += particles.mass[p] * (u_old * u);
+        particles.velocity[p] = u;
+        affine[p]             = C;
+        particles.position[p] += (0.5 * dt) * u_mean;
+      }
     return sums;
   }
 

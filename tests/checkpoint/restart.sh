@@ -26,7 +26,10 @@
 #     every particle included;
 #  6. heat conduction on the rotating disk (a hot half conducting while it
 #     turns): resumed from checkpoint-previous -> the uninterrupted run,
-#     total heat, supplied heat and every particle temperature included.
+#     total heat, supplied heat and every particle temperature included;
+#  7. APIC on the rotating disk: resumed from checkpoint-previous on 2
+#     processes -> the uninterrupted serial run (the affine velocities are
+#     read from the checkpoint).
 #   restart.sh DCMPM PYTHON SOURCE_DIR
 set -u
 dcmpm=$1
@@ -196,5 +199,17 @@ forget_end heat_resumed
 status=$?
 verdict "heat conduction run resumed (step $(sed -n 's/^step //p' heat/checkpoint-previous/manifest.txt))" $status
 compare_runs "heat conduction, resumed" heat heat_resumed
+
+# 7. APIC: the affine velocity C_p is a particle field of the checkpoint.
+settings=(--set "Algorithm/Velocity transfer=apic" --set "Simulation/End time=5"
+  --set "Output/Progress=false")
+"$dcmpm" rotating_disk.prm "${settings[@]}" --set "Output/Directory=$work/apic" > apic.out 2>&1
+verdict "APIC reference run" $?
+cp -r apic apic_resumed
+forget_end apic_resumed
+mpirun -np 2 "$dcmpm" rotating_disk.prm "${settings[@]}" --set "Checkpoint/Resume from=$work/apic_resumed/checkpoint-previous" > apic_resumed.out 2>&1
+status=$?
+verdict "APIC run resumed on 2 processes (step $(sed -n 's/^step //p' apic/checkpoint-previous/manifest.txt))" $status
+compare_runs "APIC, resumed on 2 processes" apic apic_resumed
 
 exit $failures

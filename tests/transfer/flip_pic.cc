@@ -1,8 +1,9 @@
-// The G2P velocity update FLIP, PIC and their blend ('Algorithm/FLIP
-// fraction' alpha) on an elastic disk (radius 8 cells) that spins
-// (omega = 2 rad/s) and drifts (0.1 m/s in x) in free space for 1 s (about
-// 4800 steps at CFL 0.1, the distribution coefficients on: without them
-// the rim's small-mass nodes make the run unstable even at CFL 0.05):
+// The G2P velocity update FLIP, PIC, their blend ('Algorithm/FLIP
+// fraction' alpha) and APIC ('Velocity transfer = apic') on an elastic disk
+// (radius 8 cells) that spins (omega = 2 rad/s) and drifts (0.1 m/s in x) in
+// free space for 1 s (about 4800 steps at CFL 0.1, the distribution
+// coefficients on: without them the rim's small-mass nodes make the run
+// unstable even at CFL 0.05):
 //  - one step from the same state: every particle's velocity with alpha =
 //    0.7 is 0.7 of FLIP's plus 0.3 of PIC's (1e-13): the update is the
 //    documented blend;
@@ -16,7 +17,10 @@
 //    3 % (measured: 89.1 %, 88.7 %, 1.9 %: at 4800 steps per second the
 //    blend's 5 % of PIC per step damps nearly as much as PIC);
 //  - the angular momentum about the centre of mass decays with PIC (by
-//    more than FLIP's change): the transfer's loss of the rotation.
+//    more than FLIP's change): the transfer's loss of the rotation;
+//  - APIC, PIC with an affine velocity per particle, conserves the
+//    momentum (1e-12), keeps K + U to 5 % and the angular momentum to 5 %
+//    (measured: 2.2 % and 1.3 %), where PIC loses nearly all of both.
 // Measured values go to stdout.
 
 #include <dcmpm/simulator/simulator.h>
@@ -95,8 +99,10 @@ end
   DiskRun
   spin(const double alpha, const unsigned int n_steps = 0)
   {
-    std::vector<std::string> settings = {"Algorithm/FLIP fraction=" +
-                                         std::to_string(alpha)};
+    // alpha < 0: APIC.
+    std::vector<std::string> settings = {
+      alpha < 0 ? "Algorithm/Velocity transfer=apic" :
+                  "Algorithm/FLIP fraction=" + std::to_string(alpha)};
     if (n_steps > 0)
       settings.emplace_back("Simulation/Maximum number of steps=" +
                             std::to_string(n_steps));
@@ -136,7 +142,7 @@ main(int argc, char **argv)
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   initlog();
   const DiskRun flip = spin(1), blend = spin(0.95), pic = spin(0),
-                mixed = spin(0.7, 1);
+                mixed = spin(0.7, 1), apic = spin(-1);
 
   double blend_error = 0, scale = 0;
   for (unsigned int p = 0; p < flip.velocity_after_one_step.size(); ++p)
@@ -155,7 +161,8 @@ main(int argc, char **argv)
   };
   for (const auto &[name, r] : {std::make_pair("FLIP", flip),
                                 std::make_pair("alpha 0.95", blend),
-                                std::make_pair("PIC", pic)})
+                                std::make_pair("PIC", pic),
+                                std::make_pair("APIC", apic)})
     std::cout << name << ": K + U lost " << loss(r) << ", K lost "
               << (r.kinetic_start - r.kinetic_end) / r.kinetic_start
               << ", angular momentum " << r.angular_start << " -> "
@@ -178,5 +185,12 @@ main(int argc, char **argv)
   deallog << "PIC's angular momentum decays by more than FLIP's changes: "
           << yes_no(pic.angular_start - pic.angular_end >
                     std::abs(flip.angular_end - flip.angular_start))
+          << std::endl;
+  deallog << "APIC: momentum (1e-12), K + U and the angular momentum kept "
+             "to 5 %: "
+          << yes_no(apic.momentum_error < 1e-12 &&
+                    std::abs(loss(apic)) < 0.05 &&
+                    std::abs(apic.angular_end - apic.angular_start) <
+                      0.05 * apic.angular_start)
           << std::endl;
 }

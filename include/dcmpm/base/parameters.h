@@ -155,6 +155,8 @@ namespace dcmpm
     /// alpha of the G2P velocity update, FLIP blended with PIC
     /// (Transfer::set_flip_fraction()): 1 is FLIP, the paper's update.
     double flip_fraction = 1;
+    /// 'flip' (with flip_fraction) or 'apic' (Transfer::set_affine_field()).
+    std::string velocity_transfer = "flip";
 
     /// Declare or read the entries of this subsection (in the component's
     /// own file, source/simulator/simulator.cc).

@@ -40,6 +40,19 @@ namespace dcmpm
     void
     set_flip_fraction(const double alpha);
 
+    /**
+     * The affine particle-in-cell transfer (APIC; Jiang, Schroeder,
+     * Selle, Teran and Stomakhin 2015, J. Comput. Phys. 294, 1-22, with
+     * the multilinear kernel): each particle carries an affine velocity
+     * C_p (the particle field @p affine_field, a Tensor<2, dim>). P2G's
+     * momentum becomes sum_p m_p S_i (u_p + C_p (x_i - x_p)), G2P sets
+     * u_p = sum_i u_i^L S_i and C_p = sum_i u_i^L (grad S_i)^T. A linear
+     * velocity field, a rigid rotation among them, then goes through P2G
+     * and G2P unchanged.
+     */
+    void
+    set_affine_field(const unsigned int affine_field);
+
     /// Cache S_i(x_p) and grad S_i(x_p) for every particle.
     void
     evaluate_shape_functions(const BackgroundGrid<dim> &grid,
@@ -158,7 +171,20 @@ namespace dcmpm
       const std::vector<unsigned int>   *subset,
       const std::vector<Tensor<1, dim>> *position_velocity) const;
 
+    /// G2P of APIC (set_affine_field()).
+    KineticSums
+    update_particles_affine(
+      const BackgroundGrid<dim>         &grid,
+      const NodeFields<dim>             &nodes,
+      const double                       dt,
+      ParticleStore<dim>                &particles,
+      const std::vector<unsigned int>   *subset,
+      const std::vector<Tensor<1, dim>> *position_velocity) const;
+
     const bool axisymmetric;
+    /// The particle field C_p of APIC (set_affine_field()), or
+    /// numbers::invalid_unsigned_int.
+    unsigned int affine_field = numbers::invalid_unsigned_int;
     /// alpha of set_flip_fraction().
     double                      flip_fraction = 1;
     std::vector<double>         values;
