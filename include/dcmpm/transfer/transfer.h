@@ -73,7 +73,8 @@ namespace dcmpm
 
     /**
      * P2G: the lumped mass m_i (eq. 7), the momentum sum_p m_p u_p S_i
-     * (eq. 13) and the internal force -sum_p v_p sigma_p grad S_i (eq. 5).
+     * (eq. 13; with APIC's affine velocity, set_affine_field()) and the
+     * internal force -sum_p v_p sigma_p grad S_i (eq. 5).
      * @p nodes must be zero on entry. With @p subset, only those
      * particles (one velocity field of a contact run). With
      * @p stiffness_sums (not in axisymmetric runs), also the stiffness
@@ -98,7 +99,8 @@ namespace dcmpm
 
     /**
      * G2P: u_p += sum_i (u_i^L - u_i^n) S_i(x_p^n) (eq. 10; blended with
-     * PIC's u_p = sum_i u_i^L S_i(x_p^n) by set_flip_fraction()) and
+     * PIC's u_p = sum_i u_i^L S_i(x_p^n) by set_flip_fraction(), or
+     * APIC's update, set_affine_field()) and
      * x_p += dt/2 sum_i (u_i^L + u_i^n) S_i(x_p^n) (eq. 11): positions move
      * with the unweighted velocities. Returns the sums the energy
      * bookkeeping needs. With @p subset, only those particles; with
