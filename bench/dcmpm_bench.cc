@@ -173,16 +173,22 @@ namespace
             const bool         plastic    = false,
             const std::string &threshold  = "auto",
             const bool         conduction = false,
-            const bool         contact    = false)
+            const bool         contact    = false,
+            const std::string &algorithm  = "")
   {
-    const std::string     prm = problem_parameters<dim>(cells,
-                                                    steps,
-                                                    distortion,
-                                                    dca,
-                                                    plastic,
-                                                    threshold,
-                                                    conduction,
-                                                    contact);
+    // @p algorithm: entries of subsection Algorithm that override the
+    // problem's (the velocity transfer).
+    const std::string prm =
+      problem_parameters<dim>(cells,
+                              steps,
+                              distortion,
+                              dca,
+                              plastic,
+                              threshold,
+                              conduction,
+                              contact) +
+      (algorithm.empty() ? std::string() :
+                           "subsection Algorithm\n" + algorithm + "end\n");
     Timer                 setup_timer;
     dcmpm::Simulator<dim> simulator(dcmpm::Parameters::read_string(prm));
     const double          setup_seconds = setup_timer.wall_time();
@@ -643,6 +649,54 @@ namespace
               << std::defaultfloat << std::setprecision(3);
     print_phases(plastic);
   }
+
+  // The G2P velocity transfers side by side on the elastic problem: FLIP
+  // (the default), FLIP blended with PIC, APIC (an affine velocity per
+  // particle: a pass of its own in P2G, the velocity gradient in G2P).
+  template <int dim>
+  void
+  run_transfers(const std::string &name,
+                const unsigned int cells,
+                const unsigned int steps)
+  {
+    std::size_t  bytes = 0, apic_bytes = 0;
+    const Result flip  = run_dcmpm<dim>(cells, steps, 0.0, true, bytes);
+    const Result blend = run_dcmpm<dim>(cells,
+                                        steps,
+                                        0.0,
+                                        true,
+                                        bytes,
+                                        false,
+                                        "auto",
+                                        false,
+                                        false,
+                                        "  set FLIP fraction = 0.95\n");
+    const Result apic  = run_dcmpm<dim>(cells,
+                                       steps,
+                                       0.0,
+                                       true,
+                                       apic_bytes,
+                                       false,
+                                       "auto",
+                                       false,
+                                       false,
+                                       "  set Velocity transfer = apic\n");
+    std::cout << name << ", velocity transfers: " << cells << "^" << dim
+              << " cells, " << static_cast<unsigned long>(flip.particles)
+              << " particles, " << steps << " steps\n"
+              << std::setprecision(3) << "  FLIP                  "
+              << flip.rate() << " particle-steps/s (" << bytes
+              << " bytes/particle)\n"
+              << "  FLIP fraction 0.95    " << blend.rate()
+              << " particle-steps/s; cost / FLIP = " << std::fixed
+              << std::setprecision(2) << flip.rate() / blend.rate() << '\n'
+              << std::defaultfloat << std::setprecision(3)
+              << "  APIC                  " << apic.rate()
+              << " particle-steps/s (" << apic_bytes
+              << " bytes/particle); cost / FLIP = " << std::fixed
+              << std::setprecision(2) << flip.rate() / apic.rate() << '\n'
+              << std::defaultfloat << std::setprecision(3);
+  }
 } // namespace
 
 int
@@ -650,7 +704,8 @@ main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   // Arguments: "quick" (a tenth of the steps) and any of the problem names
-  // 2d, 3d, perturbed, alternated, plastic (all when none is given).
+  // 2d, 3d, perturbed, alternated, plastic, transfers (all when none is
+  // given).
   bool                  quick = false;
   std::set<std::string> problems;
   for (int a = 1; a < argc; ++a)
@@ -659,13 +714,13 @@ main(int argc, char **argv)
       if (arg == "quick")
         quick = true;
       else if (arg == "2d" || arg == "3d" || arg == "perturbed" ||
-               arg == "alternated" || arg == "plastic")
+               arg == "alternated" || arg == "plastic" || arg == "transfers")
         problems.insert(arg);
       else
         {
           std::cerr << "dcmpm_bench: unknown argument '" << arg
                     << "'; use: dcmpm_bench [quick] [2d] [3d] [perturbed] "
-                       "[alternated] [plastic]\n";
+                       "[alternated] [plastic] [transfers]\n";
           return 1;
         }
     }
@@ -694,5 +749,10 @@ main(int argc, char **argv)
       run_plastic<3>("3D Cartesian, J2 + Johnson-Cook",
                      48,
                      std::max(1.0, 20 * scale));
+    }
+  if (wanted("transfers"))
+    {
+      run_transfers<2>("2D Cartesian", 256, std::max(1.0, 50 * scale));
+      run_transfers<3>("3D Cartesian", 48, std::max(1.0, 20 * scale));
     }
 }
