@@ -697,6 +697,43 @@ namespace
               << std::setprecision(2) << flip.rate() / apic.rate() << '\n'
               << std::defaultfloat << std::setprecision(3);
   }
+
+  // The shape functions side by side on the elastic problem (2 x 2
+  // particles per cell): the cell's Q1 functions, uGIMP (3^dim nodes),
+  // quadratic (3^dim) and cubic (4^dim) B-splines.
+  template <int dim>
+  void
+  run_shape_functions(const std::string &name,
+                      const unsigned int cells,
+                      const unsigned int steps)
+  {
+    std::size_t bytes = 0;
+    std::cout << name << ", shape functions: " << cells << "^" << dim
+              << " cells, " << steps << " steps\n";
+    double linear = 0;
+    for (const std::string functions :
+         {"linear", "gimp", "quadratic b-spline", "cubic b-spline"})
+      {
+        const Result r = run_dcmpm<dim>(cells,
+                                        steps,
+                                        0.0,
+                                        true,
+                                        bytes,
+                                        false,
+                                        "auto",
+                                        false,
+                                        false,
+                                        "  set Shape functions = " +
+                                          functions + "\n");
+        if (linear == 0)
+          linear = r.rate();
+        std::cout << "  " << std::left << std::setw(20) << functions
+                  << std::right << std::setprecision(3) << r.rate()
+                  << " particle-steps/s; cost / linear = " << std::fixed
+                  << std::setprecision(2) << linear / r.rate() << '\n'
+                  << std::defaultfloat << std::setprecision(3);
+      }
+  }
 } // namespace
 
 int
@@ -704,8 +741,8 @@ main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   // Arguments: "quick" (a tenth of the steps) and any of the problem names
-  // 2d, 3d, perturbed, alternated, plastic, transfers (all when none is
-  // given).
+  // 2d, 3d, perturbed, alternated, plastic, transfers, shapes (all when
+  // none is given).
   bool                  quick = false;
   std::set<std::string> problems;
   for (int a = 1; a < argc; ++a)
@@ -714,13 +751,14 @@ main(int argc, char **argv)
       if (arg == "quick")
         quick = true;
       else if (arg == "2d" || arg == "3d" || arg == "perturbed" ||
-               arg == "alternated" || arg == "plastic" || arg == "transfers")
+               arg == "alternated" || arg == "plastic" || arg == "transfers" ||
+               arg == "shapes")
         problems.insert(arg);
       else
         {
           std::cerr << "dcmpm_bench: unknown argument '" << arg
                     << "'; use: dcmpm_bench [quick] [2d] [3d] [perturbed] "
-                       "[alternated] [plastic] [transfers]\n";
+                       "[alternated] [plastic] [transfers] [shapes]\n";
           return 1;
         }
     }
@@ -754,5 +792,10 @@ main(int argc, char **argv)
     {
       run_transfers<2>("2D Cartesian", 256, std::max(1.0, 50 * scale));
       run_transfers<3>("3D Cartesian", 48, std::max(1.0, 20 * scale));
+    }
+  if (wanted("shapes"))
+    {
+      run_shape_functions<2>("2D Cartesian", 256, std::max(1.0, 50 * scale));
+      run_shape_functions<3>("3D Cartesian", 48, std::max(1.0, 20 * scale));
     }
 }

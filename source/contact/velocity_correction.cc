@@ -69,7 +69,7 @@ namespace dcmpm
       constrained = &constrained_components;
       if (contact_distance > 0)
         separation_limit = contact_distance * grid.minimum_cell_size();
-      constexpr unsigned int n_v = Transfer<dim>::nodes_per_cell;
+      const unsigned int n_v = transfer.n_nodes_per_particle();
       for (unsigned int k = 0; k < fields.n_fields(); ++k)
         {
           NodeFields<dim>             &f = fields.field(k);
@@ -85,11 +85,11 @@ namespace dcmpm
               f.template field<double>(volume_field[k]).data();
           for (const unsigned int p : *fields.particles_of_field(k))
             {
-              const auto   &cell_nodes = grid.cell_nodes(particles.cell[p]);
-              const double *N          = transfer.shape_values(p);
-              const Tensor<1, dim> *dN = transfer.shape_gradients(p);
-              const double          m  = particles.mass[p];
-              const Tensor<1, dim>  mx = m * particles.position[p];
+              const unsigned int   *cell_nodes = transfer.particle_nodes(p);
+              const double         *N          = transfer.shape_values(p);
+              const Tensor<1, dim> *dN         = transfer.shape_gradients(p);
+              const double          m          = particles.mass[p];
+              const Tensor<1, dim>  mx         = m * particles.position[p];
               for (unsigned int v = 0; v < n_v; ++v)
                 {
                   gradient[cell_nodes[v]] += m * dN[v];

@@ -23,7 +23,7 @@ namespace dcmpm
   template <int dim>
   void
   NodeTimeSteps<dim>::add_particle_stiffness(
-    const BackgroundGrid<dim>        &grid,
+    const BackgroundGrid<dim> &,
     const Transfer<dim>              &transfer,
     const ParticleStore<dim>         &particles,
     const std::vector<double>        &wave_speed,
@@ -31,17 +31,18 @@ namespace dcmpm
     NodeFields<dim>                  &nodes,
     const std::vector<unsigned int>  *subset) const
   {
-    constexpr unsigned int n_v = Transfer<dim>::nodes_per_cell;
-    double *const          stiffness =
+    const unsigned int n_v = transfer.n_nodes_per_particle();
+    Assert(n_v <= 64, ExcInternalError());
+    double *const stiffness =
       nodes.template field<double>(stiffness_field).data();
     const bool axisymmetric = transfer.is_axisymmetric();
     const auto add_particle = [&](const unsigned int p) {
-      const auto           &cell_nodes = grid.cell_nodes(particles.cell[p]);
+      const unsigned int   *cell_nodes = transfer.particle_nodes(p);
       const double         *N          = transfer.shape_values(p);
       const Tensor<1, dim> *dN         = transfer.shape_gradients(p);
       const double          c          = wave_speed[particles.body[p]];
       const double inverse_radius = axisymmetric ? 1 / transfer.radius(p) : 0;
-      double       norm[n_v];
+      double       norm[64]; // n_v <= 4^3 (cubic B-splines in 3D)
       double       sum = 0;
       for (unsigned int v = 0; v < n_v; ++v)
         {
@@ -68,7 +69,6 @@ namespace dcmpm
     // constraints are read; one loop body for the subset and all
     // particles, the arrays as plain pointers (see
     // Transfer::particles_to_grid(), which also does this fused into P2G).
-    const unsigned int *const cell = particles.cell.data();
     const unsigned int *const body = particles.body.data();
     const double *const       mass = particles.mass.data();
     const ParticleSelection   selected(subset, particles.size());
@@ -77,7 +77,8 @@ namespace dcmpm
         const unsigned int p = selected[k];
         const double       c = wave_speed[body[p]];
         add_planar_particle_stiffness<dim>(transfer.shape_gradients(p),
-                                           grid.cell_nodes(cell[p]),
+                                           transfer.particle_nodes(p),
+                                           n_v,
                                            mass[p] * c * c,
                                            stiffness);
       }

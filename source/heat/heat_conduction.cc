@@ -128,12 +128,11 @@ namespace dcmpm
   void
   HeatConduction<dim>::add_particle_sums(StepPlugins::StepState<dim> &state)
   {
-    const BackgroundGrid<dim> &grid      = state.grid;
-    const Transfer<dim>       &transfer  = state.transfer;
-    const ParticleStore<dim>  &particles = state.particles;
-    NodeFields<dim>           &nodes     = state.nodes;
-    constexpr unsigned int     n_v       = Transfer<dim>::nodes_per_cell;
-    double *const              capacity =
+    const Transfer<dim>      &transfer  = state.transfer;
+    const ParticleStore<dim> &particles = state.particles;
+    NodeFields<dim>          &nodes     = state.nodes;
+    const unsigned int        n_v       = transfer.n_nodes_per_particle();
+    double *const             capacity =
       nodes.template field<double>(capacity_field).data();
     double *const energy = nodes.template field<double>(energy_field).data();
     double *const stiffness =
@@ -144,10 +143,10 @@ namespace dcmpm
       particles.template field<double>(temperature_field).data();
     for (unsigned int p = 0; p < particles.size(); ++p)
       {
-        const auto   &cell_nodes       = grid.cell_nodes(particles.cell[p]);
-        const double *N                = transfer.shape_values(p);
-        const HeatBodyParameters &body = bodies[particles.body[p]];
-        const double              mc   = particles.mass[p] * body.specific_heat;
+        const unsigned int       *cell_nodes = transfer.particle_nodes(p);
+        const double             *N          = transfer.shape_values(p);
+        const HeatBodyParameters &body       = bodies[particles.body[p]];
+        const double              mc = particles.mass[p] * body.specific_heat;
         for (unsigned int v = 0; v < n_v; ++v)
           {
             capacity[cell_nodes[v]] += mc * N[v];
@@ -158,7 +157,7 @@ namespace dcmpm
             // Gershgorin for H dT/dt = -K T: |K_lj| <= sum_p v_p k |g_l|
             // |g_j| (NodeTimeSteps does the same for the stiffness).
             const Tensor<1, dim> *dN = transfer.shape_gradients(p);
-            double                norm[n_v];
+            double                norm[64]; // n_v <= 4^3
             double                sum = 0;
             for (unsigned int v = 0; v < n_v; ++v)
               {
@@ -188,8 +187,8 @@ namespace dcmpm
     // / sum_p w_p S_l^2 with w_p = m_p c_p. It reproduces a field the
     // shape functions can represent (a linear profile) exactly, where the
     // lumped projection, one-sided at a wall, does not.
-    constexpr unsigned int n_v = Transfer<dim>::nodes_per_cell;
-    std::vector<char>      is_fixed(grid.n_nodes(), 0);
+    const unsigned int n_v = transfer.n_nodes_per_particle();
+    std::vector<char>  is_fixed(grid.n_nodes(), 0);
     for (const unsigned int i : fixed_nodes)
       is_fixed[i] = 1;
     std::vector<double>        sums(2 * grid.n_nodes(), 0.0);
@@ -197,11 +196,10 @@ namespace dcmpm
       particles.template field<double>(temperature_field);
     for (unsigned int p = 0; p < particles.size(); ++p)
       {
-        const auto   &cell_nodes = grid.cell_nodes(particles.cell[p]);
-        const double *N          = transfer.shape_values(p);
-        const double  interpolated =
-          transfer.interpolate(p, cell_nodes, projection);
-        const double w =
+        const unsigned int *cell_nodes   = transfer.particle_nodes(p);
+        const double       *N            = transfer.shape_values(p);
+        const double        interpolated = transfer.interpolate(p, projection);
+        const double        w =
           particles.mass[p] * bodies[particles.body[p]].specific_heat;
         for (unsigned int v = 0; v < n_v; ++v)
           if (is_fixed[cell_nodes[v]])
@@ -236,9 +234,9 @@ namespace dcmpm
     const ParticleStore<dim>  &particles,
     NodeFields<dim>           &nodes)
   {
-    constexpr unsigned int n_v     = Transfer<dim>::nodes_per_cell;
-    const unsigned int     n_nodes = grid.n_nodes();
-    const unsigned int     n_owned = grid.n_owned_nodes();
+    const unsigned int n_v     = transfer.n_nodes_per_particle();
+    const unsigned int n_nodes = grid.n_nodes();
+    const unsigned int n_owned = grid.n_owned_nodes();
     const bool parallel = Utilities::MPI::n_mpi_processes(communicator) > 1;
     const std::vector<double> &H = nodes.template field<double>(capacity_field);
     const std::vector<double> &E = nodes.template field<double>(energy_field);
@@ -318,7 +316,7 @@ namespace dcmpm
     double source_heat = 0;
     for (unsigned int p = 0; p < particles.size(); ++p)
       {
-        const auto           &cell_nodes = grid.cell_nodes(particles.cell[p]);
+        const unsigned int   *cell_nodes = transfer.particle_nodes(p);
         const double         *N          = transfer.shape_values(p);
         const Tensor<1, dim> *dN         = transfer.shape_gradients(p);
         const unsigned int    b          = particles.body[p];
@@ -404,17 +402,17 @@ namespace dcmpm
 
   template <int dim>
   void
-  HeatConduction<dim>::update_particles(const BackgroundGrid<dim> &grid,
-                                        const Transfer<dim>       &transfer,
-                                        const NodeFields<dim>     &nodes,
-                                        ParticleStore<dim> &particles) const
+  HeatConduction<dim>::update_particles(const BackgroundGrid<dim> &,
+                                        const Transfer<dim>   &transfer,
+                                        const NodeFields<dim> &nodes,
+                                        ParticleStore<dim>    &particles) const
   {
-    constexpr unsigned int     n_v = Transfer<dim>::nodes_per_cell;
+    const unsigned int         n_v = transfer.n_nodes_per_particle();
     const std::vector<double> &dT  = nodes.template field<double>(change_field);
     std::vector<double>       &T =
       particles.template field<double>(temperature_field);
     for (unsigned int p = 0; p < particles.size(); ++p)
-      T[p] += transfer.interpolate(p, grid.cell_nodes(particles.cell[p]), dT);
+      T[p] += transfer.interpolate(p, dT);
     if (gradient_field == numbers::invalid_unsigned_int)
       return;
     const std::vector<double> &updated =
@@ -423,7 +421,7 @@ namespace dcmpm
       particles.template field<Tensor<1, dim>>(gradient_field);
     for (unsigned int p = 0; p < particles.size(); ++p)
       {
-        const auto           &cell_nodes = grid.cell_nodes(particles.cell[p]);
+        const unsigned int   *cell_nodes = transfer.particle_nodes(p);
         const Tensor<1, dim> *dN         = transfer.shape_gradients(p);
         Tensor<1, dim>        g;
         for (unsigned int v = 0; v < n_v; ++v)

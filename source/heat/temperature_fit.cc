@@ -28,7 +28,7 @@ namespace dcmpm
     // x_bar^T the particles' weighted covariance about their centroid
     // x_bar = sum w d / a, and its value at the node (d = 0) is
     // T_i - G . x_bar.
-    constexpr unsigned int n_v = Transfer<dim>::nodes_per_cell;
+    const unsigned int     n_v = transfer.n_nodes_per_particle();
     constexpr unsigned int n_sym =
       SymmetricTensor<2, dim>::n_independent_components;
     constexpr unsigned int n_c = 2 * dim + n_sym;
@@ -37,8 +37,8 @@ namespace dcmpm
     std::vector<double>    sums(n_c * n, 0.0);
     for (unsigned int p = 0; p < particles.size(); ++p)
       {
-        const auto   &cell_nodes = grid.cell_nodes(particles.cell[p]);
-        const double *N          = transfer.shape_values(p);
+        const unsigned int *cell_nodes = transfer.particle_nodes(p);
+        const double       *N          = transfer.shape_values(p);
         const double mc = particles.mass[p] * specific_heats[particles.body[p]];
         for (unsigned int v = 0; v < n_v; ++v)
           {

@@ -202,9 +202,10 @@ namespace dcmpm
             for (unsigned int d = 0; d < dim; ++d)
               f[d] = t[d] * area[p];
             total_force += f;
-            const auto   &cell_nodes = state.grid.cell_nodes(particles.cell[p]);
-            const double *N          = state.transfer.shape_values(p);
-            for (unsigned int v = 0; v < cell_nodes.size(); ++v)
+            const unsigned int *cell_nodes = state.transfer.particle_nodes(p);
+            const double       *N          = state.transfer.shape_values(p);
+            for (unsigned int v = 0; v < state.transfer.n_nodes_per_particle();
+                 ++v)
               force[cell_nodes[v]] += N[v] * f;
           }
       total_force = Utilities::MPI::sum(total_force, state.communicator);

@@ -220,10 +220,11 @@ namespace dcmpm
       std::vector<Tensor<1, dim>> end_force(nodes.size());
       for (unsigned int p = 0; p < particles.size(); ++p)
         {
-          const auto &cell_nodes   = state.grid.cell_nodes(particles.cell[p]);
-          const Tensor<1, dim> *dN = transfer.shape_gradients(p);
-          const double         *N  = transfer.shape_values(p);
-          for (unsigned int v = 0; v < cell_nodes.size(); ++v)
+          const unsigned int   *cell_nodes = state.transfer.particle_nodes(p);
+          const Tensor<1, dim> *dN         = transfer.shape_gradients(p);
+          const double         *N          = transfer.shape_values(p);
+          for (unsigned int v = 0; v < state.transfer.n_nodes_per_particle();
+               ++v)
             {
               const unsigned int k = slot[cell_nodes[v]];
               if (k == numbers::invalid_unsigned_int)

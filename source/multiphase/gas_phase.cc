@@ -351,7 +351,7 @@ namespace dcmpm
       ParticleStore<dim>        &particles  = state.particles;
       NodeFields<dim>           &nodes      = state.nodes;
       const unsigned int         n          = grid.n_nodes();
-      constexpr unsigned int     n_vertices = Q1<dim>::n_nodes;
+      const unsigned int         n_vertices = transfer.n_nodes_per_particle();
 
       // The solid's volume (eq. 14) and compliance sum_p m_p S_i / K_p.
       std::vector<double> compliance_of_body(state.materials.size());
@@ -363,9 +363,9 @@ namespace dcmpm
       particle_pressure.resize(particles.size());
       for (unsigned int p = 0; p < particles.size(); ++p)
         {
-          const auto   &cell_nodes = grid.cell_nodes(particles.cell[p]);
-          const double *N          = transfer.shape_values(p);
-          const double  m_over_K =
+          const unsigned int *cell_nodes = transfer.particle_nodes(p);
+          const double       *N          = transfer.shape_values(p);
+          const double        m_over_K =
             particles.mass[p] * compliance_of_body[particles.body[p]];
           for (unsigned int v = 0; v < n_vertices; ++v)
             {
@@ -398,7 +398,7 @@ namespace dcmpm
       std::vector<Tensor<1, dim>> pressure_force(n);
       for (unsigned int p = 0; p < particles.size(); ++p)
         {
-          const auto           &cell_nodes = grid.cell_nodes(particles.cell[p]);
+          const unsigned int   *cell_nodes = transfer.particle_nodes(p);
           const double         *N          = transfer.shape_values(p);
           const Tensor<1, dim> *dN         = transfer.shape_gradients(p);
           double                dP         = 0;

@@ -1,6 +1,7 @@
 #include <dcmpm/base/exceptions.h>
 #include <dcmpm/base/parameter_visitor.h>
 #include <dcmpm/base/parameters.h>
+#include <dcmpm/shape_functions/interface.h>
 #include <dcmpm/simulator/simulator.h>
 
 #include <deal.II/base/patterns.h>
@@ -127,6 +128,9 @@ namespace dcmpm
     constrained_components =
       boundary_conditions.constrained_components(grid.n_nodes());
     mass_matrix->reinit(grid, constrained_components, communicator);
+    // The node numbers changed: shape functions that look nodes up by
+    // their place in the mesh (B-splines, GIMP) renumber.
+    transfer.get_shape_functions().initialize(grid, parameters);
     nodes.reinit(grid.n_nodes());
   }
 

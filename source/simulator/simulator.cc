@@ -3,6 +3,7 @@
 #include <dcmpm/base/parameter_visitor.h>
 #include <dcmpm/base/parameters.h>
 #include <dcmpm/bodies/bodies.h>
+#include <dcmpm/shape_functions/interface.h>
 #include <dcmpm/simulator/simulator.h>
 
 #include <deal.II/base/function.h>
@@ -60,6 +61,36 @@ namespace dcmpm
                         "the half plane r = x >= 0, but a vertex has x = "
                           << min_radius << ".");
     }
+
+
+    /**
+     * The parts of dcmpm that are written for the linear functions only
+     * (their cell-by-cell assembly or their node volumes assume the Q1
+     * functions of the particle's cell): refuse them with other shape
+     * functions rather than run them inconsistently.
+     */
+    void
+    check_shape_functions(const Parameters &parameters)
+    {
+      const std::string &name = parameters.algorithm.shape_functions;
+      if (name == "linear")
+        return;
+      const auto refuse = [&](const bool used, const std::string &what) {
+        DCMPM_CHECK_INPUT(!used,
+                          "Algorithm/Shape functions = "
+                            << name << " is not available with " << what
+                            << "; use 'linear' there.");
+      };
+      refuse(parameters.algorithm.mass_matrix != "lumped",
+             "Algorithm/Mass matrix = " + parameters.algorithm.mass_matrix +
+               " (its matrix is assembled cell by cell)");
+      refuse(parameters.contact.model != ContactModel::none,
+             "Contact/Model (the contact laws are checked with the linear "
+             "functions only)");
+      refuse(parameters.algorithm.velocity_transfer == "apic",
+             "Velocity transfer = apic (its affine velocity is the linear "
+             "functions' C_p = sum_i u_i grad S_i^T)");
+    }
   } // namespace
 
 
@@ -90,6 +121,16 @@ namespace dcmpm
                                      << parameters.simulation.dimension);
     if (parameters.simulation.geometry == Geometry::axisymmetric)
       check_half_plane(grid);
+    transfer.set_shape_functions(ShapeFunctions::create(grid, parameters));
+    check_shape_functions(parameters);
+    for (const auto &plugin : plugins)
+      DCMPM_CHECK_INPUT(parameters.algorithm.shape_functions == "linear" ||
+                          plugin->linear_shape_functions_only().empty(),
+                        "Algorithm/Shape functions = "
+                          << parameters.algorithm.shape_functions
+                          << " is not available with subsection "
+                          << plugin->linear_shape_functions_only()
+                          << "; use 'linear' there.");
     transfer.set_flip_fraction(parameters.algorithm.flip_fraction);
     if (parameters.algorithm.velocity_transfer == "apic")
       {
@@ -469,6 +510,17 @@ namespace dcmpm
             mass_matrix,
             Patterns::Selection(MassMatrix::Registry::names()),
             "The mass matrix of the node equations:" + matrices);
+    std::string shapes;
+    for (const auto &entry : ShapeFunctions::Registry::entries())
+      shapes += " '" + entry.name + "': " + entry.description + ".";
+    v.entry("Shape functions",
+            shape_functions,
+            Patterns::Selection(ShapeFunctions::Registry::names()),
+            "The shape functions S_i(x_p) of P2G and G2P, and of every "
+            "particle sum that uses them (the DCA's node masses and "
+            "forces, the stress update, the node stiffness bounds, the "
+            "loads):" +
+              shapes);
     v.entry("Velocity transfer",
             velocity_transfer,
             Patterns::Selection("flip|apic"),

@@ -1,5 +1,6 @@
 #include <dcmpm/grid/background_grid.h>
 #include <dcmpm/particles/particle_store.h>
+#include <dcmpm/shape_functions/interface.h>
 #include <dcmpm/transfer/node_stiffness.h>
 #include <dcmpm/transfer/transfer.h>
 
@@ -8,8 +9,26 @@ namespace dcmpm
   template <int dim>
   Transfer<dim>::Transfer(const bool axisymmetric)
     : axisymmetric(axisymmetric)
+    , functions(ShapeFunctions::Registry::find("linear", "shape functions")
+                  .template create<dim>())
   {
     Assert(!axisymmetric || dim == 2, ExcNotImplemented());
+  }
+
+
+
+  template <int dim>
+  Transfer<dim>::~Transfer() = default;
+
+
+
+  template <int dim>
+  void
+  Transfer<dim>::set_shape_functions(
+    std::unique_ptr<ShapeFunctions::Interface<dim>> new_functions)
+  {
+    functions = std::move(new_functions);
+    stride    = functions->n_nodes_per_particle();
   }
 
 
@@ -39,13 +58,14 @@ namespace dcmpm
                                           const ParticleStore<dim>  &particles)
   {
     const unsigned int n = particles.size();
-    values.resize(n * nodes_per_cell);
-    gradients.resize(n * nodes_per_cell);
-    grid.shape_values_and_gradients(particles.cell.data(),
-                                    particles.reference_position.data(),
-                                    n,
-                                    values.data(),
-                                    gradients.data());
+    node_indices.resize(n * stride);
+    values.resize(n * stride);
+    gradients.resize(n * stride);
+    functions->evaluate(grid,
+                        particles,
+                        node_indices.data(),
+                        values.data(),
+                        gradients.data());
     if (axisymmetric)
       {
         radius_.resize(n);
@@ -64,7 +84,28 @@ namespace dcmpm
                                    const std::vector<unsigned int> *subset,
                                    const StiffnessSums *stiffness_sums) const
   {
+    with_node_count([&](auto n) {
+      map_to_grid<decltype(n)::value>(grid,
+                                      particles,
+                                      nodes,
+                                      subset,
+                                      stiffness_sums);
+    });
+  }
+
+
+
+  template <int dim>
+  template <unsigned int n_fixed>
+  void
+  Transfer<dim>::map_to_grid(const BackgroundGrid<dim>       &grid,
+                             const ParticleStore<dim>        &particles,
+                             NodeFields<dim>                 &nodes,
+                             const std::vector<unsigned int> *subset,
+                             const StiffnessSums *stiffness_sums) const
+  {
     Assert(stiffness_sums == nullptr || !axisymmetric, ExcInternalError());
+    const unsigned int n_v = n_fixed != 0 ? n_fixed : stride;
     // Plain pointers: the store to the char array 'touched' may alias
     // anything, and would otherwise make the compiler reload every array's
     // address after it. One loop body for both the subset and all
@@ -74,7 +115,6 @@ namespace dcmpm
     char *const                 touched         = nodes.touched.data();
     Tensor<1, dim> *const       momentum_sum    = nodes.momentum.data();
     Tensor<1, dim> *const       internal_force  = nodes.internal_force.data();
-    const unsigned int *const   cell            = particles.cell.data();
     const double *const         particle_mass   = particles.mass.data();
     const double *const         volume          = particles.volume.data();
     const Tensor<1, dim> *const velocity        = particles.velocity.data();
@@ -83,14 +123,15 @@ namespace dcmpm
     const double *const         radius          = radius_.data();
     const double *const         N_all           = values.data();
     const Tensor<1, dim> *const dN_all          = gradients.data();
+    const unsigned int *const   nodes_all       = node_indices.data();
     const unsigned int *const   body            = particles.body.data();
     const ParticleSelection     selected(subset, particles.size());
     for (unsigned int k = 0; k < selected.size(); ++k)
       {
         const unsigned int    p          = selected[k];
-        const auto           &cell_nodes = grid.cell_nodes(cell[p]);
-        const double         *N          = N_all + p * nodes_per_cell;
-        const Tensor<1, dim> *dN         = dN_all + p * nodes_per_cell;
+        const unsigned int   *cell_nodes = nodes_all + p * n_v;
+        const double         *N          = N_all + p * n_v;
+        const Tensor<1, dim> *dN         = dN_all + p * n_v;
         const double          m          = particle_mass[p];
         const Tensor<1, dim>  momentum   = m * velocity[p];
         // -v_p sigma_p, so that the force is (v sigma) applied to grad S.
@@ -99,7 +140,7 @@ namespace dcmpm
         // the axis, f_i,r -= v_p sigma_thetatheta S_i(x_p) / r_p.
         const double hoop_force =
           axisymmetric ? -volume[p] * hoop_stress[p] / radius[p] : 0.0;
-        for (unsigned int v = 0; v < nodes_per_cell; ++v)
+        for (unsigned int v = 0; v < n_v; ++v)
           {
             const unsigned int i = cell_nodes[v];
             mass[i] += m * N[v];
@@ -112,10 +153,12 @@ namespace dcmpm
         if (stiffness_sums != nullptr)
           {
             const double c = stiffness_sums->wave_speed[body[p]];
-            add_planar_particle_stiffness<dim>(dN,
-                                               cell_nodes,
-                                               m * c * c,
-                                               stiffness_sums->stiffness);
+            add_planar_particle_stiffness<dim, n_fixed>(
+              dN,
+              cell_nodes,
+              n_v,
+              m * c * c,
+              stiffness_sums->stiffness);
           }
       }
     // APIC: C_p (x_i - x_p) joins the particle's velocity at node i (a
@@ -126,10 +169,10 @@ namespace dcmpm
           particles.template field<Tensor<2, dim>>(affine_field);
         for (unsigned int k = 0; k < selected.size(); ++k)
           {
-            const unsigned int p          = selected[k];
-            const auto        &cell_nodes = grid.cell_nodes(cell[p]);
-            const double      *N          = N_all + p * nodes_per_cell;
-            for (unsigned int v = 0; v < nodes_per_cell; ++v)
+            const unsigned int  p          = selected[k];
+            const unsigned int *cell_nodes = nodes_all + p * n_v;
+            const double       *N          = N_all + p * n_v;
+            for (unsigned int v = 0; v < n_v; ++v)
               {
                 const unsigned int i = cell_nodes[v];
                 momentum_sum[i] +=
@@ -160,33 +203,38 @@ namespace dcmpm
                                      subset,
                                      position_velocity);
     // FLIP, the default, keeps a loop without the blend's terms.
-    return flip_fraction < 1 ? update_particles<true>(grid,
-                                                      nodes,
-                                                      dt,
-                                                      particles,
-                                                      subset,
-                                                      position_velocity) :
-                               update_particles<false>(grid,
-                                                       nodes,
-                                                       dt,
-                                                       particles,
-                                                       subset,
-                                                       position_velocity);
+    return with_node_count([&](auto n) {
+      constexpr unsigned int n_fixed = decltype(n)::value;
+      return flip_fraction < 1 ?
+               update_particles<true, n_fixed>(grid,
+                                               nodes,
+                                               dt,
+                                               particles,
+                                               subset,
+                                               position_velocity) :
+               update_particles<false, n_fixed>(grid,
+                                                nodes,
+                                                dt,
+                                                particles,
+                                                subset,
+                                                position_velocity);
+    });
   }
 
 
 
   template <int dim>
-  template <bool blend>
+  template <bool blend, unsigned int n_fixed>
   typename Transfer<dim>::KineticSums
   Transfer<dim>::update_particles(
-    const BackgroundGrid<dim>         &grid,
+    const BackgroundGrid<dim> &,
     const NodeFields<dim>             &nodes,
     const double                       dt,
     ParticleStore<dim>                &particles,
     const std::vector<unsigned int>   *subset,
     const std::vector<Tensor<1, dim>> *position_velocity) const
   {
+    const unsigned int                 n_v = n_fixed != 0 ? n_fixed : stride;
     KineticSums                        sums;
     const std::vector<Tensor<1, dim>> &u_position =
       position_velocity != nullptr ? *position_velocity : nodes.velocity;
@@ -195,23 +243,23 @@ namespace dcmpm
     const Tensor<1, dim> *const u_lagrangian = nodes.lagrangian_velocity.data();
     const Tensor<1, dim> *const u_old        = nodes.velocity.data();
     const Tensor<1, dim> *const u_x          = u_position.data();
-    const unsigned int *const   cell         = particles.cell.data();
     const double *const         mass         = particles.mass.data();
     Tensor<1, dim> *const       velocity     = particles.velocity.data();
     Point<dim> *const           position     = particles.position.data();
     const double *const         N_all        = values.data();
+    const unsigned int *const   nodes_all    = node_indices.data();
     const double                alpha        = flip_fraction;
     double                      change_squared = 0, old_times_new = 0;
     const ParticleSelection     selected(subset, particles.size());
     for (unsigned int k = 0; k < selected.size(); ++k)
       {
-        const unsigned int p          = selected[k];
-        const auto        &cell_nodes = grid.cell_nodes(cell[p]);
-        const double      *N          = N_all + p * nodes_per_cell;
+        const unsigned int  p          = selected[k];
+        const unsigned int *cell_nodes = nodes_all + p * n_v;
+        const double       *N          = N_all + p * n_v;
         // On the components: GCC's code for the Tensor expressions here
         // executed 1.6 times the instructions (callgrind).
         double du[dim] = {}, u_mean[dim] = {}, u_pic[dim] = {};
-        for (unsigned int v = 0; v < nodes_per_cell; ++v)
+        for (unsigned int v = 0; v < n_v; ++v)
           {
             const unsigned int i = cell_nodes[v];
             for (unsigned int d = 0; d < dim; ++d)
@@ -250,7 +298,7 @@ namespace dcmpm
   template <int dim>
   typename Transfer<dim>::KineticSums
   Transfer<dim>::update_particles_affine(
-    const BackgroundGrid<dim>         &grid,
+    const BackgroundGrid<dim> &,
     const NodeFields<dim>             &nodes,
     const double                       dt,
     ParticleStore<dim>                &particles,
@@ -266,12 +314,12 @@ namespace dcmpm
     for (unsigned int k = 0; k < selected.size(); ++k)
       {
         const unsigned int    p          = selected[k];
-        const auto           &cell_nodes = grid.cell_nodes(particles.cell[p]);
-        const double         *N          = &values[p * nodes_per_cell];
-        const Tensor<1, dim> *dN         = &gradients[p * nodes_per_cell];
+        const unsigned int   *cell_nodes = particle_nodes(p);
+        const double         *N          = shape_values(p);
+        const Tensor<1, dim> *dN         = shape_gradients(p);
         Tensor<1, dim>        u, u_mean;
         Tensor<2, dim>        C;
-        for (unsigned int v = 0; v < nodes_per_cell; ++v)
+        for (unsigned int v = 0; v < stride; ++v)
           {
             const unsigned int    i  = cell_nodes[v];
             const Tensor<1, dim> &uL = nodes.lagrangian_velocity[i];

@@ -157,6 +157,8 @@ namespace dcmpm
     double flip_fraction = 1;
     /// 'flip' (with flip_fraction) or 'apic' (Transfer::set_affine_field()).
     std::string velocity_transfer = "flip";
+    /// The name of registered shape functions (ShapeFunctions::Registry).
+    std::string shape_functions = "linear";
 
     /// Declare or read the entries of this subsection (in the component's
     /// own file, source/simulator/simulator.cc).

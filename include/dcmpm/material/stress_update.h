@@ -111,18 +111,20 @@ namespace dcmpm
      * the strain energy (eq. 31), v_p *= det(I + dt L_p) (1 + dt u_r / r_p)
      * and F_p = (I + dt L_p) F_p. Returns the stress work added.
      */
-    template <int dim, typename ParticleUpdate>
+    template <int dim, unsigned int n_fixed, typename ParticleUpdate>
     inline double
-    for_each_particle(const StressUpdateData<dim> &data,
-                      const unsigned int           body,
-                      ParticleStore<dim>          &particles,
-                      const ParticleUpdate        &update)
+    for_each_particle_with(const StressUpdateData<dim> &data,
+                           const unsigned int           body,
+                           ParticleStore<dim>          &particles,
+                           const ParticleUpdate        &update)
     {
-      constexpr unsigned int nodes_per_cell = Q1<dim>::n_nodes;
+      // The node count per particle, known at compile time for the common
+      // shape functions (Transfer::with_node_count()).
+      const unsigned int nodes_per_cell =
+        n_fixed != 0 ? n_fixed : data.transfer.n_nodes_per_particle();
       // Plain pointers, so that the stores below need not make the compiler
       // reload the arrays' addresses through the store's references.
       const Tensor<1, dim> *const u_hat   = data.nodes.weighted_velocity.data();
-      const unsigned int *const   cell    = particles.cell.data();
       const unsigned int *const   body_of = particles.body.data();
       double *const               volume  = particles.volume.data();
       double *const         strain_energy = particles.strain_energy.data();
@@ -135,7 +137,7 @@ namespace dcmpm
         {
           if (!data.single_body && body_of[p] != body)
             continue;
-          const auto           &cell_nodes = data.grid.cell_nodes(cell[p]);
+          const unsigned int   *cell_nodes = data.transfer.particle_nodes(p);
           const Tensor<1, dim> *dN         = data.transfer.shape_gradients(p);
           // On the components (as in Transfer's loops: fewer instructions
           // than GCC makes of the Tensor expressions).
@@ -191,6 +193,25 @@ namespace dcmpm
               }
         }
       return added_energy;
+    }
+
+
+
+    /// See for_each_particle_with(): the loop compiled for the run's node
+    /// count per particle.
+    template <int dim, typename ParticleUpdate>
+    inline double
+    for_each_particle(const StressUpdateData<dim> &data,
+                      const unsigned int           body,
+                      ParticleStore<dim>          &particles,
+                      const ParticleUpdate        &update)
+    {
+      return data.transfer.with_node_count([&](auto n) {
+        return for_each_particle_with<dim, decltype(n)::value>(data,
+                                                               body,
+                                                               particles,
+                                                               update);
+      });
     }
   } // namespace Material
 } // namespace dcmpm

@@ -113,6 +113,13 @@ namespace dcmpm
       bool
       runs_without_particles() const override;
 
+      /// The control volumes and fractions are those of the Q1 functions.
+      std::string
+      linear_shape_functions_only() const override
+      {
+        return "Gas";
+      }
+
       /// The gas's state at the cell's nodes (rho_g, rho_g^0, u_g).
       unsigned int
       cell_state_size() const override;

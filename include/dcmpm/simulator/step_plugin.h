@@ -239,6 +239,18 @@ namespace dcmpm
       virtual bool
       runs_without_particles() const;
 
+      /**
+       * Empty, or the plugin's subsection when its particle sums hold only
+       * with the linear shape functions (node volumes or fits over the
+       * particle's cell): the simulator then refuses any other
+       * `Algorithm/Shape functions`. Empty by default.
+       */
+      virtual std::string
+      linear_shape_functions_only() const
+      {
+        return "";
+      }
+
       /// Names of the columns the plugin adds to history.csv.
       virtual std::vector<std::string>
       history_columns() const;

@@ -11,23 +11,27 @@ namespace dcmpm
    * The part of particle p of the node stiffness bound K_l of a planar run
    * (no hoop term), from which NodeTimeSteps finds the stable step of each
    * node (doc/algorithm.md, "Node time steps"): with @p m_c2 = m_p c_p^2
-   * and the particle's real-space shape gradients @p dN at its cell's
-   * nodes @p cell_nodes, stiffness[l] += m_c2 |g_l| sum_j |g_j|. Used by
+   * and the particle's real-space shape gradients @p dN at its
+   * @p n_nodes nodes @p nodes, stiffness[l] += m_c2 |g_l| sum_j |g_j|. Used by
    * NodeTimeSteps::add_particle_stiffness() and, fused into P2G, by
    * Transfer::particles_to_grid(); in a header of its own so that the
    * transfer needs nothing else of the node time steps.
    */
-  template <int dim, typename CellNodes>
+  template <int dim, unsigned int n_fixed = 0>
   inline void
   add_planar_particle_stiffness(const dealii::Tensor<1, dim> *dN,
-                                const CellNodes              &cell_nodes,
+                                const unsigned int           *nodes,
+                                const unsigned int            n_nodes,
                                 const double                  m_c2,
                                 double                       *stiffness)
   {
-    constexpr unsigned int n_v = 1u << dim;
+    // n_fixed: the node count known at compile time (the linear functions'
+    // 2^dim); 0: n_nodes, at most 4^3 (cubic B-splines in 3D).
+    constexpr unsigned int n_max = n_fixed != 0 ? n_fixed : 64;
+    const unsigned int     n_v   = n_fixed != 0 ? n_fixed : n_nodes;
     // the norms in a loop of their own: the compiler vectorizes the
     // square roots, which are the cost
-    double norm[n_v];
+    double norm[n_max];
     for (unsigned int v = 0; v < n_v; ++v)
       norm[v] = dN[v].norm_square();
     for (unsigned int v = 0; v < n_v; ++v)
@@ -37,7 +41,7 @@ namespace dcmpm
       sum += norm[v];
     const double weight = m_c2 * sum;
     for (unsigned int v = 0; v < n_v; ++v)
-      stiffness[cell_nodes[v]] += weight * norm[v];
+      stiffness[nodes[v]] += weight * norm[v];
   }
 } // namespace dcmpm
 

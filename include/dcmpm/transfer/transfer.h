@@ -4,6 +4,8 @@
 #include <dcmpm/grid/shape_functions.h>
 #include <dcmpm/transfer/node_fields.h>
 
+#include <memory>
+#include <type_traits>
 #include <vector>
 
 namespace dcmpm
@@ -12,25 +14,45 @@ namespace dcmpm
   class BackgroundGrid;
   template <int dim>
   class ParticleStore;
+  namespace ShapeFunctions
+  {
+    template <int dim>
+    class Interface;
+  }
 
   /**
    * The particle-grid transfers of one step. All of them use the shape
    * functions at the particle positions x_p^n at the start of the step, so
    * evaluate_shape_functions() computes them once per particle per step and
-   * the other functions reuse them.
+   * the other functions reuse them: per particle a list of
+   * n_nodes_per_particle() nodes (particle_nodes()), with the values and
+   * real-space gradients of the shape functions there.
    */
   template <int dim>
   class Transfer
   {
   public:
-    static constexpr unsigned int nodes_per_cell = Q1<dim>::n_nodes;
-
     /**
      * @p axisymmetric selects the (r, z) equations (dim = 2 only): the
      * radial force gains -v_p sigma_thetatheta S_i / r_p and the stress
-     * update the hoop strain rate u_r / r_p.
+     * update the hoop strain rate u_r / r_p. The shape functions are the
+     * linear ones until set_shape_functions().
      */
     explicit Transfer(const bool axisymmetric = false);
+
+    ~Transfer();
+
+    /// Use @p functions (`Algorithm/Shape functions`, initialized).
+    void
+    set_shape_functions(
+      std::unique_ptr<ShapeFunctions::Interface<dim>> functions);
+
+    /// The shape functions in use.
+    ShapeFunctions::Interface<dim> &
+    get_shape_functions() const
+    {
+      return *functions;
+    }
 
     /**
      * The G2P velocity update: v_p^{n+1} = alpha (v_p^n + sum_i (u_i^L -
@@ -53,7 +75,7 @@ namespace dcmpm
     void
     set_affine_field(const unsigned int affine_field);
 
-    /// Cache S_i(x_p) and grad S_i(x_p) for every particle.
+    /// Cache the node lists, S_i(x_p) and grad S_i(x_p) for every particle.
     void
     evaluate_shape_functions(const BackgroundGrid<dim> &grid,
                              const ParticleStore<dim>  &particles);
@@ -116,35 +138,75 @@ namespace dcmpm
       const std::vector<unsigned int>   *subset            = nullptr,
       const std::vector<Tensor<1, dim>> *position_velocity = nullptr) const;
 
-    /// S_i(x_p) for particle @p p (nodes_per_cell values).
+    /**
+     * The length of every particle's node list: 2^dim for the linear
+     * functions (the nodes of the particle's cell), more for those whose
+     * support reaches into the neighbouring cells.
+     */
+    unsigned int
+    n_nodes_per_particle() const
+    {
+      return stride;
+    }
+
+    /// The nodes of particle @p p (n_nodes_per_particle() of them; a node
+    /// may appear with the value zero).
+    const unsigned int *
+    particle_nodes(const unsigned int p) const
+    {
+      return &node_indices[p * stride];
+    }
+
+    /// S_i(x_p) for particle @p p at particle_nodes(p).
     const double *
     shape_values(const unsigned int p) const
     {
-      return &values[p * nodes_per_cell];
+      return &values[p * stride];
     }
 
     /**
      * The value at particle @p p of the node field @p f: sum_i S_i(x_p) f_i
-     * over the nodes @p cell_nodes of the particle's cell.
+     * over the particle's nodes.
      */
-    template <typename CellNodes>
     double
-    interpolate(const unsigned int         p,
-                const CellNodes           &cell_nodes,
-                const std::vector<double> &f) const
+    interpolate(const unsigned int p, const std::vector<double> &f) const
     {
-      const double *N     = shape_values(p);
-      double        value = 0;
-      for (unsigned int v = 0; v < nodes_per_cell; ++v)
-        value += f[cell_nodes[v]] * N[v];
+      const unsigned int *nodes = particle_nodes(p);
+      const double       *N     = shape_values(p);
+      double              value = 0;
+      for (unsigned int v = 0; v < stride; ++v)
+        value += f[nodes[v]] * N[v];
       return value;
     }
 
-    /// grad S_i(x_p) for particle @p p (nodes_per_cell values).
+    /// grad S_i(x_p) for particle @p p at particle_nodes(p).
     const Tensor<1, dim> *
     shape_gradients(const unsigned int p) const
     {
-      return &gradients[p * nodes_per_cell];
+      return &gradients[p * stride];
+    }
+
+    /**
+     * Call @p f(std::integral_constant<unsigned int, n>()) with n the node
+     * count per particle when it is one of the common ones (2^dim, 3^dim,
+     * 4^dim), otherwise with n = 0 (then loops read
+     * n_nodes_per_particle()): the particle loops compile with the count
+     * known, as the linear functions' loops always did.
+     */
+    template <typename Function>
+    decltype(auto)
+    with_node_count(Function &&f) const
+    {
+      constexpr unsigned int n2 = 1u << dim;
+      constexpr unsigned int n3 = dim == 1 ? 3 : dim == 2 ? 9 : 27;
+      constexpr unsigned int n4 = dim == 1 ? 4 : dim == 2 ? 16 : 64;
+      if (stride == n2)
+        return f(std::integral_constant<unsigned int, n2>());
+      if (stride == n3)
+        return f(std::integral_constant<unsigned int, n3>());
+      if (stride == n4)
+        return f(std::integral_constant<unsigned int, n4>());
+      return f(std::integral_constant<unsigned int, 0>());
     }
 
     /// r_p^n of particle @p p (axisymmetric runs only).
@@ -162,8 +224,18 @@ namespace dcmpm
     }
 
   private:
-    /// grid_to_particles() with or without the PIC blend.
-    template <bool blend>
+    /// particles_to_grid() with @p n_fixed nodes per particle (0: stride).
+    template <unsigned int n_fixed>
+    void
+    map_to_grid(const BackgroundGrid<dim>       &grid,
+                const ParticleStore<dim>        &particles,
+                NodeFields<dim>                 &nodes,
+                const std::vector<unsigned int> *subset,
+                const StiffnessSums             *stiffness_sums) const;
+
+    /// grid_to_particles() with or without the PIC blend, @p n_fixed nodes
+    /// per particle (0: stride).
+    template <bool blend, unsigned int n_fixed>
     KineticSums
     update_particles(
       const BackgroundGrid<dim>         &grid,
@@ -183,7 +255,11 @@ namespace dcmpm
       const std::vector<unsigned int>   *subset,
       const std::vector<Tensor<1, dim>> *position_velocity) const;
 
-    const bool axisymmetric;
+    const bool                                      axisymmetric;
+    std::unique_ptr<ShapeFunctions::Interface<dim>> functions;
+    /// n_nodes_per_particle().
+    unsigned int              stride = Q1<dim>::n_nodes;
+    std::vector<unsigned int> node_indices;
     /// The particle field C_p of APIC (set_affine_field()), or
     /// numbers::invalid_unsigned_int.
     unsigned int affine_field = numbers::invalid_unsigned_int;

@@ -1,0 +1,96 @@
+#ifndef dcmpm_shape_functions_interface_h
+#define dcmpm_shape_functions_interface_h
+
+#include <dcmpm/base/parameters.h>
+#include <dcmpm/plugins/registry.h>
+
+#include <deal.II/base/tensor.h>
+
+#include <memory>
+#include <string>
+
+namespace dcmpm
+{
+  using namespace dealii;
+
+  template <int dim>
+  class BackgroundGrid;
+  template <int dim>
+  class ParticleStore;
+
+  /**
+   * The shape functions S_i(x_p) of P2G and G2P, chosen by `Algorithm/Shape
+   * functions`: the cell's Q1 functions (`linear`, the paper's), or ones
+   * whose support reaches into the neighbouring cells (GIMP, B-splines).
+   *
+   * Every particle has the same number of nodes,
+   * n_nodes_per_particle(): its node list, values and real-space gradients
+   * are what Transfer caches once per step and every particle loop reads
+   * (P2G, G2P, the stress update, the node stiffness bounds, the loads).
+   * A node may have the value zero for a particle (its support ends
+   * there); the lists are never ragged, so the loops keep one stride.
+   */
+  namespace ShapeFunctions
+  {
+    template <int dim>
+    class Interface
+    {
+    public:
+      virtual ~Interface() = default;
+
+      /**
+       * Check that the functions are defined on @p grid with the run's
+       * @p parameters and set up what evaluate() needs; throws InputError
+       * naming what is not supported (a B-spline on a mesh that is not a
+       * uniform box). Called once, and again after the mesh's node
+       * numbering changed (load balancing, a checkpoint read).
+       */
+      virtual void
+      initialize(const BackgroundGrid<dim> &grid,
+                 const Parameters          &parameters) = 0;
+
+      /// The length of every particle's node list.
+      virtual unsigned int
+      n_nodes_per_particle() const = 0;
+
+      /**
+       * For the @p n particles of @p particles: their node lists
+       * @p nodes[p * n_nodes_per_particle() + k], the values
+       * S_k(x_p) and the real-space gradients at the same place. The
+       * particles' cells and reference points are current (relocation has
+       * run).
+       */
+      virtual void
+      evaluate(const BackgroundGrid<dim> &grid,
+               const ParticleStore<dim>  &particles,
+               unsigned int              *nodes,
+               double                    *values,
+               Tensor<1, dim>            *gradients) const = 0;
+
+      /// How the run header names them ("linear (Q1)", ...).
+      virtual std::string
+      description() const = 0;
+    };
+
+    /// The registry of shape functions (`Algorithm/Shape functions`).
+    using Registry = Plugins::Registry<Interface>;
+
+    /// The functions that `Algorithm/Shape functions` selects, initialized.
+    template <int dim>
+    std::unique_ptr<Interface<dim>>
+    create(const BackgroundGrid<dim> &grid, const Parameters &parameters);
+  } // namespace ShapeFunctions
+
+  // One registry, in source/shape_functions/interface.cc.
+  extern template class Plugins::Registry<ShapeFunctions::Interface>;
+} // namespace dcmpm
+
+/**
+ * Register shape functions @p Class (a template over dim) under the name
+ * @p name of `Algorithm/Shape functions`, with the description @p text, in
+ * its .cc file.
+ */
+#define DCMPM_REGISTER_SHAPE_FUNCTIONS(Class, name, text) \
+  DCMPM_REGISTER_PLUGIN(::dcmpm::ShapeFunctions::Interface, Class, name, text)
+
+#endif

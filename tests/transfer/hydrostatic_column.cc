@@ -1,0 +1,144 @@
+// CB-Geo's hydrostatic column (prm/benchmarks/hydrostatic_column_2d.prm:
+// 0.2 x 0.1 m, E = 1 MPa, nu = 0, rho = 1800, gravity, Cundall's damping
+// to rest, cells of 0.01 m) with each of 'Algorithm/Shape functions', the
+// particles against the closed form at rest: settlement rho g (H y - y^2 /
+// 2) / E, stress sigma_yy = -rho g (H - y_p) at the particle.
+//  - every function: the settlement of every particle within 0.5 % of the
+//    top's rho g H^2 / 2E;
+//  - linear: the stress is constant per cell (Q1: constant strain), the
+//    cell centre's value (1 % of rho g H), so the particles, a quarter cell
+//    off the centre, are off the closed form by rho g h / 4 (2.5 % of
+//    rho g H);
+//  - gimp: the 2 x 2 particles' domains tile the cells, so GIMP's averaged
+//    weights are the cell's Q1 functions wherever no domain straddles a
+//    face; the settlement moves the domains across the faces by at most
+//    1 % of a cell: the staircase stays (2 % to 3 % of rho g H), the
+//    stresses within 0.5 % of rho g H of linear's;
+//  - quadratic b-spline: C^1 functions, a stress field without the
+//    staircase: within 0.5 % of rho g H at every particle more than a cell
+//    from the base and from the free surface; the top cell's particles,
+//    whose nodes' supports see material on one side only, within 2 %; with
+//    4 x 4 particles per cell within 0.75 % everywhere and 0.5 % away from
+//    the base and the surface;
+//  - cubic b-spline: 2 x 2 particles under-integrate its 4 x 4 supports
+//    (an oscillation from the base, measured 4.2 % of rho g H); with 4 x 4
+//    per cell it falls to below 2 %.
+// Measured values go to stdout.
+
+#include <dcmpm/simulator/simulator.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "../tests.h"
+
+using namespace dcmpm;
+
+namespace
+{
+  struct ColumnErrors
+  {
+    double              settlement = 0, stress = 0, interior_stress = 0;
+    double              top_cell_stress = 0;
+    std::vector<double> stress_by_id;
+  };
+
+  ColumnErrors
+  column(const std::string &functions, const unsigned int per_cell = 2)
+  {
+    Simulator<2>            simulator(Parameters::read_file(
+      SOURCE_DIR "/../../prm/benchmarks/hydrostatic_column_2d.prm",
+      {"Algorithm/Shape functions=" + functions,
+                  "Body 0/Particles per cell per direction=" + std::to_string(per_cell),
+                  "Output/Write particles=false",
+                  "Output/Write grid=false",
+                  "Output/Write particle table=false",
+                  "Output/Progress=false"}));
+    const double            rho = 1800, g = 9.81, H = 0.1, E = 1e6, h = 0.01;
+    const ParticleStore<2> &particles = simulator.get_particles();
+    std::vector<double>     start(particles.size());
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      start[particles.id[p]] = particles.position[p][1];
+    while (!simulator.finished())
+      simulator.advance();
+    const double top = rho * g * H * H / (2 * E);
+    ColumnErrors e;
+    e.stress_by_id.resize(particles.size());
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      {
+        const double y0    = start[particles.id[p]];
+        const double y     = particles.position[p][1];
+        const double u     = rho * g * (H * y0 - y0 * y0 / 2) / E;
+        e.settlement       = std::max(e.settlement, std::abs(y0 - y - u) / top);
+        const double sigma = particles.stress[p][1][1];
+        e.stress_by_id[particles.id[p]] = sigma / (rho * g * H);
+        const double error =
+          std::abs(sigma + rho * g * (H - y)) / (rho * g * H);
+        e.stress = std::max(e.stress, error);
+        if (y0 > h && y0 < H - h)
+          e.interior_stress = std::max(e.interior_stress, error);
+        if (y0 > H - h)
+          e.top_cell_stress = std::max(e.top_cell_stress, error);
+      }
+    std::cout << functions << ", " << per_cell << " x " << per_cell
+              << " particles per cell: settlement error " << e.settlement
+              << " of rho g H^2 / 2E; stress error " << e.stress
+              << " of rho g H (" << e.interior_stress
+              << " more than a cell from base and surface, "
+              << e.top_cell_stress << " in the top cell)" << std::endl;
+    return e;
+  }
+} // namespace
+
+
+
+int
+main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  initlog();
+  const ColumnErrors linear = column("linear"), gimp = column("gimp"),
+                     quadratic   = column("quadratic b-spline"),
+                     quadratic_4 = column("quadratic b-spline", 4),
+                     cubic       = column("cubic b-spline"),
+                     cubic_4     = column("cubic b-spline", 4);
+  deallog << "settlement within 0.5 % of rho g H^2 / 2E with every function: "
+          << yes_no(std::max({linear.settlement,
+                              gimp.settlement,
+                              quadratic.settlement,
+                              quadratic_4.settlement,
+                              cubic.settlement,
+                              cubic_4.settlement}) < 0.005)
+          << std::endl;
+  deallog << "linear: the staircase, a quarter cell's rho g h / 4 off at the "
+             "particles (2 % to 3 % of rho g H): "
+          << yes_no(linear.stress > 0.02 && linear.stress < 0.03) << std::endl;
+  double difference = 0;
+  for (unsigned int k = 0; k < linear.stress_by_id.size(); ++k)
+    difference =
+      std::max(difference,
+               std::abs(linear.stress_by_id[k] - gimp.stress_by_id[k]));
+  std::cout << "gimp against linear: " << difference << " of rho g H"
+            << std::endl;
+  deallog << "gimp: the staircase too (2 % to 3 % of rho g H), within 0.5 % "
+             "of rho g H of linear's stresses: "
+          << yes_no(gimp.stress > 0.02 && gimp.stress < 0.03 &&
+                    difference < 0.005)
+          << std::endl;
+  deallog << "quadratic b-spline: within 0.5 % of rho g H away from base and "
+             "surface, 2 % in the top cell: "
+          << yes_no(quadratic.interior_stress < 0.005 &&
+                    quadratic.stress < 0.02)
+          << std::endl;
+  deallog << "quadratic b-spline, 4 x 4 per cell: within 0.75 % everywhere, "
+             "0.5 % away from base and surface: "
+          << yes_no(quadratic_4.stress < 0.0075 &&
+                    quadratic_4.interior_stress < 0.005)
+          << std::endl;
+  deallog << "cubic b-spline: under-integrated with 2 x 2 (above 2 %), below "
+             "2 % with 4 x 4 per cell: "
+          << yes_no(cubic.stress > 0.02 && cubic_4.stress < 0.02) << std::endl;
+}

@@ -1,0 +1,214 @@
+// The shape functions of 'Algorithm/Shape functions' (linear, gimp,
+// quadratic b-spline, cubic b-spline) at 300 random particles on a box mesh
+// of 12 (1D, 2D) or 10 (3D) cells per direction, in 1D, 2D and 3D, half of
+// them in the mesh's interior, four cells or more from every edge:
+//  - partition of unity: sum_i S_i(x_p) = 1 and sum_i grad S_i(x_p) = 0
+//    (1e-13): mass and momentum exact in P2G, no internal force from a
+//    uniform stress;
+//  - no negative value (the lumped node masses are positive);
+//  - linear completeness, sum_i S_i x_i = x_p and sum_i x_i grad S_i^T = I
+//    (1e-13), at the interior particles (the B-splines of the nodes within
+//    two cells of an edge, 2.5 for the quadratic ones, are the clamped
+//    knots' functions, centred off their nodes by design);
+//  - the gradients are the derivatives of the values (central differences,
+//    1e-6 of 1/h), GIMP's also, its particle domain inside the mesh;
+//  - on the mesh's edge x_0 = 0 only the edge's nodes carry a value
+//    (linear, B-splines: a velocity condition on the edge's nodes holds
+//    there exactly); GIMP's domain, clipped at the edge, still sums to one
+//    there;
+//  - the linear plugin is the cell's Q1 functions, as BackgroundGrid
+//    evaluates them (bitwise).
+// Measured values go to stdout.
+
+#include <dcmpm/grid/background_grid.h>
+#include <dcmpm/particles/particle_store.h>
+#include <dcmpm/shape_functions/interface.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "../tests.h"
+
+using namespace dcmpm;
+
+namespace
+{
+  template <int dim>
+  struct Evaluation
+  {
+    std::vector<unsigned int>   nodes;
+    std::vector<double>         values;
+    std::vector<Tensor<1, dim>> gradients;
+  };
+
+  template <int dim>
+  Evaluation<dim>
+  evaluate(const ShapeFunctions::Interface<dim> &functions,
+           const BackgroundGrid<dim>            &grid,
+           const std::vector<Point<dim>>        &points,
+           const double                          volume)
+  {
+    ParticleStore<dim> particles;
+    for (const Point<dim> &x : points)
+      {
+        unsigned int cell = 0;
+        Point<dim>   xi;
+        const bool   found = grid.locate(x, 0, cell, xi);
+        AssertThrow(found, ExcInternalError());
+        particles.add(x, xi, cell, Tensor<1, dim>(), 1, volume, 0);
+      }
+    const unsigned int n = functions.n_nodes_per_particle();
+    Evaluation<dim>    e;
+    e.nodes.resize(points.size() * n);
+    e.values.resize(points.size() * n);
+    e.gradients.resize(points.size() * n);
+    functions.evaluate(grid,
+                       particles,
+                       e.nodes.data(),
+                       e.values.data(),
+                       e.gradients.data());
+    return e;
+  }
+
+  template <int dim>
+  void
+  check(const std::string &name)
+  {
+    const unsigned int n_cells = dim == 3 ? 10 : 12;
+    MeshParameters     mesh;
+    mesh.lower_corner.assign(dim, 0.0);
+    mesh.upper_corner.assign(dim, 1.0);
+    mesh.subdivisions.assign(dim, n_cells);
+    const BackgroundGrid<dim> grid(mesh, ".", MPI_COMM_WORLD);
+    const double              h = 1.0 / n_cells;
+    Parameters                parameters;
+    auto functions = ShapeFunctions::Registry::find(name, "shape functions")
+                       .template create<dim>();
+    functions->initialize(grid, parameters);
+    const unsigned int n      = functions->n_nodes_per_particle();
+    const double       volume = std::pow(h / 2, dim); // 2 per cell and side
+
+    std::mt19937                     random(11);
+    std::uniform_real_distribution<> unit(0, 1);
+    std::vector<Point<dim>>          points(300);
+    for (unsigned int p = 0; p < points.size(); ++p)
+      for (unsigned int d = 0; d < dim; ++d)
+        points[p][d] =
+          p % 2 == 0 ? unit(random) : 4 * h + (1 - 8 * h) * unit(random);
+    // Some on the edge x_0 = 0.
+    for (unsigned int p = 0; p < 20; ++p)
+      points[p][0] = 0;
+    const Evaluation<dim> e = evaluate(*functions, grid, points, volume);
+
+    double unity = 0, gradient_sum = 0, negative = 0, position = 0,
+           gradient_identity = 0, derivative = 0, off_edge = 0;
+    for (unsigned int p = 0; p < points.size(); ++p)
+      {
+        double         sum = 0;
+        Tensor<1, dim> g, x;
+        Tensor<2, dim> xg;
+        for (unsigned int k = 0; k < n; ++k)
+          {
+            const double          S  = e.values[p * n + k];
+            const Tensor<1, dim> &dS = e.gradients[p * n + k];
+            const Point<dim>     &xi = grid.node_position(e.nodes[p * n + k]);
+            sum += S;
+            g += dS;
+            x += S * xi;
+            xg += outer_product(xi, dS);
+            negative = std::max(negative, -S);
+            if (p < 20 && std::abs(xi[0]) > 1e-12 && name != "gimp")
+              off_edge = std::max(off_edge, std::abs(S));
+          }
+        unity         = std::max(unity, std::abs(sum - 1));
+        gradient_sum  = std::max(gradient_sum, g.norm() * h);
+        bool interior = true;
+        for (unsigned int d = 0; d < dim; ++d)
+          interior =
+            interior && points[p][d] >= 4 * h && points[p][d] <= 1 - 4 * h;
+        if (!interior)
+          continue;
+        position = std::max(position, (x - points[p]).norm());
+        gradient_identity =
+          std::max(gradient_identity,
+                   (xg - unit_symmetric_tensor<dim>()).norm());
+        // Central differences of the values in each direction.
+        const double eps = 1e-6 * h;
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            std::vector<Point<dim>> shifted = {points[p], points[p]};
+            shifted[0][d] += eps;
+            shifted[1][d] -= eps;
+            const Evaluation<dim> s =
+              evaluate(*functions, grid, shifted, volume);
+            std::map<unsigned int, double> difference;
+            for (unsigned int k = 0; k < n; ++k)
+              {
+                difference[s.nodes[k]] += s.values[k] / (2 * eps);
+                difference[s.nodes[n + k]] -= s.values[n + k] / (2 * eps);
+                difference[e.nodes[p * n + k]] -= e.gradients[p * n + k][d];
+              }
+            for (const auto &entry : difference)
+              derivative = std::max(derivative, std::abs(entry.second) * h);
+          }
+      }
+    std::cout << dim << "D " << name << ": |sum S - 1| " << unity
+              << ", |sum grad S| h " << gradient_sum << ", min S " << -negative
+              << ", |sum S x_i - x_p| " << position << ", |sum x_i grad S - I| "
+              << gradient_identity << ", derivative error " << derivative
+              << ", off-edge value " << off_edge << std::endl;
+    deallog << dim << "D " << name << ": partition of unity, gradients sum to "
+            << "zero: " << yes_no(unity < 1e-13 && gradient_sum < 1e-13)
+            << "; no negative value: " << yes_no(negative == 0)
+            << "; linear completeness in the interior: "
+            << yes_no(position < 1e-13 && gradient_identity < 1e-12)
+            << "; gradients are the values' derivatives: "
+            << yes_no(derivative < 1e-6) << "; on the edge x = 0 only its "
+            << "nodes: " << yes_no(off_edge < 1e-14) << std::endl;
+
+    if (name == "linear")
+      {
+        // The same as BackgroundGrid's Q1 evaluation, bitwise.
+        std::vector<double>         values(n);
+        std::vector<Tensor<1, dim>> gradients(n);
+        bool                        same = true;
+        for (unsigned int p = 0; p < points.size(); ++p)
+          {
+            unsigned int cell = 0;
+            Point<dim>   xi;
+            grid.locate(points[p], 0, cell, xi);
+            grid.shape_values_and_gradients(cell,
+                                            xi,
+                                            values.data(),
+                                            gradients.data());
+            for (unsigned int k = 0; k < n; ++k)
+              same = same && e.nodes[p * n + k] == grid.cell_nodes(cell)[k] &&
+                     e.values[p * n + k] == values[k] &&
+                     e.gradients[p * n + k] == gradients[k];
+          }
+        deallog << dim << "D linear: the cell's Q1 functions, bitwise: "
+                << yes_no(same) << std::endl;
+      }
+  }
+} // namespace
+
+
+
+int
+main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  initlog();
+  for (const std::string name :
+       {"linear", "gimp", "quadratic b-spline", "cubic b-spline"})
+    {
+      check<1>(name);
+      check<2>(name);
+      check<3>(name);
+    }
+}
