@@ -1,13 +1,19 @@
 #!/usr/bin/env python3
 """The small-mass study: the largest stable step with and without the DCA
-for every shape function, as the last particle row moves past a node.
+for every shape function, as the last particle (row) moves past a node.
 
-The case is prm/small_mass_time_scale.prm (a free 2D elastic block of 20 x
-20 particles, h = 0.1, c_p = 1.160, the CFL-1 step h / c_p = 0.0862) with
-its right-hand row a distance delta past the cell boundary x = 1
-(doc/verification/time_scale_block.py writes the particle file). Which
-node gets a small mass depends on the functions' support: the node at
-x = 1.1 for the linear ones (delta small), the node at x = 1.2 for the
+Two cases, each with its last particle a distance delta past a cell
+boundary:
+ - bar: the paper's Example 2 (prm/vibrating_bar_1d.prm: 81 particles at
+   x_p = (delta / h + n / 2) h, h = 0.0125 cm, fixed at x = 0, the last
+   particle at 0.5 + delta; CFL-1 step h / c = 5.59e-8 s);
+ - block: prm/small_mass_time_scale.prm (a free 2D elastic block of 20 x
+   20 particles, h = 0.1, c_p = 1.160, the CFL-1 step h / c_p = 0.0862)
+   with its right-hand row at x = 1 + delta
+   (doc/verification/time_scale_block.py writes the particle file).
+Which
+node gets a small mass depends on the functions' support: the next node
+(x = 1.1 in the block) for the linear ones (delta small), the node at x = 1.2 for the
 cubic B-splines (delta small: its support starts at x = 1.0), for the
 quadratic B-splines (delta just above h / 2: its support starts at 1.05)
 and for uGIMP (delta just above 3 h / 4: the particle domains, h / 4 wide
@@ -15,6 +21,7 @@ on each side, reach its hat at 1.1). The offsets below include each
 function's critical ones.
 
 Usage: small_mass_study.py DCMPM [OUTPUT_DIRECTORY]
+Takes about 15 minutes with a Release build.
 Writes small_mass_study.csv and small_mass_study.png there (default: this
 script's directory) and prints the table of doc/shape_functions.md.
 """
@@ -31,13 +38,29 @@ import time_scale_block  # noqa: E402
 
 FUNCTIONS = ["linear", "gimp", "quadratic b-spline", "cubic b-spline"]
 OFFSETS = [0.001, 0.01, 0.1, 0.5, 0.501, 0.51, 0.751, 0.76]
-CFL_ONE = 0.1 / 1.160
+PRM = os.path.join(here, "..", "..", "prm")
 
 
-def stable_steps(dcmpm, functions, offset, work):
-    particles = os.path.join(work, "block_%g.txt" % offset)
-    time_scale_block.write_block(offset, particles)
-    case = os.path.join(here, "..", "..", "prm", "small_mass_time_scale.prm")
+def write_bar(offset, filename, h=0.0125):
+    with open(filename, "w") as out:
+        out.write("# 81 particles at (%g + n / 2) h\n" % offset)
+        for n in range(81):
+            out.write("%.15g\n" % ((offset + n / 2) * h))
+
+
+# name: (case file, particle file writer, CFL-1 step)
+CASES = {
+    "bar": ("vibrating_bar_1d.prm", write_bar, 0.0125 / (1e11 / 2) ** 0.5),
+    "block": ("small_mass_time_scale.prm", time_scale_block.write_block,
+              0.1 / 1.160),
+}
+
+
+def stable_steps(dcmpm, case, functions, offset, work):
+    prm, writer, _ = CASES[case]
+    particles = os.path.join(work, "%s_%g.txt" % (case, offset))
+    writer(offset, particles)
+    case = os.path.join(PRM, prm)
     out = subprocess.run(
         [dcmpm, "--find-stable-step", case,
          "--set", "Algorithm/Shape functions=" + functions,
@@ -60,26 +83,30 @@ def main():
     target = sys.argv[2] if len(sys.argv) > 2 else here
     rows = []
     with tempfile.TemporaryDirectory() as work:
-        for functions in FUNCTIONS:
-            for offset in OFFSETS:
-                with_dca, without = stable_steps(dcmpm, functions, offset, work)
-                rows.append((functions, offset, with_dca, without))
-                print("%-20s delta/h %-6g  with DCA %.4g (CFL %.3f), without "
-                      "%.4g (CFL %.3f), ratio %.2f"
-                      % (functions, offset, with_dca, with_dca / CFL_ONE,
-                         without, without / CFL_ONE, with_dca / without),
-                      flush=True)
+        for case in CASES:
+            cfl_one = CASES[case][2]
+            for functions in FUNCTIONS:
+                for offset in OFFSETS:
+                    with_dca, without = stable_steps(dcmpm, case, functions,
+                                                     offset, work)
+                    rows.append((case, functions, offset, with_dca / cfl_one,
+                                 without / cfl_one))
+                    print("%-5s %-20s delta/h %-6g  dt / (h / c): with DCA "
+                          "%.3f, without %.3f, ratio %.2f"
+                          % (case, functions, offset, with_dca / cfl_one,
+                             without / cfl_one, with_dca / without),
+                          flush=True)
     with open(os.path.join(target, "small_mass_study.csv"), "w") as f:
         w = csv.writer(f)
-        w.writerow(["shape_functions", "delta_over_h", "dt_with_dca",
-                    "dt_without_dca"])
+        w.writerow(["case", "shape_functions", "delta_over_h",
+                    "dt_with_dca_over_cfl_one", "dt_without_dca_over_cfl_one"])
         w.writerows(rows)
-    print("\n| shape functions | delta / h | largest stable dt / (h / c_p), "
-          "with DCA | without DCA | with / without |")
-    print("|---|---|---|---|---|")
-    for functions, offset, with_dca, without in rows:
-        print("| %s | %g | %.3f | %.3f | %.2f |"
-              % (functions, offset, with_dca / CFL_ONE, without / CFL_ONE,
+    print("\n| case | shape functions | delta / h | largest stable dt / "
+          "(h / c), with DCA | without DCA | with / without |")
+    print("|---|---|---|---|---|---|")
+    for case, functions, offset, with_dca, without in rows:
+        print("| %s | %s | %g | %.3f | %.3f | %.2f |"
+              % (case, functions, offset, with_dca, without,
                  with_dca / without))
     try:
         import matplotlib
@@ -87,21 +114,23 @@ def main():
         import matplotlib.pyplot as plt
     except ImportError:
         return
-    fig, ax = plt.subplots(figsize=(7, 4.5))
-    for k, functions in enumerate(FUNCTIONS):
-        data = [r for r in rows if r[0] == functions]
-        x = range(len(data))
-        colour = "C%d" % k
-        ax.plot(x, [r[2] / CFL_ONE for r in data], "o-", color=colour,
-                label=functions + ", DCA")
-        ax.plot(x, [r[3] / CFL_ONE for r in data], "s--", color=colour,
-                label=functions + ", none")
-    ax.set_xticks(range(len(OFFSETS)))
-    ax.set_xticklabels(["%g" % o for o in OFFSETS])
-    ax.set_yscale("log")
-    ax.set_xlabel("delta / h (the last row past the cell boundary x = 1)")
-    ax.set_ylabel("largest stable dt / (h / c_p)")
-    ax.legend(fontsize=7, ncol=2)
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.5))
+    for ax, case in zip(axes, CASES):
+        for k, functions in enumerate(FUNCTIONS):
+            data = [r for r in rows if r[0] == case and r[1] == functions]
+            x = range(len(data))
+            colour = "C%d" % k
+            ax.plot(x, [r[3] for r in data], "o-", color=colour,
+                    label=functions + ", DCA")
+            ax.plot(x, [r[4] for r in data], "s--", color=colour,
+                    label=functions + ", none")
+        ax.set_xticks(range(len(OFFSETS)))
+        ax.set_xticklabels(["%g" % o for o in OFFSETS])
+        ax.set_yscale("log")
+        ax.set_title(case)
+        ax.set_xlabel("delta / h (the last particle past a cell boundary)")
+        ax.set_ylabel("largest stable dt / (h / c)")
+    axes[0].legend(fontsize=7, ncol=2)
     fig.tight_layout()
     fig.savefig(os.path.join(target, "small_mass_study.png"), dpi=110)
 

@@ -29,7 +29,11 @@
 #     total heat, supplied heat and every particle temperature included;
 #  7. APIC on the rotating disk: resumed from checkpoint-previous on 2
 #     processes -> the uninterrupted serial run (the affine velocities are
-#     read from the checkpoint).
+#     read from the checkpoint);
+#  8. quadratic B-splines and uGIMP on the rotating disk (its mesh
+#     unmapped: a uniform box): resumed from checkpoint-previous, the
+#     B-splines on 2 processes -> the uninterrupted serial run (the
+#     functions keep no state; GIMP's domain comes from v_p / det F_p).
 #   restart.sh DCMPM PYTHON SOURCE_DIR
 set -u
 dcmpm=$1
@@ -211,5 +215,24 @@ mpirun -np 2 "$dcmpm" rotating_disk.prm "${settings[@]}" --set "Checkpoint/Resum
 status=$?
 verdict "APIC run resumed on 2 processes (step $(sed -n 's/^step //p' apic/checkpoint-previous/manifest.txt))" $status
 compare_runs "APIC, resumed on 2 processes" apic apic_resumed
+
+# 8. Shape functions: nothing of theirs is in the checkpoint, the node
+# lists are rebuilt from the lattice of the mesh that is read back.
+for functions in "quadratic b-spline" gimp; do
+  name=${functions// /_}
+  launcher=()
+  processes=1
+  if [ "$functions" != gimp ]; then launcher=(mpirun -np 2); processes=2; fi
+  settings=(--set "Algorithm/Shape functions=$functions" --set "Mesh/Transformation=x; y"
+    --set "Simulation/End time=5" --set "Output/Progress=false")
+  "$dcmpm" rotating_disk.prm "${settings[@]}" --set "Output/Directory=$work/$name" > $name.out 2>&1
+  verdict "$functions reference run" $?
+  cp -r $name ${name}_resumed
+  forget_end ${name}_resumed
+  "${launcher[@]}" "$dcmpm" rotating_disk.prm "${settings[@]}" --set "Checkpoint/Resume from=$work/${name}_resumed/checkpoint-previous" > ${name}_resumed.out 2>&1
+  status=$?
+  verdict "$functions run resumed on $processes process(es) (step $(sed -n 's/^step //p' $name/checkpoint-previous/manifest.txt))" $status
+  compare_runs "$functions, resumed" $name ${name}_resumed
+done
 
 exit $failures
