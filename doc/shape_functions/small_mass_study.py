@@ -21,7 +21,12 @@ on each side, reach its hat at 1.1). The offsets below include each
 function's critical ones.
 
 Usage: small_mass_study.py DCMPM [OUTPUT_DIRECTORY]
-Takes about 15 minutes with a Release build.
+       small_mass_study.py small_mass_study.csv [OUTPUT_DIRECTORY]
+(the second form prints the table and draws the figure from a CSV file the
+first wrote; the figure needs matplotlib, Debian's python3-matplotlib for
+/usr/bin/python3)
+Takes about 10 minutes with a Release build; the steps are bisected to
+3 %.
 Writes small_mass_study.csv and small_mass_study.png there (default: this
 script's directory) and prints the table of doc/shape_functions.md.
 """
@@ -37,7 +42,7 @@ sys.path.insert(0, os.path.join(here, "..", "verification"))
 import time_scale_block  # noqa: E402
 
 FUNCTIONS = ["linear", "gimp", "quadratic b-spline", "cubic b-spline"]
-OFFSETS = [0.001, 0.01, 0.1, 0.5, 0.501, 0.51, 0.751, 0.76]
+OFFSETS = [0.001, 0.01, 0.1, 0.5, 0.51, 0.76]
 PRM = os.path.join(here, "..", "..", "prm")
 
 
@@ -48,16 +53,18 @@ def write_bar(offset, filename, h=0.0125):
             out.write("%.15g\n" % ((offset + n / 2) * h))
 
 
-# name: (case file, particle file writer, CFL-1 step)
+# name: (case file, particle file writer, CFL-1 step, entries): the bar
+# for half its period (an unstable step blows up within far fewer steps).
 CASES = {
-    "bar": ("vibrating_bar_1d.prm", write_bar, 0.0125 / (1e11 / 2) ** 0.5),
+    "bar": ("vibrating_bar_1d.prm", write_bar, 0.0125 / (1e11 / 2) ** 0.5,
+            ["Simulation/End time=5e-6"]),
     "block": ("small_mass_time_scale.prm", time_scale_block.write_block,
-              0.1 / 1.160),
+              0.1 / 1.160, []),
 }
 
 
 def stable_steps(dcmpm, case, functions, offset, work):
-    prm, writer, _ = CASES[case]
+    prm, writer, _, entries = CASES[case]
     particles = os.path.join(work, "%s_%g.txt" % (case, offset))
     writer(offset, particles)
     case = os.path.join(PRM, prm)
@@ -66,7 +73,9 @@ def stable_steps(dcmpm, case, functions, offset, work):
          "--set", "Algorithm/Shape functions=" + functions,
          "--set", "Body 0/Particle file=" + particles,
          "--set", "Output/Directory=" + os.path.join(work, "run"),
-         "--set", "Output/Progress=false"],
+         "--set", "Output/Progress=false",
+         "--set", "Stable step finder/Relative tolerance=0.03"]
+        + [a for e in entries for a in ("--set", e)],
         capture_output=True, text=True, check=True).stdout
     steps = {}
     for line in out.splitlines():
@@ -79,8 +88,14 @@ def stable_steps(dcmpm, case, functions, offset, work):
 def main():
     if len(sys.argv) < 2:
         sys.exit(__doc__)
-    dcmpm = os.path.abspath(sys.argv[1])
     target = sys.argv[2] if len(sys.argv) > 2 else here
+    if sys.argv[1].endswith(".csv"):
+        with open(sys.argv[1]) as f:
+            rows = [(r[0], r[1], float(r[2]), float(r[3]), float(r[4]))
+                    for r in list(csv.reader(f))[1:]]
+        report(rows, target)
+        return
+    dcmpm = os.path.abspath(sys.argv[1])
     rows = []
     with tempfile.TemporaryDirectory() as work:
         for case in CASES:
@@ -101,6 +116,10 @@ def main():
         w.writerow(["case", "shape_functions", "delta_over_h",
                     "dt_with_dca_over_cfl_one", "dt_without_dca_over_cfl_one"])
         w.writerows(rows)
+    report(rows, target)
+
+
+def report(rows, target):
     print("\n| case | shape functions | delta / h | largest stable dt / "
           "(h / c), with DCA | without DCA | with / without |")
     print("|---|---|---|---|---|---|")

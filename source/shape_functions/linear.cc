@@ -2,7 +2,6 @@
 #include <dcmpm/particles/particle_store.h>
 #include <dcmpm/shape_functions/interface.h>
 
-#include <algorithm>
 
 namespace dcmpm
 {
@@ -27,19 +26,19 @@ namespace dcmpm
         return Q1<dim>::n_nodes;
       }
 
+      bool
+      uses_cell_nodes() const override
+      {
+        return true;
+      }
+
       void
       evaluate(const BackgroundGrid<dim> &grid,
                const ParticleStore<dim>  &particles,
-               unsigned int              *nodes,
-               double                    *values,
-               Tensor<1, dim>            *gradients) const override
+               unsigned int *,
+               double         *values,
+               Tensor<1, dim> *gradients) const override
       {
-        constexpr unsigned int n = Q1<dim>::n_nodes;
-        for (unsigned int p = 0; p < particles.size(); ++p)
-          {
-            const auto &cell_nodes = grid.cell_nodes(particles.cell[p]);
-            std::copy(cell_nodes.begin(), cell_nodes.end(), nodes + p * n);
-          }
         grid.shape_values_and_gradients(particles.cell.data(),
                                         particles.reference_position.data(),
                                         particles.size(),

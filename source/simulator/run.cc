@@ -1,6 +1,7 @@
 #include <dcmpm/base/exceptions.h>
 #include <dcmpm/output/checkpoint_directory.h>
 #include <dcmpm/output/output_writer.h>
+#include <dcmpm/shape_functions/interface.h>
 #include <dcmpm/simulator/simulator.h>
 
 #include <deal.II/base/conditional_ostream.h>
@@ -90,7 +91,8 @@ namespace dcmpm
                                      communicator)
               << " ghost nodes per process), ";
       }
-    pcout << mass_matrix->description() << ", ";
+    pcout << transfer.get_shape_functions().description()
+          << " shape functions, " << mass_matrix->description() << ", ";
     pcout << small_nodes.description();
     for (const auto &plugin : plugins)
       pcout << ", " << plugin->description();

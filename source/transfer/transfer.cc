@@ -13,6 +13,7 @@ namespace dcmpm
                   .template create<dim>())
   {
     Assert(!axisymmetric || dim == 2, ExcNotImplemented());
+    by_cell = functions->uses_cell_nodes();
   }
 
 
@@ -29,6 +30,7 @@ namespace dcmpm
   {
     functions = std::move(new_functions);
     stride    = functions->n_nodes_per_particle();
+    by_cell   = functions->uses_cell_nodes();
   }
 
 
@@ -58,7 +60,16 @@ namespace dcmpm
                                           const ParticleStore<dim>  &particles)
   {
     const unsigned int n = particles.size();
-    node_indices.resize(n * stride);
+    if (by_cell)
+      {
+        Assert(stride == BackgroundGrid<dim>::nodes_per_cell,
+               ExcInternalError());
+        cell_node_table =
+          grid.n_cells() > 0 ? grid.cell_nodes(0).data() : nullptr;
+        particle_cells = particles.cell.data();
+      }
+    else
+      node_indices.resize(n * stride);
     values.resize(n * stride);
     gradients.resize(n * stride);
     functions->evaluate(grid,
@@ -123,13 +134,12 @@ namespace dcmpm
     const double *const         radius          = radius_.data();
     const double *const         N_all           = values.data();
     const Tensor<1, dim> *const dN_all          = gradients.data();
-    const unsigned int *const   nodes_all       = node_indices.data();
     const unsigned int *const   body            = particles.body.data();
     const ParticleSelection     selected(subset, particles.size());
     for (unsigned int k = 0; k < selected.size(); ++k)
       {
         const unsigned int    p          = selected[k];
-        const unsigned int   *cell_nodes = nodes_all + p * n_v;
+        const unsigned int   *cell_nodes = particle_nodes(p);
         const double         *N          = N_all + p * n_v;
         const Tensor<1, dim> *dN         = dN_all + p * n_v;
         const double          m          = particle_mass[p];
@@ -170,7 +180,7 @@ namespace dcmpm
         for (unsigned int k = 0; k < selected.size(); ++k)
           {
             const unsigned int  p          = selected[k];
-            const unsigned int *cell_nodes = nodes_all + p * n_v;
+            const unsigned int *cell_nodes = particle_nodes(p);
             const double       *N          = N_all + p * n_v;
             for (unsigned int v = 0; v < n_v; ++v)
               {
@@ -247,14 +257,13 @@ namespace dcmpm
     Tensor<1, dim> *const       velocity     = particles.velocity.data();
     Point<dim> *const           position     = particles.position.data();
     const double *const         N_all        = values.data();
-    const unsigned int *const   nodes_all    = node_indices.data();
     const double                alpha        = flip_fraction;
     double                      change_squared = 0, old_times_new = 0;
     const ParticleSelection     selected(subset, particles.size());
     for (unsigned int k = 0; k < selected.size(); ++k)
       {
         const unsigned int  p          = selected[k];
-        const unsigned int *cell_nodes = nodes_all + p * n_v;
+        const unsigned int *cell_nodes = particle_nodes(p);
         const double       *N          = N_all + p * n_v;
         // On the components: GCC's code for the Tensor expressions here
         // executed 1.6 times the instructions (callgrind).

@@ -17,7 +17,7 @@
 //    there exactly); GIMP's domain, clipped at the edge, still sums to one
 //    there;
 //  - the linear plugin is the cell's Q1 functions, as BackgroundGrid
-//    evaluates them (bitwise).
+//    evaluates them (bitwise), on the cell's nodes (uses_cell_nodes()).
 // Measured values go to stdout.
 
 #include <dcmpm/grid/background_grid.h>
@@ -191,8 +191,9 @@ namespace
                      e.values[p * n + k] == values[k] &&
                      e.gradients[p * n + k] == gradients[k];
           }
-        deallog << dim << "D linear: the cell's Q1 functions, bitwise: "
-                << yes_no(same) << std::endl;
+        deallog << dim << "D linear: the cell's Q1 functions, bitwise, on "
+                << "the cell's nodes: "
+                << yes_no(same && functions->uses_cell_nodes()) << std::endl;
       }
   }
 } // namespace

@@ -54,8 +54,9 @@ namespace dcmpm
       n_nodes_per_particle() const = 0;
 
       /**
-       * For the @p n particles of @p particles: their node lists
-       * @p nodes[p * n_nodes_per_particle() + k], the values
+       * For the particles of @p particles: their node lists
+       * @p nodes[p * n_nodes_per_particle() + k] (unless
+       * uses_cell_nodes()), the values
        * S_k(x_p) and the real-space gradients at the same place. The
        * particles' cells and reference points are current (relocation has
        * run).
@@ -66,6 +67,18 @@ namespace dcmpm
                unsigned int              *nodes,
                double                    *values,
                Tensor<1, dim>            *gradients) const = 0;
+
+      /**
+       * Whether every particle's node list is the nodes of its cell in the
+       * Q1 order (the linear functions): evaluate() then leaves @p nodes
+       * alone, and the particle loops read the grid's one copy per cell
+       * (less memory traffic than a list per particle).
+       */
+      virtual bool
+      uses_cell_nodes() const
+      {
+        return false;
+      }
 
       /// How the run header names them ("linear (Q1)", ...).
       virtual std::string

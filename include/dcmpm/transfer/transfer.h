@@ -154,7 +154,8 @@ namespace dcmpm
     const unsigned int *
     particle_nodes(const unsigned int p) const
     {
-      return &node_indices[p * stride];
+      return by_cell ? cell_node_table + particle_cells[p] * stride :
+                       node_indices.data() + p * stride;
     }
 
     /// S_i(x_p) for particle @p p at particle_nodes(p).
@@ -258,8 +259,16 @@ namespace dcmpm
     const bool                                      axisymmetric;
     std::unique_ptr<ShapeFunctions::Interface<dim>> functions;
     /// n_nodes_per_particle().
-    unsigned int              stride = Q1<dim>::n_nodes;
+    unsigned int stride = Q1<dim>::n_nodes;
+    /// The node lists of the particles (unless by_cell).
     std::vector<unsigned int> node_indices;
+    /// The functions' uses_cell_nodes(): a particle's nodes are its cell's,
+    /// read from the grid's table (cell_node_table, the cells' nodes in a
+    /// row) by the particles' cells (particle_cells), both taken at
+    /// evaluate_shape_functions().
+    bool                by_cell         = false;
+    const unsigned int *cell_node_table = nullptr;
+    const unsigned int *particle_cells  = nullptr;
     /// The particle field C_p of APIC (set_affine_field()), or
     /// numbers::invalid_unsigned_int.
     unsigned int affine_field = numbers::invalid_unsigned_int;
