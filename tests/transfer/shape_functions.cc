@@ -72,6 +72,11 @@ namespace
                        e.nodes.data(),
                        e.values.data(),
                        e.gradients.data());
+    // Functions on the cell's nodes leave the lists to the grid's table.
+    if (functions.uses_cell_nodes())
+      for (unsigned int p = 0; p < points.size(); ++p)
+        for (unsigned int k = 0; k < n; ++k)
+          e.nodes[p * n + k] = grid.cell_nodes(particles.cell[p])[k];
     return e;
   }
 
