@@ -91,6 +91,34 @@ namespace dcmpm
              "Velocity transfer = apic (its affine velocity is the linear "
              "functions' C_p = sum_i u_i grad S_i^T)");
     }
+
+
+    /// MUSL's remap is written for one field, the lumped mass and the
+    /// velocity conditions of `Boundary conditions`.
+    template <typename Plugins>
+    void
+    check_stress_update(const Parameters &parameters, const Plugins &plugins)
+    {
+      if (parameters.algorithm.stress_update != "musl")
+        return;
+      const auto refuse = [](const bool used, const std::string &what) {
+        DCMPM_CHECK_INPUT(!used,
+                          "Algorithm/Stress update = musl is not available "
+                            << "with " << what << "; use 'usl' there.");
+      };
+      refuse(parameters.algorithm.mass_matrix != "lumped",
+             "Algorithm/Mass matrix = " + parameters.algorithm.mass_matrix +
+               " (the remap divides by the lumped node masses)");
+      refuse(parameters.contact.model != ContactModel::none,
+             "Contact/Model (one velocity field only)");
+      refuse(parameters.algorithm.velocity_transfer == "apic",
+             "Velocity transfer = apic");
+      for (const auto &plugin : plugins)
+        refuse(plugin->sets_node_velocities(),
+               "a step plugin that prescribes node velocities (" +
+                 plugin->description() +
+                 "): the remapped velocities would not carry them");
+    }
   } // namespace
 
 
@@ -123,6 +151,7 @@ namespace dcmpm
       check_half_plane(grid);
     transfer.set_shape_functions(ShapeFunctions::create(grid, parameters));
     check_shape_functions(parameters);
+    check_stress_update(parameters, plugins);
     for (const auto &plugin : plugins)
       DCMPM_CHECK_INPUT(parameters.algorithm.shape_functions == "linear" ||
                           plugin->linear_shape_functions_only().empty(),
@@ -521,6 +550,18 @@ namespace dcmpm
             "forces, the stress update, the node stiffness bounds, the "
             "loads):" +
               shapes);
+    v.entry("Stress update",
+            stress_update,
+            Patterns::Selection("usl|musl"),
+            "Which node velocities the stress update reads. 'usl' (update "
+            "stress last, the paper's): the Lagrangian velocities u^L of the "
+            "step. 'musl' (modified USL; Sulsky, Zhou and Schreyer 1995): "
+            "after G2P the particles' new momenta are mapped to the nodes "
+            "again, u_i = sum_p m_p u_p S_i / m_i with the velocity "
+            "conditions, and the stress update reads those; with the DCA "
+            "both are weighted by C (eq. 29). musl needs the lumped mass, "
+            "one velocity field, FLIP (blended or not), and no step plugin "
+            "that prescribes node velocities.");
     v.entry("Velocity transfer",
             velocity_transfer,
             Patterns::Selection("flip|apic"),

@@ -44,6 +44,8 @@ namespace dcmpm
     if (mechanics)
       {
         update_particles(dt);
+        if (parameters.algorithm.stress_update == "musl")
+          remap_velocities();
         update_stresses(dt);
         for (const auto &plugin : plugins)
           {
@@ -314,6 +316,26 @@ namespace dcmpm
 
   template <int dim>
   void
+  Simulator<dim>::remap_velocities()
+  {
+    TimerOutput::Scope t(*timer, "5 grid to particles: MUSL remap");
+    // MUSL (one velocity field, the lumped mass: the parameters were
+    // checked): u_i = sum_p m_p u_p^{n+1} S_i(x_p^n) / m_i, the same
+    // masses as the step's P2G, the velocity conditions on top.
+    remapped_velocity.assign(grid.n_nodes(), Tensor<1, dim>());
+    transfer.momentum_to_grid(particles, remapped_velocity);
+    if (n_processes > 1)
+      grid.sum_over_processes(&remapped_velocity[0][0], dim);
+    for (unsigned int i = 0; i < grid.n_nodes(); ++i)
+      if (nodes.mass[i] > 0)
+        remapped_velocity[i] /= nodes.mass[i];
+    boundary_conditions.apply(remapped_velocity);
+  }
+
+
+
+  template <int dim>
+  void
   Simulator<dim>::update_stresses(const double dt)
   {
     TimerOutput::Scope t(*timer, "6 stress update");
@@ -331,7 +353,11 @@ namespace dcmpm
         if (fields->is_rigid(k))
           continue;
         NodeFields<dim> &field = fields->field(k);
-        fields->coefficients(k).weight_velocities(field.lagrangian_velocity,
+        // USL: the Lagrangian velocities; MUSL: the remapped ones (one
+        // field).
+        fields->coefficients(k).weight_velocities(remapped_velocity.empty() ?
+                                                    field.lagrangian_velocity :
+                                                    remapped_velocity,
                                                   field.weighted_velocity);
         // The owners weighted their nodes; the ghost copies follow.
         if (n_processes > 1)
@@ -438,6 +464,7 @@ namespace dcmpm
   template void Simulator<dim>::update_lagrangian_velocities(const double); \
   template void Simulator<dim>::update_particles(const double);             \
   template void Simulator<dim>::update_stresses(const double);              \
+  template void Simulator<dim>::remap_velocities();                         \
   template void Simulator<dim>::relocate_particles();                       \
   template void Simulator<dim>::monitor_stability(const double);
   DCMPM_INSTANTIATE(1)

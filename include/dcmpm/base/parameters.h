@@ -159,6 +159,10 @@ namespace dcmpm
     std::string velocity_transfer = "flip";
     /// The name of registered shape functions (ShapeFunctions::Registry).
     std::string shape_functions = "linear";
+    /// The stress update's velocities: 'usl' (the paper's, the Lagrangian
+    /// node velocities) or 'musl' (the node velocities remapped from the
+    /// updated particle momenta).
+    std::string stress_update = "usl";
 
     /// Declare or read the entries of this subsection (in the component's
     /// own file, source/simulator/simulator.cc).

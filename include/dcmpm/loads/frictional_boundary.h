@@ -55,6 +55,13 @@ namespace dcmpm
       void
       after_lagrangian_velocities(StepPlugins::StepState<dim> &state) override;
 
+      /// It sets u^L on its boundary (the wall).
+      bool
+      sets_node_velocities() const override
+      {
+        return true;
+      }
+
       /// wall_force_x, _y, _z: the wall's force on the material in the
       /// last step.
       std::vector<std::string>

@@ -68,6 +68,13 @@ namespace dcmpm
       void
       after_lagrangian_velocities(StepPlugins::StepState<dim> &state) override;
 
+      /// It sets u^L on its boundary (the prescribed components).
+      bool
+      sets_node_velocities() const override
+      {
+        return true;
+      }
+
       /// The reaction at the step's end and the work over the step.
       void
       after_stress_update(StepPlugins::StepState<dim> &state) override;

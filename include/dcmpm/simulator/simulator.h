@@ -285,7 +285,9 @@ namespace dcmpm
     std::unique_ptr<FieldInteraction::Interface<dim>> interaction;
     /// BoundaryConditions::constrained_components() of the current mesh
     /// partition (for the node time steps and the normals of contact).
-    std::vector<unsigned char>                  constrained_components;
+    std::vector<unsigned char> constrained_components;
+    /// MUSL's node velocities of the step (empty with USL).
+    std::vector<Tensor<1, dim>>                 remapped_velocity;
     std::unique_ptr<MassMatrix::Interface<dim>> mass_matrix;
     StepRecord<dim>                             record;
     /// Initial position of the probe particle.
@@ -377,6 +379,11 @@ namespace dcmpm
 
     void
     update_particles(const double dt);
+
+    /// MUSL (`Algorithm/Stress update = musl`): remapped_velocity from the
+    /// particles' momenta after G2P.
+    void
+    remap_velocities();
 
     void
     update_stresses(const double dt);

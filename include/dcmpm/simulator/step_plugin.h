@@ -251,6 +251,18 @@ namespace dcmpm
         return "";
       }
 
+      /**
+       * Whether after_lagrangian_velocities() prescribes node velocities
+       * (a boundary velocity, a dashpot, a wall): `Algorithm/Stress update
+       * = musl`, whose remapped velocities would not carry them, is then
+       * refused. False by default.
+       */
+      virtual bool
+      sets_node_velocities() const
+      {
+        return false;
+      }
+
       /// Names of the columns the plugin adds to history.csv.
       virtual std::vector<std::string>
       history_columns() const;

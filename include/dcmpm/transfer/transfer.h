@@ -110,6 +110,16 @@ namespace dcmpm
                       const std::vector<unsigned int> *subset = nullptr,
                       const StiffnessSums *stiffness_sums     = nullptr) const;
 
+    /**
+     * MUSL's remap: @p momentum[i] += sum_p m_p u_p S_i(x_p^n) over the
+     * particles (those of @p subset), with their velocities as they are
+     * (after G2P: u_p^{n+1}).
+     */
+    void
+    momentum_to_grid(const ParticleStore<dim>        &particles,
+                     std::vector<Tensor<1, dim>>     &momentum,
+                     const std::vector<unsigned int> *subset = nullptr) const;
+
     /// The particle sums of G2P that the energy bookkeeping needs.
     struct KineticSums
     {

@@ -1,0 +1,200 @@
+// The stress update order 'Algorithm/Stress update = musl' (Sulsky, Zhou
+// and Schreyer 1995): after G2P the particles' momenta are mapped to the
+// nodes again and the stress update reads those velocities (with the DCA,
+// weighted by C, eq. 29), against the paper's USL:
+//  - the paper's Example 2 bar (prm/vibrating_bar_1d.prm, its small-mass
+//    node at x = 0.5125) at dt = 3.0e-8 with the DCA: stable for 20 us, the
+//    last particle's period within 1 % of 4 L / c and its amplitude within
+//    3 % of the wave-equation solution, as with USL; the two runs' tip
+//    displacements differ (the option acts) by less than 2 % of the
+//    amplitude;
+//  - the same bar without the DCA at the same step, where USL is unstable
+//    (tests/unit/bar_without_dca): stable with MUSL, the period within 1 %
+//    and the amplitude within 3 %: the remapped velocities the stress
+//    update reads stay bounded at the small node (u_i is a weighted average
+//    of particle velocities), and G2P's increment there, S_l (u_l^L -
+//    u_l^n), is bounded because S_l is as small as m_l;
+//  - CB-Geo's hydrostatic column damped to rest: the settlement of every
+//    particle within 0.5 % of rho g H^2 / 2E and the cell-centre stress
+//    within 1 % of rho g H (MUSL changes nothing at rest);
+//  - momentum: a free elastic disk spinning and drifting, 300 steps: the
+//    linear momentum stays m v0 to 1e-12 of it (the remap touches the
+//    stresses only).
+// Measured values go to stdout.
+
+#include <dcmpm/simulator/simulator.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "../bar_wave.h"
+#include "../tests.h"
+
+using namespace dcmpm;
+
+namespace
+{
+  const std::string disk = R"(
+set Dimension = 2
+subsection Simulation
+  set End time = 1
+  set Time step mode = cfl
+  set CFL number = 0.2
+  set Maximum number of steps = 300
+end
+subsection Mesh
+  set Box lower corner = 0, 0
+  set Box upper corner = 1, 1
+  set Subdivisions = 40
+end
+subsection Algorithm
+  set Stress update = musl
+end
+subsection Body 0
+  set Region = sphere
+  set Center = 0.413, 0.494
+  set Radius = 0.2
+  set Density = 1000
+  set Initial velocity = 0.1 - 2 * (y - 0.494); 2 * (x - 0.413)
+  subsection Linear elastic
+    set Young's modulus = 1e5
+    set Poisson's ratio = 0.3
+  end
+end
+subsection Output
+  set Write particles = false
+  set Write grid = false
+  set Progress = false
+end
+)";
+
+  bar::Record
+  bar_run(const std::string &order, bool &reached_end)
+  {
+    Simulator<1>      simulator(Parameters::read_file(
+      SOURCE_DIR "/../../prm/vibrating_bar_1d.prm",
+      {"Algorithm/Stress update=" + order, "Output/Progress=false"}));
+    const bar::Record record = bar::run_and_record(simulator, 80);
+    reached_end              = simulator.get_time() >= 2e-5;
+    return record;
+  }
+} // namespace
+
+
+
+int
+main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  initlog();
+
+  bool              usl_end = false, musl_end = false;
+  const bar::Record usl        = bar_run("usl", usl_end);
+  const bar::Record musl       = bar_run("musl", musl_end);
+  double            difference = 0;
+  for (unsigned int k = 0;
+       k < std::min(usl.displacements.size(), musl.displacements.size());
+       ++k)
+    difference =
+      std::max(difference,
+               std::abs(usl.displacements[k] - musl.displacements[k]));
+  difference /= bar::amplitude();
+  std::cout << "bar, MUSL: period " << musl.measured_period() << ", amplitude "
+            << musl.measured_amplitude() << "; USL: period "
+            << usl.measured_period() << ", amplitude "
+            << usl.measured_amplitude() << "; largest tip difference "
+            << difference << " of the amplitude" << std::endl;
+  deallog << "bar with the DCA, MUSL: stable to 20 us, period within 1 %, "
+             "amplitude within 3 %: "
+          << yes_no(musl_end &&
+                    std::abs(musl.measured_period() / bar::period() - 1) <
+                      0.01 &&
+                    std::abs(musl.measured_amplitude() / bar::amplitude() - 1) <
+                      0.03)
+          << std::endl;
+  deallog << "the tip differs from USL's, by less than 2 % of the amplitude: "
+          << yes_no(usl_end && difference > 0 && difference < 0.02)
+          << std::endl;
+
+  // Without the DCA: USL is unstable at this step (tests/unit/
+  // bar_without_dca); MUSL's stress update reads remapped velocities,
+  // which stay bounded at the small node.
+  bool              none_end = false;
+  const bar::Record none     = [&]() {
+    Simulator<1> simulator(
+      Parameters::read_file(SOURCE_DIR "/../../prm/vibrating_bar_1d.prm",
+                            {"Algorithm/Stress update=musl",
+                             "Algorithm/Small mass algorithm=none",
+                             "Output/Progress=false"}));
+    const bar::Record record = bar::run_and_record(simulator, 80);
+    none_end                 = simulator.get_time() >= 2e-5;
+    return record;
+  }();
+  std::cout << "bar without the DCA, MUSL: period " << none.measured_period()
+            << ", amplitude " << none.measured_amplitude() << std::endl;
+  deallog << "bar without the DCA, MUSL: stable to 20 us at dt = 3.0e-8, "
+             "period within 1 %, amplitude within 3 %: "
+          << yes_no(none_end &&
+                    std::abs(none.measured_period() / bar::period() - 1) <
+                      0.01 &&
+                    std::abs(none.measured_amplitude() / bar::amplitude() - 1) <
+                      0.03)
+          << std::endl;
+
+  {
+    Simulator<2> simulator(
+      Parameters::read_file(SOURCE_DIR
+                            "/../../prm/benchmarks/hydrostatic_column_2d.prm",
+                            {"Algorithm/Stress update=musl",
+                             "Output/Write particles=false",
+                             "Output/Write grid=false",
+                             "Output/Write particle table=false",
+                             "Output/Progress=false"}));
+    const double            rho = 1800, g = 9.81, H = 0.1, E = 1e6, h = 0.01;
+    const ParticleStore<2> &particles = simulator.get_particles();
+    std::vector<double>     start(particles.size());
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      start[particles.id[p]] = particles.position[p][1];
+    while (!simulator.finished())
+      simulator.advance();
+    double settlement = 0, stress = 0;
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      {
+        const double y0     = start[particles.id[p]];
+        const double u      = rho * g * (H * y0 - y0 * y0 / 2) / E;
+        settlement          = std::max(settlement,
+                              std::abs(y0 - particles.position[p][1] - u) /
+                                (rho * g * H * H / (2 * E)));
+        const double centre = (std::floor(y0 / h) + 0.5) * h;
+        stress              = std::max(stress,
+                          std::abs(particles.stress[p][1][1] +
+                                   rho * g * (H - centre)) /
+                            (rho * g * H));
+      }
+    std::cout << "hydrostatic column, MUSL: settlement " << settlement
+              << ", cell-centre stress " << stress << std::endl;
+    deallog << "hydrostatic column, MUSL: settlement within 0.5 %, "
+               "cell-centre stress within 1 %: "
+            << yes_no(settlement < 0.005 && stress < 0.01) << std::endl;
+  }
+
+  {
+    Simulator<2>       simulator(Parameters::read_string(disk, "."));
+    const auto        &energies = simulator.get_energies();
+    const Tensor<1, 2> p0       = energies.momentum;
+    double             error    = 0;
+    while (!simulator.finished())
+      {
+        simulator.advance();
+        error = std::max(error, (energies.momentum - p0).norm() / p0.norm());
+      }
+    std::cout << "disk, MUSL: momentum error " << error << " after "
+              << simulator.get_step() << " steps" << std::endl;
+    deallog << "free disk, MUSL: linear momentum to 1e-12: "
+            << yes_no(error < 1e-12 && simulator.get_step() == 300)
+            << std::endl;
+  }
+}
