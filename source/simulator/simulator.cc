@@ -66,11 +66,13 @@ namespace dcmpm
     /**
      * The parts of dcmpm that are written for the linear functions only
      * (their cell-by-cell assembly or their node volumes assume the Q1
-     * functions of the particle's cell): refuse them with other shape
-     * functions rather than run them inconsistently.
+     * functions of the particle's cell), the step plugins among them:
+     * refuse them with other shape functions rather than run them
+     * inconsistently.
      */
+    template <typename Plugins>
     void
-    check_shape_functions(const Parameters &parameters)
+    check_shape_functions(const Parameters &parameters, const Plugins &plugins)
     {
       const std::string &name = parameters.algorithm.shape_functions;
       if (name == "linear")
@@ -90,6 +92,9 @@ namespace dcmpm
       refuse(parameters.algorithm.velocity_transfer == "apic",
              "Velocity transfer = apic (its affine velocity is the linear "
              "functions' C_p = sum_i u_i grad S_i^T)");
+      for (const auto &plugin : plugins)
+        refuse(!plugin->linear_shape_functions_only().empty(),
+               "subsection " + plugin->linear_shape_functions_only());
     }
 
 
@@ -150,16 +155,8 @@ namespace dcmpm
     if (parameters.simulation.geometry == Geometry::axisymmetric)
       check_half_plane(grid);
     transfer.set_shape_functions(ShapeFunctions::create(grid, parameters));
-    check_shape_functions(parameters);
+    check_shape_functions(parameters, plugins);
     check_stress_update(parameters, plugins);
-    for (const auto &plugin : plugins)
-      DCMPM_CHECK_INPUT(parameters.algorithm.shape_functions == "linear" ||
-                          plugin->linear_shape_functions_only().empty(),
-                        "Algorithm/Shape functions = "
-                          << parameters.algorithm.shape_functions
-                          << " is not available with subsection "
-                          << plugin->linear_shape_functions_only()
-                          << "; use 'linear' there.");
     transfer.set_flip_fraction(parameters.algorithm.flip_fraction);
     if (parameters.algorithm.velocity_transfer == "apic")
       {

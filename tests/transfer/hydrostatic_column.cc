@@ -25,13 +25,11 @@
 //    per cell it falls to below 2 %.
 // Measured values go to stdout.
 
-#include <dcmpm/simulator/simulator.h>
+#include "../hydrostatic_column.h"
 
 #include <algorithm>
-#include <cmath>
 #include <iostream>
 #include <string>
-#include <vector>
 
 #include "../tests.h"
 
@@ -39,50 +37,12 @@ using namespace dcmpm;
 
 namespace
 {
-  struct ColumnErrors
-  {
-    double              settlement = 0, stress = 0, interior_stress = 0;
-    double              top_cell_stress = 0;
-    std::vector<double> stress_by_id;
-  };
-
-  ColumnErrors
+  hydrostatic_column::Errors
   column(const std::string &functions, const unsigned int per_cell = 2)
   {
-    Simulator<2>            simulator(Parameters::read_file(
-      SOURCE_DIR "/../../prm/benchmarks/hydrostatic_column_2d.prm",
+    const hydrostatic_column::Errors e = hydrostatic_column::run(
       {"Algorithm/Shape functions=" + functions,
-                  "Body 0/Particles per cell per direction=" + std::to_string(per_cell),
-                  "Output/Write particles=false",
-                  "Output/Write grid=false",
-                  "Output/Write particle table=false",
-                  "Output/Progress=false"}));
-    const double            rho = 1800, g = 9.81, H = 0.1, E = 1e6, h = 0.01;
-    const ParticleStore<2> &particles = simulator.get_particles();
-    std::vector<double>     start(particles.size());
-    for (unsigned int p = 0; p < particles.size(); ++p)
-      start[particles.id[p]] = particles.position[p][1];
-    while (!simulator.finished())
-      simulator.advance();
-    const double top = rho * g * H * H / (2 * E);
-    ColumnErrors e;
-    e.stress_by_id.resize(particles.size());
-    for (unsigned int p = 0; p < particles.size(); ++p)
-      {
-        const double y0    = start[particles.id[p]];
-        const double y     = particles.position[p][1];
-        const double u     = rho * g * (H * y0 - y0 * y0 / 2) / E;
-        e.settlement       = std::max(e.settlement, std::abs(y0 - y - u) / top);
-        const double sigma = particles.stress[p][1][1];
-        e.stress_by_id[particles.id[p]] = sigma / (rho * g * H);
-        const double error =
-          std::abs(sigma + rho * g * (H - y)) / (rho * g * H);
-        e.stress = std::max(e.stress, error);
-        if (y0 > h && y0 < H - h)
-          e.interior_stress = std::max(e.interior_stress, error);
-        if (y0 > H - h)
-          e.top_cell_stress = std::max(e.top_cell_stress, error);
-      }
+       "Body 0/Particles per cell per direction=" + std::to_string(per_cell)});
     std::cout << functions << ", " << per_cell << " x " << per_cell
               << " particles per cell: settlement error " << e.settlement
               << " of rho g H^2 / 2E; stress error " << e.stress
@@ -100,11 +60,13 @@ main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   initlog();
-  const ColumnErrors linear = column("linear"), gimp = column("gimp"),
-                     quadratic   = column("quadratic b-spline"),
-                     quadratic_4 = column("quadratic b-spline", 4),
-                     cubic       = column("cubic b-spline"),
-                     cubic_4     = column("cubic b-spline", 4);
+  const hydrostatic_column::Errors linear    = column("linear"),
+                                   gimp      = column("gimp"),
+                                   quadratic = column("quadratic b-spline"),
+                                   quadratic_4 =
+                                     column("quadratic b-spline", 4),
+                                   cubic   = column("cubic b-spline"),
+                                   cubic_4 = column("cubic b-spline", 4);
   deallog << "settlement within 0.5 % of rho g H^2 / 2E with every function: "
           << yes_no(std::max({linear.settlement,
                               gimp.settlement,

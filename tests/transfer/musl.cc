@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "../bar_wave.h"
+#include "../hydrostatic_column.h"
 #include "../tests.h"
 
 using namespace dcmpm;
@@ -144,42 +145,16 @@ main(int argc, char **argv)
                       0.03)
           << std::endl;
 
-  {
-    Simulator<2> simulator(
-      Parameters::read_file(SOURCE_DIR
-                            "/../../prm/benchmarks/hydrostatic_column_2d.prm",
-                            {"Algorithm/Stress update=musl",
-                             "Output/Write particles=false",
-                             "Output/Write grid=false",
-                             "Output/Write particle table=false",
-                             "Output/Progress=false"}));
-    const double            rho = 1800, g = 9.81, H = 0.1, E = 1e6, h = 0.01;
-    const ParticleStore<2> &particles = simulator.get_particles();
-    std::vector<double>     start(particles.size());
-    for (unsigned int p = 0; p < particles.size(); ++p)
-      start[particles.id[p]] = particles.position[p][1];
-    while (!simulator.finished())
-      simulator.advance();
-    double settlement = 0, stress = 0;
-    for (unsigned int p = 0; p < particles.size(); ++p)
-      {
-        const double y0     = start[particles.id[p]];
-        const double u      = rho * g * (H * y0 - y0 * y0 / 2) / E;
-        settlement          = std::max(settlement,
-                              std::abs(y0 - particles.position[p][1] - u) /
-                                (rho * g * H * H / (2 * E)));
-        const double centre = (std::floor(y0 / h) + 0.5) * h;
-        stress              = std::max(stress,
-                          std::abs(particles.stress[p][1][1] +
-                                   rho * g * (H - centre)) /
-                            (rho * g * H));
-      }
-    std::cout << "hydrostatic column, MUSL: settlement " << settlement
-              << ", cell-centre stress " << stress << std::endl;
-    deallog << "hydrostatic column, MUSL: settlement within 0.5 %, "
-               "cell-centre stress within 1 %: "
-            << yes_no(settlement < 0.005 && stress < 0.01) << std::endl;
-  }
+  const hydrostatic_column::Errors column =
+    hydrostatic_column::run({"Algorithm/Stress update=musl"});
+  std::cout << "hydrostatic column, MUSL: settlement " << column.settlement
+            << ", cell-centre stress " << column.cell_centre_stress
+            << std::endl;
+  deallog << "hydrostatic column, MUSL: settlement within 0.5 %, "
+             "cell-centre stress within 1 %: "
+          << yes_no(column.settlement < 0.005 &&
+                    column.cell_centre_stress < 0.01)
+          << std::endl;
 
   {
     Simulator<2>       simulator(Parameters::read_string(disk, "."));
