@@ -714,17 +714,17 @@ namespace
     for (const std::string functions :
          {"linear", "gimp", "quadratic b-spline", "cubic b-spline"})
       {
-        const Result r = run_dcmpm<dim>(cells,
-                                        steps,
-                                        0.0,
-                                        true,
-                                        bytes,
-                                        false,
-                                        "auto",
-                                        false,
-                                        false,
-                                        "  set Shape functions = " +
-                                          functions + "\n");
+        const Result r =
+          run_dcmpm<dim>(cells,
+                         steps,
+                         0.0,
+                         true,
+                         bytes,
+                         false,
+                         "auto",
+                         false,
+                         false,
+                         "  set Shape functions = " + functions + "\n");
         if (linear == 0)
           linear = r.rate();
         std::cout << "  " << std::left << std::setw(20) << functions
