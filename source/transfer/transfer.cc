@@ -135,22 +135,16 @@ namespace dcmpm
     const double *const         N_all           = values.data();
     const Tensor<1, dim> *const dN_all          = gradients.data();
     const unsigned int *const   body            = particles.body.data();
-    // particle_nodes() on local copies (the stores above may alias the
-    // members).
-    const bool                nodes_by_cell = by_cell;
-    const unsigned int *const node_table =
-      by_cell ? cell_node_table : node_indices.data();
-    const unsigned int *const cell_of = particle_cells;
-    const ParticleSelection   selected(subset, particles.size());
+    const NodeLists             nodes_of        = node_lists();
+    const ParticleSelection     selected(subset, particles.size());
     for (unsigned int k = 0; k < selected.size(); ++k)
       {
-        const unsigned int  p = selected[k];
-        const unsigned int *cell_nodes =
-          node_table + (nodes_by_cell ? cell_of[p] : p) * n_v;
-        const double         *N        = N_all + p * n_v;
-        const Tensor<1, dim> *dN       = dN_all + p * n_v;
-        const double          m        = particle_mass[p];
-        const Tensor<1, dim>  momentum = m * velocity[p];
+        const unsigned int    p          = selected[k];
+        const unsigned int   *cell_nodes = nodes_of(p);
+        const double         *N          = N_all + p * n_v;
+        const Tensor<1, dim> *dN         = dN_all + p * n_v;
+        const double          m          = particle_mass[p];
+        const Tensor<1, dim>  momentum   = m * velocity[p];
         // -v_p sigma_p, so that the force is (v sigma) applied to grad S.
         const Tensor<2, dim> vs = -volume[p] * Tensor<2, dim>(stress[p]);
         // Axisymmetric runs: the hoop stress pulls the material towards
@@ -285,18 +279,14 @@ namespace dcmpm
     Point<dim> *const           position     = particles.position.data();
     const double *const         N_all        = values.data();
     const double                alpha        = flip_fraction;
-    const bool                  nodes_by_cell = by_cell;
-    const unsigned int *const   node_table =
-      by_cell ? cell_node_table : node_indices.data();
-    const unsigned int *const cell_of        = particle_cells;
-    double                    change_squared = 0, old_times_new = 0;
-    const ParticleSelection   selected(subset, particles.size());
+    const NodeLists             nodes_of     = node_lists();
+    double                      change_squared = 0, old_times_new = 0;
+    const ParticleSelection     selected(subset, particles.size());
     for (unsigned int k = 0; k < selected.size(); ++k)
       {
-        const unsigned int  p = selected[k];
-        const unsigned int *cell_nodes =
-          node_table + (nodes_by_cell ? cell_of[p] : p) * n_v;
-        const double *N = N_all + p * n_v;
+        const unsigned int  p          = selected[k];
+        const unsigned int *cell_nodes = nodes_of(p);
+        const double       *N          = N_all + p * n_v;
         // On the components: GCC's code for the Tensor expressions here
         // executed 1.6 times the instructions (callgrind).
         double du[dim] = {}, u_mean[dim] = {}, u_pic[dim] = {};

@@ -126,8 +126,9 @@ namespace dcmpm
       // reload the arrays' addresses through the store's references.
       const Tensor<1, dim> *const u_hat   = data.nodes.weighted_velocity.data();
       const unsigned int *const   body_of = particles.body.data();
-      double *const               volume  = particles.volume.data();
-      double *const         strain_energy = particles.strain_energy.data();
+      const auto                  nodes_of = data.transfer.node_lists();
+      double *const               volume   = particles.volume.data();
+      double *const         strain_energy  = particles.strain_energy.data();
       Tensor<2, dim> *const F           = particles.deformation_gradient.data();
       const unsigned int    n_particles = particles.size();
       const double          dt          = data.dt;
@@ -137,7 +138,7 @@ namespace dcmpm
         {
           if (!data.single_body && body_of[p] != body)
             continue;
-          const unsigned int   *cell_nodes = data.transfer.particle_nodes(p);
+          const unsigned int   *cell_nodes = nodes_of(p);
           const Tensor<1, dim> *dN         = data.transfer.shape_gradients(p);
           // On the components (as in Transfer's loops: fewer instructions
           // than GCC makes of the Tensor expressions).

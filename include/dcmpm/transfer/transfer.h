@@ -164,8 +164,39 @@ namespace dcmpm
     const unsigned int *
     particle_nodes(const unsigned int p) const
     {
-      return by_cell ? cell_node_table + particle_cells[p] * stride :
-                       node_indices.data() + p * stride;
+      return node_lists()(p);
+    }
+
+    /**
+     * particle_nodes() as a value: the per-particle loops copy it before
+     * the loop, so that their stores (which may alias Transfer's members)
+     * do not make the compiler reload the tables for every particle.
+     */
+    struct NodeLists
+    {
+      /// The grid's cell table (by cell) or the particles' lists.
+      const unsigned int *table;
+      /// The particles' cells (by cell only).
+      const unsigned int *cells;
+      bool                by_cell;
+      unsigned int        stride;
+
+      /// The nodes of particle @p p.
+      const unsigned int *
+      operator()(const unsigned int p) const
+      {
+        return table + (by_cell ? cells[p] : p) * stride;
+      }
+    };
+
+    /// The node lists of this step (valid until the particles move cells).
+    NodeLists
+    node_lists() const
+    {
+      return {by_cell ? cell_node_table : node_indices.data(),
+              particle_cells,
+              by_cell,
+              stride};
     }
 
     /// S_i(x_p) for particle @p p at particle_nodes(p).
