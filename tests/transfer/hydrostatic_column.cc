@@ -14,6 +14,10 @@
 //    face; the settlement moves the domains across the faces by at most
 //    1 % of a cell: the staircase stays (2 % to 3 % of rho g H), the
 //    stresses within 0.5 % of rho g H of linear's;
+//  - cpdi: the same tiling domains, barely deformed: GIMP's weights but
+//    for CPDI's interpolation of the hat functions through the domain's
+//    corners, so the staircase stays too, within 0.5 % of rho g H of
+//    GIMP's stresses;
 //  - quadratic b-spline: C^1 functions, a stress field without the
 //    staircase: within 0.5 % of rho g H at every particle more than a cell
 //    from the base and from the free surface; the top cell's particles,
@@ -62,6 +66,7 @@ main(int argc, char **argv)
   initlog();
   const hydrostatic_column::Errors linear    = column("linear"),
                                    gimp      = column("gimp"),
+                                   cpdi      = column("cpdi"),
                                    quadratic = column("quadratic b-spline"),
                                    quadratic_4 =
                                      column("quadratic b-spline", 4),
@@ -70,6 +75,7 @@ main(int argc, char **argv)
   deallog << "settlement within 0.5 % of rho g H^2 / 2E with every function: "
           << yes_no(std::max({linear.settlement,
                               gimp.settlement,
+                              cpdi.settlement,
                               quadratic.settlement,
                               quadratic_4.settlement,
                               cubic.settlement,
@@ -89,6 +95,18 @@ main(int argc, char **argv)
              "of rho g H of linear's stresses: "
           << yes_no(gimp.stress > 0.02 && gimp.stress < 0.03 &&
                     difference < 0.005)
+          << std::endl;
+  double cpdi_difference = 0;
+  for (unsigned int k = 0; k < linear.stress_by_id.size(); ++k)
+    cpdi_difference =
+      std::max(cpdi_difference,
+               std::abs(gimp.stress_by_id[k] - cpdi.stress_by_id[k]));
+  std::cout << "cpdi against gimp: " << cpdi_difference << " of rho g H"
+            << std::endl;
+  deallog << "cpdi: the staircase too (2 % to 3 % of rho g H), within 0.5 % "
+             "of rho g H of gimp's stresses: "
+          << yes_no(cpdi.stress > 0.02 && cpdi.stress < 0.03 &&
+                    cpdi_difference < 0.005)
           << std::endl;
   deallog << "quadratic b-spline: within 0.5 % of rho g H away from base and "
              "surface, 2 % in the top cell: "

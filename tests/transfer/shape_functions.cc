@@ -18,9 +18,19 @@
 //    there;
 //  - the linear plugin is the cell's Q1 functions, as BackgroundGrid
 //    evaluates them (bitwise), on the cell's nodes (uses_cell_nodes()).
+// CPDI (check_cpdi) is checked with the particles' domains deformed by a
+// random F (stretches from 0.5 to 2, shear, rotation), on the box mesh and
+// on a randomly distorted one (its cells are general quadrilaterals and
+// hexahedra): partition of unity, no negative value, linear completeness
+// (every particle whose domain lies in the mesh). Its gradient is the
+// domain average of the corner interpolant's gradient, not the derivative
+// of S: instead, an axis-aligned domain (F diagonal) that lies in one cell
+// gives the Q1 functions and gradients at x_p exactly (a multilinear
+// function's average over a box centred on x_p is its value there, 1e-12).
 // Measured values go to stdout.
 
 #include <dcmpm/grid/background_grid.h>
+#include <dcmpm/grid/shape_functions.h>
 #include <dcmpm/particles/particle_store.h>
 #include <dcmpm/shape_functions/interface.h>
 
@@ -201,6 +211,161 @@ namespace
                 << yes_no(same && functions->uses_cell_nodes()) << std::endl;
       }
   }
+
+  template <int dim>
+  void
+  check_cpdi(const double distortion)
+  {
+    const unsigned int n_cells = dim == 3 ? 6 : 10;
+    MeshParameters     mesh;
+    mesh.lower_corner.assign(dim, 0.0);
+    mesh.upper_corner.assign(dim, 1.0);
+    mesh.subdivisions.assign(dim, n_cells);
+    mesh.random_distortion = distortion;
+    const BackgroundGrid<dim> grid(mesh, ".", MPI_COMM_WORLD);
+    const double              h = 1.0 / n_cells;
+    Parameters                parameters;
+    auto functions = ShapeFunctions::Registry::find("cpdi", "shape functions")
+                       .template create<dim>();
+    functions->initialize(grid, parameters);
+    const unsigned int n = functions->n_nodes_per_particle();
+
+    std::mt19937                     random(5);
+    std::uniform_real_distribution<> unit(0, 1);
+    ParticleStore<dim>               particles;
+    std::vector<bool>                in_one_cell;
+    for (unsigned int p = 0; p < 400; ++p)
+      {
+        // Undeformed cube of side h / 2 (2 per cell and side); F a
+        // rotation times a stretch times a shear, det F > 0.
+        const double   side = h / 2;
+        Tensor<2, dim> F;
+        for (unsigned int d = 0; d < dim; ++d)
+          F[d][d] = p % 4 == 0 ? 1 : std::pow(2.0, 2 * unit(random) - 1);
+        if (p % 4 > 1)
+          for (unsigned int d = 1; d < dim; ++d)
+            F[0][d] = 0.6 * (unit(random) - 0.5);
+        if (dim > 1 && p % 4 > 1)
+          {
+            const double   a = 6.3 * unit(random);
+            Tensor<2, dim> Q = unit_symmetric_tensor<dim>();
+            Q[0][0] = Q[1][1] = std::cos(a);
+            Q[0][1]           = -std::sin(a);
+            Q[1][0]           = std::sin(a);
+            F                 = Q * F;
+          }
+        // The domain's extent, to keep it in the mesh.
+        double reach = 0;
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            double row = 0;
+            for (unsigned int e = 0; e < dim; ++e)
+              row += std::abs(F[d][e]) * side / 2;
+            reach = std::max(reach, row);
+          }
+        Point<dim> x;
+        for (unsigned int d = 0; d < dim; ++d)
+          x[d] = 2 * h + (1 - 4 * h) * unit(random);
+        unsigned int cell = 0;
+        Point<dim>   xi;
+        AssertThrow(grid.locate(x, 0, cell, xi), ExcInternalError());
+        particles.add(x,
+                      xi,
+                      cell,
+                      Tensor<1, dim>(),
+                      1,
+                      std::pow(side, dim) * determinant(F),
+                      0);
+        particles.deformation_gradient.back() = F;
+        // An axis-aligned domain (F diagonal) with every corner in the
+        // particle's cell (a Cartesian test; the distorted mesh skips it).
+        bool one = distortion == 0 && p % 4 <= 1;
+        for (unsigned int c = 0; c < (1u << dim) && one; ++c)
+          {
+            Point<dim> corner = x;
+            for (unsigned int d = 0; d < dim; ++d)
+              for (unsigned int e = 0; e < dim; ++e)
+                corner[d] +=
+                  F[d][e] * side / 2 * (((c >> e) & 1u) ? 1.0 : -1.0);
+            unsigned int corner_cell;
+            Point<dim>   eta;
+            one = grid.locate(corner, cell, corner_cell, eta) &&
+                  corner_cell == cell;
+          }
+        in_one_cell.push_back(one);
+        AssertThrow(reach < 2 * h, ExcInternalError());
+      }
+    std::vector<unsigned int>   nodes(particles.size() * n);
+    std::vector<double>         values(particles.size() * n);
+    std::vector<Tensor<1, dim>> gradients(particles.size() * n);
+    functions->evaluate(
+      grid, particles, nodes.data(), values.data(), gradients.data());
+
+    double       unity = 0, gradient_sum = 0, negative = 0, position = 0,
+           gradient_identity = 0, q1 = 0;
+    unsigned int n_one_cell    = 0;
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      {
+        double         sum = 0;
+        Tensor<1, dim> g, x;
+        Tensor<2, dim> xg;
+        for (unsigned int k = 0; k < n; ++k)
+          {
+            const double          S  = values[p * n + k];
+            const Tensor<1, dim> &dS = gradients[p * n + k];
+            const Point<dim>     &xi = grid.node_position(nodes[p * n + k]);
+            sum += S;
+            g += dS;
+            x += S * xi;
+            xg += outer_product(xi, dS);
+            negative = std::max(negative, -S);
+          }
+        unity             = std::max(unity, std::abs(sum - 1));
+        gradient_sum      = std::max(gradient_sum, g.norm() * h);
+        position          = std::max(position, (x - particles.position[p]).norm());
+        gradient_identity = std::max(gradient_identity,
+                                     (xg - unit_symmetric_tensor<dim>()).norm());
+        if (in_one_cell[p])
+          {
+            ++n_one_cell;
+            double         N[Q1<dim>::n_nodes];
+            Tensor<1, dim> dN[Q1<dim>::n_nodes];
+            grid.shape_values_and_gradients(particles.cell[p],
+                                            particles.reference_position[p],
+                                            N,
+                                            dN);
+            for (unsigned int v = 0; v < Q1<dim>::n_nodes; ++v)
+              {
+                double         S = 0;
+                Tensor<1, dim> dS;
+                for (unsigned int k = 0; k < n; ++k)
+                  if (nodes[p * n + k] == grid.cell_nodes(particles.cell[p])[v])
+                    {
+                      S += values[p * n + k];
+                      dS += gradients[p * n + k];
+                    }
+                q1 = std::max({q1, std::abs(S - N[v]), (dS - dN[v]).norm() * h});
+              }
+          }
+      }
+    std::cout << dim << "D cpdi, distortion " << distortion << ": |sum S - 1| "
+              << unity << ", |sum grad S| h " << gradient_sum << ", min S "
+              << -negative << ", |sum S x_i - x_p| " << position
+              << ", |sum x_i grad S - I| " << gradient_identity << ", "
+              << n_one_cell << " domains in one cell, |S - Q1| " << q1
+              << std::endl;
+    deallog << dim << "D cpdi, deformed domains, "
+            << (distortion == 0 ? "box mesh" : "distorted mesh")
+            << ": partition of unity, gradients sum to zero: "
+            << yes_no(unity < 1e-13 && gradient_sum < 1e-12)
+            << "; no negative value: " << yes_no(negative == 0)
+            << "; linear completeness: "
+            << yes_no(position < 1e-13 && gradient_identity < 1e-11);
+    if (distortion == 0)
+      deallog << "; an axis-aligned domain in one cell gives the Q1 functions at x_p: "
+              << yes_no(n_one_cell > 10 && q1 < 1e-12);
+    deallog << std::endl;
+  }
 } // namespace
 
 
@@ -216,5 +381,11 @@ main(int argc, char **argv)
       check<1>(name);
       check<2>(name);
       check<3>(name);
+    }
+  for (const double distortion : {0.0, 0.2})
+    {
+      check_cpdi<1>(distortion);
+      check_cpdi<2>(distortion);
+      check_cpdi<3>(distortion);
     }
 }
