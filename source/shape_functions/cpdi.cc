@@ -4,9 +4,12 @@
 #include <dcmpm/particles/particle_store.h>
 #include <dcmpm/shape_functions/interface.h>
 
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/tensor.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace dcmpm
 {
@@ -42,14 +45,32 @@ namespace dcmpm
     {
     public:
       void
-      initialize(const BackgroundGrid<dim> &,
-                 const Parameters &parameters) override
+      initialize(const BackgroundGrid<dim> &grid,
+                 const Parameters          &parameters) override
       {
         DCMPM_CHECK_INPUT(parameters.simulation.geometry !=
                             Geometry::axisymmetric,
                           "Algorithm/Shape functions = cpdi is not available "
                           "in axisymmetric runs (a particle's domain is a "
                           "ring there); use 'linear'.");
+        // The box around every node of the mesh (all processes): a corner
+        // outside it is outside the mesh without a search.
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            lower[d] = std::numeric_limits<double>::max();
+            upper[d] = -std::numeric_limits<double>::max();
+          }
+        for (unsigned int i = 0; i < grid.n_nodes(); ++i)
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              lower[d] = std::min(lower[d], grid.node_position(i)[d]);
+              upper[d] = std::max(upper[d], grid.node_position(i)[d]);
+            }
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            lower[d] = Utilities::MPI::min(lower[d], grid.get_communicator());
+            upper[d] = Utilities::MPI::max(upper[d], grid.get_communicator());
+          }
       }
 
       unsigned int
@@ -73,8 +94,7 @@ namespace dcmpm
             const double          J = determinant(F);
             DCMPM_CHECK_INPUT(J > 0,
                               "Algorithm/Shape functions = cpdi: particle "
-                                << particles.id[p]
-                                << " has det F = " << J
+                                << particles.id[p] << " has det F = " << J
                                 << " <= 0 (its domain is inverted).");
             const double half_side =
               0.5 * std::pow(particles.volume[p] / J, 1.0 / dim);
@@ -134,6 +154,21 @@ namespace dcmpm
       }
 
     private:
+      /// The box around the mesh's nodes.
+      Point<dim> lower, upper;
+
+      bool
+      in_bounding_box(const Point<dim> &x) const
+      {
+        // The tolerance of BackgroundGrid::reference_point() (1e-10 of a
+        // cell) is smaller than this.
+        const double tolerance = 1e-9 * (upper - lower).norm();
+        for (unsigned int d = 0; d < dim; ++d)
+          if (x[d] < lower[d] - tolerance || x[d] > upper[d] + tolerance)
+            return false;
+        return true;
+      }
+
       /**
        * The cell and reference point of domain corner @p x of particle
        * @p p: the particle's cell and its neighbours first, then deal.II's
@@ -149,7 +184,7 @@ namespace dcmpm
                     Point<dim>                &xi) const
       {
         const unsigned int hint = particles.cell[p];
-        if (grid.locate(x, hint, cell, xi))
+        if (in_bounding_box(x) && grid.locate(x, hint, cell, xi))
           {
             DCMPM_CHECK_INPUT(grid.owner(cell) != numbers::invalid_unsigned_int,
                               "Algorithm/Shape functions = cpdi: the domain "
@@ -164,15 +199,15 @@ namespace dcmpm
         // corner (outside, t = 1).
         const Point<dim> &centre = particles.position[p];
         double            inside = 0, outside = 1;
-        cell                     = hint;
-        xi                       = particles.reference_position[p];
+        cell = hint;
+        xi   = particles.reference_position[p];
         while (outside - inside > 1e-6)
           {
             const double     t = 0.5 * (inside + outside);
             unsigned int     c;
             Point<dim>       eta;
             const Point<dim> y = centre + t * (x - centre);
-            if (grid.locate(y, hint, c, eta) &&
+            if (in_bounding_box(y) && grid.locate(y, hint, c, eta) &&
                 grid.owner(c) != numbers::invalid_unsigned_int)
               {
                 inside = t;

@@ -4,7 +4,9 @@
 // of 20 x 20 cells: GIMP and the B-splines need one), the DCA on, load
 // balancing every 10 steps (particles migrate, the node numbering and the
 // lattice's local node numbers change), 150 steps, with uGIMP, quadratic
-// and cubic B-splines: a particle next to the partition boundary has
+// and cubic B-splines, and with CPDI on the mapped (curvilinear) mesh of
+// the .prm, whose domain corners are found in the ghost cells: a
+// particle next to the partition boundary has
 // nodes in the neighbouring process's cells, whose sums the P2G exchange
 // adds. Histories (energies, momenta, small nodes) to 1e-12 relative, the
 // final particle states to 1e-12.
@@ -20,17 +22,21 @@ main(int argc, char **argv)
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   mpi_initlog();
   for (const std::string functions :
-       {"gimp", "quadratic b-spline", "cubic b-spline"})
+       {"gimp", "quadratic b-spline", "cubic b-spline", "cpdi"})
     {
+      std::vector<std::string> settings = {
+        "Algorithm/Shape functions=" + functions,
+        "Simulation/Maximum number of steps=150",
+        "Checkpoint/Interval (steps)=0",
+        "Output/Write particles=false",
+        "Output/Write grid=false",
+        "Output/Write particle table=false"};
+      // The lattice functions need the box; CPDI runs on the mapped mesh.
+      if (functions != "cpdi")
+        settings.push_back("Mesh/Transformation=x; y");
       const Parameters parameters =
         Parameters::read_file(SOURCE_DIR "/../checkpoint/rotating_disk.prm",
-                              {"Algorithm/Shape functions=" + functions,
-                               "Mesh/Transformation=x; y",
-                               "Simulation/Maximum number of steps=150",
-                               "Checkpoint/Interval (steps)=0",
-                               "Output/Write particles=false",
-                               "Output/Write grid=false",
-                               "Output/Write particle table=false"});
+                              settings);
       const Run    serial   = run<2>(parameters, MPI_COMM_SELF);
       const Run    parallel = run<2>(parameters, MPI_COMM_WORLD);
       const double history  = history_difference(serial, parallel, 2);

@@ -64,9 +64,8 @@ main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   initlog();
-  const hydrostatic_column::Errors linear    = column("linear"),
-                                   gimp      = column("gimp"),
-                                   cpdi      = column("cpdi"),
+  const hydrostatic_column::Errors linear = column("linear"),
+                                   gimp = column("gimp"), cpdi = column("cpdi"),
                                    quadratic = column("quadratic b-spline"),
                                    quadratic_4 =
                                      column("quadratic b-spline", 4),

@@ -298,12 +298,15 @@ namespace
     std::vector<unsigned int>   nodes(particles.size() * n);
     std::vector<double>         values(particles.size() * n);
     std::vector<Tensor<1, dim>> gradients(particles.size() * n);
-    functions->evaluate(
-      grid, particles, nodes.data(), values.data(), gradients.data());
+    functions->evaluate(grid,
+                        particles,
+                        nodes.data(),
+                        values.data(),
+                        gradients.data());
 
-    double       unity = 0, gradient_sum = 0, negative = 0, position = 0,
+    double unity = 0, gradient_sum = 0, negative = 0, position = 0,
            gradient_identity = 0, q1 = 0;
-    unsigned int n_one_cell    = 0;
+    unsigned int n_one_cell = 0;
     for (unsigned int p = 0; p < particles.size(); ++p)
       {
         double         sum = 0;
@@ -320,11 +323,12 @@ namespace
             xg += outer_product(xi, dS);
             negative = std::max(negative, -S);
           }
-        unity             = std::max(unity, std::abs(sum - 1));
-        gradient_sum      = std::max(gradient_sum, g.norm() * h);
-        position          = std::max(position, (x - particles.position[p]).norm());
-        gradient_identity = std::max(gradient_identity,
-                                     (xg - unit_symmetric_tensor<dim>()).norm());
+        unity        = std::max(unity, std::abs(sum - 1));
+        gradient_sum = std::max(gradient_sum, g.norm() * h);
+        position     = std::max(position, (x - particles.position[p]).norm());
+        gradient_identity =
+          std::max(gradient_identity,
+                   (xg - unit_symmetric_tensor<dim>()).norm());
         if (in_one_cell[p])
           {
             ++n_one_cell;
@@ -344,7 +348,8 @@ namespace
                       S += values[p * n + k];
                       dS += gradients[p * n + k];
                     }
-                q1 = std::max({q1, std::abs(S - N[v]), (dS - dN[v]).norm() * h});
+                q1 =
+                  std::max({q1, std::abs(S - N[v]), (dS - dN[v]).norm() * h});
               }
           }
       }
@@ -362,8 +367,9 @@ namespace
             << "; linear completeness: "
             << yes_no(position < 1e-13 && gradient_identity < 1e-11);
     if (distortion == 0)
-      deallog << "; an axis-aligned domain in one cell gives the Q1 functions at x_p: "
-              << yes_no(n_one_cell > 10 && q1 < 1e-12);
+      deallog
+        << "; an axis-aligned domain in one cell gives the Q1 functions at x_p: "
+        << yes_no(n_one_cell > 10 && q1 < 1e-12);
     deallog << std::endl;
   }
 } // namespace
