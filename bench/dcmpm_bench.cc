@@ -700,6 +700,7 @@ namespace
 
   // The shape functions side by side on the elastic problem (2 x 2
   // particles per cell): the cell's Q1 functions, uGIMP (3^dim nodes),
+  // CPDI (4^dim node slots, its 2^dim corners located in the mesh),
   // quadratic (3^dim) and cubic (4^dim) B-splines.
   template <int dim>
   void
@@ -712,7 +713,7 @@ namespace
               << " cells, " << steps << " steps\n";
     double linear = 0;
     for (const std::string functions :
-         {"linear", "gimp", "quadratic b-spline", "cubic b-spline"})
+         {"linear", "gimp", "cpdi", "quadratic b-spline", "cubic b-spline"})
       {
         const Result r =
           run_dcmpm<dim>(cells,

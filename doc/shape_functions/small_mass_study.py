@@ -16,8 +16,8 @@ node gets a small mass depends on the functions' support: the next node
 (x = 1.1 in the block) for the linear ones (delta small), the node at x = 1.2 for the
 cubic B-splines (delta small: its support starts at x = 1.0), for the
 quadratic B-splines (delta just above h / 2: its support starts at 1.05)
-and for uGIMP (delta just above 3 h / 4: the particle domains, h / 4 wide
-on each side, reach its hat at 1.1). The offsets below include each
+and for uGIMP and CPDI (delta just above 3 h / 4: the particle domains,
+h / 4 wide on each side, reach its hat at 1.1). The offsets below include each
 function's critical ones.
 
 Usage: small_mass_study.py DCMPM [OUTPUT_DIRECTORY]
@@ -41,7 +41,7 @@ here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, "..", "verification"))
 import time_scale_block  # noqa: E402
 
-FUNCTIONS = ["linear", "gimp", "quadratic b-spline", "cubic b-spline"]
+FUNCTIONS = ["linear", "gimp", "cpdi", "quadratic b-spline", "cubic b-spline"]
 OFFSETS = [0.001, 0.01, 0.1, 0.5, 0.51, 0.76]
 PRM = os.path.join(here, "..", "..", "prm")
 

@@ -98,22 +98,24 @@ namespace dcmpm
     }
 
 
-    /// MUSL's remap is written for one field, the lumped mass and the
-    /// velocity conditions of `Boundary conditions`.
+    /// MUSL's remap and USF's velocities are written for one field, the
+    /// lumped mass and the velocity conditions of `Boundary conditions`.
     template <typename Plugins>
     void
     check_stress_update(const Parameters &parameters, const Plugins &plugins)
     {
-      if (parameters.algorithm.stress_update != "musl")
+      const std::string &order = parameters.algorithm.stress_update;
+      if (order == "usl")
         return;
-      const auto refuse = [](const bool used, const std::string &what) {
+      const auto refuse = [&](const bool used, const std::string &what) {
         DCMPM_CHECK_INPUT(!used,
-                          "Algorithm/Stress update = musl is not available "
-                            << "with " << what << "; use 'usl' there.");
+                          "Algorithm/Stress update = "
+                            << order << " is not available with " << what
+                            << "; use 'usl' there.");
       };
       refuse(parameters.algorithm.mass_matrix != "lumped",
              "Algorithm/Mass matrix = " + parameters.algorithm.mass_matrix +
-               " (the remap divides by the lumped node masses)");
+               " (its node velocities divide by the lumped node masses)");
       refuse(parameters.contact.model != ContactModel::none,
              "Contact/Model (one velocity field only)");
       refuse(parameters.algorithm.velocity_transfer == "apic",
@@ -122,7 +124,8 @@ namespace dcmpm
         refuse(plugin->sets_node_velocities(),
                "a step plugin that prescribes node velocities (" +
                  plugin->description() +
-                 "): the remapped velocities would not carry them");
+                 "): the velocities the stress update reads would not "
+                 "carry them");
     }
   } // namespace
 
@@ -549,16 +552,20 @@ namespace dcmpm
               shapes);
     v.entry("Stress update",
             stress_update,
-            Patterns::Selection("usl|musl"),
-            "Which node velocities the stress update reads. 'usl' (update "
-            "stress last, the paper's): the Lagrangian velocities u^L of the "
-            "step. 'musl' (modified USL; Sulsky, Zhou and Schreyer 1995): "
-            "after G2P the particles' new momenta are mapped to the nodes "
-            "again, u_i = sum_p m_p u_p S_i / m_i with the velocity "
-            "conditions, and the stress update reads those; with the DCA "
-            "both are weighted by C (eq. 29). musl needs the lumped mass, "
-            "one velocity field, FLIP (blended or not), and no step plugin "
-            "that prescribes node velocities.");
+            Patterns::Selection("usl|musl|usf"),
+            "When the stresses are updated and which node velocities they "
+            "read. 'usl' (update stress last, the paper's): after G2P, from "
+            "the Lagrangian velocities u^L of the step. 'musl' (modified "
+            "USL; Sulsky, Zhou and Schreyer 1995): after G2P the particles' "
+            "new momenta are mapped to the nodes again, u_i = sum_p m_p u_p "
+            "S_i / m_i with the velocity conditions, and the stress update "
+            "reads those. 'usf' (update stress first; Bardenhagen 2002): "
+            "right after P2G, from u_i = p_i / m_i with the velocity "
+            "conditions, and the step's internal force comes from the new "
+            "stresses. With the DCA all three are weighted by C (eq. 29). "
+            "musl and usf need the lumped mass, one velocity field, FLIP "
+            "(blended or not), and no step plugin that prescribes node "
+            "velocities.");
     v.entry("Velocity transfer",
             velocity_transfer,
             Patterns::Selection("flip|apic"),

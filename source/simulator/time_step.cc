@@ -25,7 +25,10 @@ namespace dcmpm
     last_time_step  = dt;
 
     const bool mechanics = parameters.simulation.mechanics;
+    const bool usf       = parameters.algorithm.stress_update == "usf";
     map_particles_to_grid();
+    if (mechanics && usf)
+      update_stresses_first(dt);
     if (mechanics)
       {
         apply_distribution_coefficients();
@@ -46,11 +49,14 @@ namespace dcmpm
         update_particles(dt);
         if (parameters.algorithm.stress_update == "musl")
           remap_velocities();
-        update_stresses(dt);
-        for (const auto &plugin : plugins)
+        if (!usf)
           {
-            StepPlugins::StepState<dim> state = plugin_state(dt);
-            plugin->after_stress_update(state);
+            update_stresses(dt);
+            for (const auto &plugin : plugins)
+              {
+                StepPlugins::StepState<dim> state = plugin_state(dt);
+                plugin->after_stress_update(state);
+              }
           }
         relocate_particles();
       }
@@ -336,6 +342,52 @@ namespace dcmpm
 
   template <int dim>
   void
+  Simulator<dim>::update_stresses_first(const double dt)
+  {
+    // USF (one velocity field, the lumped mass: the parameters were
+    // checked): the stresses from the P2G velocities u_i^n = p_i / m_i,
+    // with the velocity conditions, weighted by this step's C (eq. 29),
+    // then the internal force of eq. (13) from the new stresses: the
+    // force P2G summed with the old ones is replaced by the difference.
+    NodeFields<dim>          &field = fields->field(0);
+    const NodeTimeSteps<dim> *steps = fields->time_steps(0);
+    small_nodes.classify(grid,
+                         field.mass,
+                         field.touched,
+                         steps != nullptr ?
+                           &steps->compute_ratios(last_time_step, field) :
+                           nullptr,
+                         fields->coefficients(0));
+    std::vector<Tensor<1, dim>> force_change(grid.n_nodes());
+    {
+      TimerOutput::Scope t(*timer, "6 stress update: USF's forces");
+      transfer.stress_forces_to_grid(particles, -1, force_change);
+    }
+    remapped_velocity.resize(grid.n_nodes());
+    for (unsigned int i = 0; i < grid.n_nodes(); ++i)
+      remapped_velocity[i] = field.mass[i] > 0 ?
+                               field.momentum[i] / field.mass[i] :
+                               Tensor<1, dim>();
+    boundary_conditions.apply(remapped_velocity);
+    update_stresses(dt);
+    remapped_velocity.clear();
+    for (const auto &plugin : plugins)
+      {
+        StepPlugins::StepState<dim> state = plugin_state(dt);
+        plugin->after_stress_update(state);
+      }
+    TimerOutput::Scope t(*timer, "6 stress update: USF's forces");
+    transfer.stress_forces_to_grid(particles, 1, force_change);
+    if (n_processes > 1)
+      grid.sum_over_processes(&force_change[0][0], dim);
+    for (unsigned int i = 0; i < grid.n_nodes(); ++i)
+      field.internal_force[i] += force_change[i];
+  }
+
+
+
+  template <int dim>
+  void
   Simulator<dim>::update_stresses(const double dt)
   {
     TimerOutput::Scope t(*timer, "6 stress update");
@@ -465,6 +517,7 @@ namespace dcmpm
   template void Simulator<dim>::update_particles(const double);             \
   template void Simulator<dim>::update_stresses(const double);              \
   template void Simulator<dim>::remap_velocities();                         \
+  template void Simulator<dim>::update_stresses_first(const double);        \
   template void Simulator<dim>::relocate_particles();                       \
   template void Simulator<dim>::monitor_stability(const double);
   DCMPM_INSTANTIATE(1)

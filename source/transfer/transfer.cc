@@ -217,6 +217,35 @@ namespace dcmpm
 
 
   template <int dim>
+  void
+  Transfer<dim>::stress_forces_to_grid(const ParticleStore<dim>    &particles,
+                                       const double                 factor,
+                                       std::vector<Tensor<1, dim>> &force) const
+  {
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      {
+        const unsigned int   *nodes = particle_nodes(p);
+        const Tensor<1, dim> *dN    = shape_gradients(p);
+        const double         *N     = shape_values(p);
+        // The same terms as map_to_grid()'s.
+        const Tensor<2, dim> vs =
+          -factor * particles.volume[p] * Tensor<2, dim>(particles.stress[p]);
+        const double hoop_force = axisymmetric ?
+                                    -factor * particles.volume[p] *
+                                      particles.hoop_stress[p] / radius_[p] :
+                                    0.0;
+        for (unsigned int v = 0; v < stride; ++v)
+          {
+            force[nodes[v]] += vs * dN[v];
+            if (axisymmetric)
+              force[nodes[v]][0] += hoop_force * N[v];
+          }
+      }
+  }
+
+
+
+  template <int dim>
   typename Transfer<dim>::KineticSums
   Transfer<dim>::grid_to_particles(
     const BackgroundGrid<dim>         &grid,

@@ -3,7 +3,10 @@
 // DCA on, load balancing every 10 steps, so particles and their fields
 // migrate) with FLIP blended with PIC (FLIP fraction 0.9) and with APIC
 // (the affine velocity C_p, a persistent particle field, moves with its
-// particles), 150 steps. Histories (energies, momenta, small nodes) to
+// particles), and with the stress update orders MUSL (the remapped
+// momenta summed over the processes) and USF (P2G's internal force
+// replaced by the new stresses', the change summed over the processes),
+// 150 steps. Histories (energies, momenta, small nodes) to
 // 1e-12 relative, the final particle states to 1e-12.
 
 #include "../tests.h"
@@ -18,7 +21,9 @@ main(int argc, char **argv)
   mpi_initlog();
   const std::vector<std::pair<std::string, std::string>> cases = {
     {"FLIP fraction 0.9", "Algorithm/FLIP fraction=0.9"},
-    {"APIC", "Algorithm/Velocity transfer=apic"}};
+    {"APIC", "Algorithm/Velocity transfer=apic"},
+    {"MUSL", "Algorithm/Stress update=musl"},
+    {"USF", "Algorithm/Stress update=usf"}};
   for (const auto &[name, setting] : cases)
     {
       const Parameters parameters =

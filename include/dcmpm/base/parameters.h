@@ -159,9 +159,10 @@ namespace dcmpm
     std::string velocity_transfer = "flip";
     /// The name of registered shape functions (ShapeFunctions::Registry).
     std::string shape_functions = "linear";
-    /// The stress update's velocities: 'usl' (the paper's, the Lagrangian
-    /// node velocities) or 'musl' (the node velocities remapped from the
-    /// updated particle momenta).
+    /// When the stresses are updated: 'usl' (the paper's, after G2P from
+    /// the Lagrangian node velocities), 'musl' (after G2P from the node
+    /// velocities remapped from the updated particle momenta) or 'usf'
+    /// (after P2G, from its node velocities).
     std::string stress_update = "usl";
 
     /// Declare or read the entries of this subsection (in the component's

@@ -385,6 +385,12 @@ namespace dcmpm
     void
     remap_velocities();
 
+    /// USF (`Algorithm/Stress update = usf`): the stress update from the
+    /// P2G velocities before the node momenta are updated, and P2G's
+    /// internal force replaced by the new stresses'.
+    void
+    update_stresses_first(const double dt);
+
     void
     update_stresses(const double dt);
 

@@ -120,6 +120,16 @@ namespace dcmpm
                      std::vector<Tensor<1, dim>>     &momentum,
                      const std::vector<unsigned int> *subset = nullptr) const;
 
+    /**
+     * USF's force update: @p force[i] += @p factor sum_p (-v_p sigma_p
+     * grad S_i(x_p)) (and the axisymmetric hoop term), the internal force
+     * of P2G alone, with the particles' stresses and volumes as they are.
+     */
+    void
+    stress_forces_to_grid(const ParticleStore<dim>    &particles,
+                          const double                 factor,
+                          std::vector<Tensor<1, dim>> &force) const;
+
     /// The particle sums of G2P that the energy bookkeeping needs.
     struct KineticSums
     {
