@@ -89,9 +89,6 @@ namespace dcmpm
       refuse(parameters.contact.model != ContactModel::none,
              "Contact/Model (the contact laws are checked with the linear "
              "functions only)");
-      refuse(parameters.algorithm.velocity_transfer == "apic",
-             "Velocity transfer = apic (its affine velocity is the linear "
-             "functions' C_p = sum_i u_i grad S_i^T)");
       for (const auto &plugin : plugins)
         refuse(!plugin->linear_shape_functions_only().empty(),
                "subsection " + plugin->linear_shape_functions_only());
@@ -575,8 +572,10 @@ namespace dcmpm
             "particle carries an affine velocity C_p (the particle field "
             "affine_velocity, in checkpoints), P2G's momentum is sum_p m_p "
             "S_i (u_p + C_p (x_i - x_p)) and G2P sets u_p = sum_i u_i^L S_i, "
-            "C_p = sum_i u_i^L grad S_i^T: PIC without its loss of "
-            "rotation. C_p starts at zero.");
+            "C_p = sum_i u_i^L grad S_i^T with the linear functions, C_p = "
+            "B_p D_p^{-1} (B_p = sum_i S_i u_i^L (x_i - x_p)^T, D_p = sum_i "
+            "S_i (x_i - x_p) (x_i - x_p)^T) with the others: PIC without its "
+            "loss of rotation. C_p starts at zero.");
     v.entry("FLIP fraction",
             flip_fraction,
             Patterns::Double(0, 1),

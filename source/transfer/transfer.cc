@@ -358,7 +358,7 @@ namespace dcmpm
   template <int dim>
   typename Transfer<dim>::KineticSums
   Transfer<dim>::update_particles_affine(
-    const BackgroundGrid<dim> &,
+    const BackgroundGrid<dim>         &grid,
     const NodeFields<dim>             &nodes,
     const double                       dt,
     ParticleStore<dim>                &particles,
@@ -379,13 +379,46 @@ namespace dcmpm
         const Tensor<1, dim> *dN         = shape_gradients(p);
         Tensor<1, dim>        u, u_mean;
         Tensor<2, dim>        C;
-        for (unsigned int v = 0; v < stride; ++v)
+        if (by_cell)
+          // The multilinear functions: C_p = sum_i u_i grad S_i^T, which
+          // is B_p D_p^{-1} below for them (and needs no D_p, singular for
+          // a particle on a node).
+          for (unsigned int v = 0; v < stride; ++v)
+            {
+              const unsigned int    i  = cell_nodes[v];
+              const Tensor<1, dim> &uL = nodes.lagrangian_velocity[i];
+              u += N[v] * uL;
+              u_mean += N[v] * (uL + u_position[i]);
+              C += outer_product(uL, dN[v]);
+            }
+        else
           {
-            const unsigned int    i  = cell_nodes[v];
-            const Tensor<1, dim> &uL = nodes.lagrangian_velocity[i];
-            u += N[v] * uL;
-            u_mean += N[v] * (uL + u_position[i]);
-            C += outer_product(uL, dN[v]);
+            // Any other functions: Jiang et al.'s C_p = B_p D_p^{-1}, B_p =
+            // sum_i S_i u_i (x_i - x_p)^T, D_p = sum_i S_i (x_i - x_p)
+            // (x_i - x_p)^T, so that P2G's C_p (x_i - x_p) and G2P keep
+            // the angular momentum of the transfers.
+            Tensor<2, dim> B, D;
+            for (unsigned int v = 0; v < stride; ++v)
+              {
+                const unsigned int    i  = cell_nodes[v];
+                const Tensor<1, dim> &uL = nodes.lagrangian_velocity[i];
+                const Tensor<1, dim>  r =
+                  grid.node_position(i) - particles.position[p];
+                u += N[v] * uL;
+                u_mean += N[v] * (uL + u_position[i]);
+                B += N[v] * outer_product(uL, r);
+                D += N[v] * outer_product(r, r);
+              }
+            // D_p is positive definite for a particle domain (GIMP, CPDI)
+            // or a support (B-splines) of positive extent in every
+            // direction; a degenerate one falls back to the gradient form.
+            const double scale = trace(D) / dim;
+            if (determinant(D) > 1e-12 * Utilities::fixed_power<dim>(scale))
+              C = B * invert(D);
+            else
+              for (unsigned int v = 0; v < stride; ++v)
+                C += outer_product(nodes.lagrangian_velocity[cell_nodes[v]],
+                                   dN[v]);
           }
         const Tensor<1, dim> u_old = particles.velocity[p];
         sums.change_squared += particles.mass[p] * (u - u_old).norm_square();
