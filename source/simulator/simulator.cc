@@ -86,9 +86,19 @@ namespace dcmpm
       refuse(parameters.algorithm.mass_matrix != "lumped",
              "Algorithm/Mass matrix = " + parameters.algorithm.mass_matrix +
                " (its matrix is assembled cell by cell)");
-      refuse(parameters.contact.model != ContactModel::none,
-             "Contact/Model (the contact laws are checked with the linear "
-             "functions only)");
+      // The penalty's overlap compares the fields' volume sums with the
+      // Q1 node volumes; measured on the two disks it creates energy with
+      // CPDI (0.5 %) and the quadratic B-splines (6 %) and is unstable with
+      // the cubic ones (tests/contact/two_disks).
+      DCMPM_CHECK_INPUT(parameters.contact.model == ContactModel::none ||
+                          parameters.contact.normal != "penalty" ||
+                          name == "gimp",
+                        "Algorithm/Shape functions = "
+                          << name
+                          << " is not available with Contact/Normal contact "
+                             "= penalty (its overlap measure is checked with "
+                             "'linear' and 'gimp' only); use one of those, "
+                             "or the velocity correction.");
       for (const auto &plugin : plugins)
         refuse(!plugin->linear_shape_functions_only().empty(),
                "subsection " + plugin->linear_shape_functions_only());

@@ -16,6 +16,16 @@
 //    perfectly plastic at the nodes it acts on, in every step of the
 //    contact (doc/contact.md); it meets the disks at the nodes both reach,
 //    up to two cells apart;
+//  - with the other shape functions: the penalty with gimp (the checks
+//    above hold, and disk 0 rebounds: measured -0.0995), the velocity
+//    correction with gimp, cpdi and the quadratic and cubic B-splines
+//    (momentum, no pull, no energy created, and disk 0 rebounds, u0 <
+//    -0.05: measured -0.085, -0.075, -0.076, -0.058: the wider the
+//    support, the more nodes both fields reach, and the correction is
+//    perfectly plastic at each of them). The penalty with CPDI and the
+//    B-splines is refused (measured: it creates 0.5 % and 6 % of the
+//    energy with CPDI and the quadratic B-splines, and the cubic run
+//    becomes unstable);
 //  - one velocity field ('none'): the disks pull on each other across
 //    their common nodes while they separate (disk 0's momentum along the
 //    line grows by more than 0.1 % of its initial value in all).
@@ -45,12 +55,15 @@ namespace
   };
 
   Result
-  run(const std::string &model, const std::string &normal)
+  run(const std::string &model,
+      const std::string &normal,
+      const std::string &functions = "linear")
   {
     Simulator<2> simulator(
       Parameters::read_file(SOURCE_DIR "/../../prm/contact_two_disks.prm",
                             {"Contact/Model=" + model,
                              "Contact/Normal contact=" + normal,
+                             "Algorithm/Shape functions=" + functions,
                              "Output/Write particles=false",
                              "Output/Write grid=false"}));
     Result             r;
@@ -80,7 +93,8 @@ namespace
                        simulator.history_value("n_contact_nodes")));
       }
     r.energy_ratio = simulator.get_energies().total() / e0;
-    std::cout << model << ", " << normal << ": largest |p| / disk momentum "
+    std::cout << model << ", " << normal << ", " << functions
+              << ": largest |p| / disk momentum "
               << r.largest_momentum / r.disk_momentum << ", closest "
               << r.closest << ", final u0 " << r.u0 << ", pull / p0 "
               << r.pull / r.disk_momentum << ", largest step pull / p0 "
@@ -128,6 +142,25 @@ main(int argc, char **argv)
           << yes_no(c.closest < 0.5 && c.max_contact_nodes > 0) << std::endl;
   deallog << "velocity correction: disk 0 leaves at -0.1 within 10 %: "
           << yes_no((c.u0 - rebound).norm() < 0.10 * speed) << std::endl;
+
+  // The other shape functions: the penalty with GIMP (the B-splines and
+  // CPDI are refused with it), the velocity correction with every one.
+  const std::vector<std::pair<std::string, std::string>> combinations = {
+    {"penalty", "gimp"},
+    {"velocity correction", "gimp"},
+    {"velocity correction", "cpdi"},
+    {"velocity correction", "quadratic b-spline"},
+    {"velocity correction", "cubic b-spline"}};
+  for (const auto &[normal, functions] : combinations)
+    {
+      const Result r = run("frictionless", normal, functions);
+      common(r, normal + ", " + functions);
+      deallog << normal << ", " << functions << ": the disks touch, "
+              << "disk 0 rebounds (u0 < -0.05): "
+              << yes_no(r.closest < 0.5 && r.max_contact_nodes > 0 &&
+                        r.u0[0] < -0.05)
+              << std::endl;
+    }
 
   const Result s = run("none", "velocity correction");
   deallog << "one field: the disks pull on each other (> 0.1 % of p0): "
