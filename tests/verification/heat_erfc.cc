@@ -4,7 +4,13 @@
 //    (2 sqrt(alpha t))), alpha = k / (rho c), to t = 1/64 (penetration
 //    depth 2 sqrt(alpha t) = 0.25). The mass-weighted RMS error over the
 //    particles at 16, 32 and 64 cells falls at least at first order, and
-//    the rate is printed;
+//    the rate is printed; the same with every shape function: gimp and
+//    cpdi, whose domains tile the cells here (2 particles per cell, no
+//    deformation), give the linear functions' errors exactly; the
+//    B-splines, whose wider supports smooth the steep front, start from
+//    larger errors (1.3 % and 1.7 % of the wall jump at 16 cells,
+//    quadratic and cubic), converge at above first order only from 32 to
+//    64 cells, and are below 1 % there;
 //  - 2D: the unit square filled with particles at T = 1, its four edges
 //    held at 0: T = sum_{m, n odd} 16 / (pi^2 m n) sin(m pi x) sin(n pi y)
 //    exp(-alpha pi^2 (m^2 + n^2) t). The RMS error over the particles
@@ -76,22 +82,27 @@ main(int argc, char **argv)
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   initlog();
 
-  // 1D erfc
-  const double        end_time = 1.0 / 64;
-  std::vector<double> errors;
-  for (const unsigned int cells : {16u, 32u, 64u})
-    {
-      const std::string text = R"(
+  // 1D erfc, with each shape function.
+  const double end_time    = 1.0 / 64;
+  const auto   erfc_errors = [&](const std::string &functions) {
+    std::vector<double> errors;
+    for (const unsigned int cells : {16u, 32u, 64u})
+      {
+        const std::string text = R"(
 set Dimension = 1
 subsection Simulation
   set End time = )" + std::to_string(end_time) +
-                               R"(
+                                 R"(
   set Time step mode = cfl
   set CFL number = 0.5
 end
 subsection Mesh
   set Subdivisions = )" + std::to_string(cells) +
-                               R"(
+                                 R"(
+end
+subsection Algorithm
+  set Shape functions = )" + functions +
+                                 R"(
 end
 subsection Simulation
   set Mechanics = false
@@ -100,26 +111,49 @@ subsection Heat conduction
   set Enabled = true
   set Fixed temperature = 0: 1
 end
-subsection Body 0)" + material +
-                               "0\n  end\nend\n" + output;
-      Simulator<1> simulator(Parameters::read_string(text));
-      while (!simulator.finished())
-        simulator.advance();
-      const double t = simulator.get_time();
-      errors.push_back(rms_error<1>(
-        simulator,
-        [t](const Point<1> &x) { return std::erfc(x[0] / (2 * std::sqrt(t))); },
-        false));
-      std::cout << "1D, " << cells << " cells, " << simulator.get_step()
-                << " steps: RMS error " << errors.back() << std::endl;
+subsection Body 0)" + material + "0\n  end\nend\n" +
+                                 output;
+        Simulator<1> simulator(Parameters::read_string(text));
+        while (!simulator.finished())
+          simulator.advance();
+        const double t = simulator.get_time();
+        errors.push_back(rms_error<1>(
+          simulator,
+          [t](const Point<1> &x) {
+            return std::erfc(x[0] / (2 * std::sqrt(t)));
+          },
+          false));
+        std::cout << "1D, " << functions << ", " << cells << " cells, "
+                  << simulator.get_step() << " steps: RMS error "
+                  << errors.back() << std::endl;
+      }
+    return errors;
+  };
+  for (const std::string functions :
+       {"linear", "gimp", "cpdi", "quadratic b-spline", "cubic b-spline"})
+    {
+      const std::vector<double> errors = erfc_errors(functions);
+      const double              rate_1 = std::log2(errors[0] / errors[1]);
+      const double              rate_2 = std::log2(errors[1] / errors[2]);
+      std::cout << "1D, " << functions << ": convergence rates " << rate_1
+                << ", " << rate_2 << std::endl;
+      // The B-splines' wider supports smooth the front (4 cells deep at
+      // 16 cells): they converge, from a larger error, and reach the
+      // rate only on the finer meshes.
+      const bool spline = functions.find("b-spline") != std::string::npos;
+      if (spline)
+        deallog << "1D erfc, " << functions
+                << ": the error falls with every refinement, at above "
+                   "first order from 32 to 64 cells: "
+                << yes_no(rate_1 > 0 && rate_2 > 1) << std::endl;
+      else
+        deallog << "1D erfc, " << functions
+                << ": the error falls at least at first order: "
+                << yes_no(rate_1 > 0.9 && rate_2 > 0.9) << std::endl;
+      deallog << "1D erfc, " << functions
+              << ": RMS error at 64 cells below 1 % of the wall jump: "
+              << yes_no(errors[2] < 0.01) << std::endl;
     }
-  const double rate_1 = std::log2(errors[0] / errors[1]);
-  const double rate_2 = std::log2(errors[1] / errors[2]);
-  std::cout << "1D convergence rates " << rate_1 << ", " << rate_2 << std::endl;
-  deallog << "1D erfc: the error falls at least at first order: "
-          << yes_no(rate_1 > 0.9 && rate_2 > 0.9) << std::endl;
-  deallog << "1D erfc: RMS error at 64 cells below 1 % of the wall jump: "
-          << yes_no(errors[2] < 0.01) << std::endl;
 
   // 2D plate
   const auto plate = [](const Point<2> &x, const double t) {

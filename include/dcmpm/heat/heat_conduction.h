@@ -118,14 +118,6 @@ namespace dcmpm
   public:
     ~HeatConduction() override;
 
-    /// Checked with the linear functions only (the temperature fit and the
-    /// boundary fluxes are the cell's).
-    std::string
-    linear_shape_functions_only() const override
-    {
-      return "Heat conduction";
-    }
-
     /// The entries of subsection "Heat conduction".
     static void
     declare_parameters(dealii::ParameterHandler &prm);
