@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace dcmpm
 {
@@ -33,8 +34,11 @@ namespace dcmpm
      * multilinear functions). The S_i sum to one, reproduce linear fields
      * and their gradients exactly, and are non-negative.
      *
-     * The node list is the union of the corner cells' nodes, at most 4^dim
-     * (2^dim corners, 2^dim nodes each), padded with zero weights. A
+     * The node list is the union of the corner cells' nodes with a non-zero
+     * value, at most 4^dim (2^dim corners, 2^dim nodes each), padded with
+     * zero weights to this step's longest list rounded up to 2^dim, 3^dim
+     * or 4^dim (prepare()), so the particle loops run with the shortest
+     * fixed stride the domains allow. A
      * corner that leaves the mesh is drawn back to the mesh's edge along
      * the line to the particle (the domain is clipped there, as GIMP's
      * is); on several processes a corner must lie in a cell this process
@@ -73,10 +77,50 @@ namespace dcmpm
           }
       }
 
+      void
+      prepare(const BackgroundGrid<dim> &grid,
+              const ParticleStore<dim>  &particles) override
+      {
+        // Locate every corner once, and find the longest node list: the
+        // lists are 2^dim long while every domain lies in one cell, 3^dim
+        // while none spans more than two cells per direction, else 4^dim.
+        const unsigned int n = particles.size();
+        corner_cells.resize(n * n_corners);
+        corner_points.resize(n * n_corners);
+        corner_gradients.resize(n);
+        unsigned int longest = 1;
+        for (unsigned int p = 0; p < n; ++p)
+          {
+            const Tensor<2, dim> R = domain(particles, p);
+            // g_c = R^{-T} s_c / 2^dim.
+            corner_gradients[p] = transpose(invert(R)) / double(n_corners);
+            unsigned int ids[1u << (2 * dim)];
+            unsigned int count = 0;
+            for (unsigned int c = 0; c < n_corners; ++c)
+              {
+                const Point<dim> corner = particles.position[p] + R * sign(c);
+                unsigned int    &cell   = corner_cells[p * n_corners + c];
+                Point<dim>      &xi     = corner_points[p * n_corners + c];
+                locate_corner(grid, particles, p, corner, cell, xi);
+                double N[Q1<dim>::n_nodes];
+                Q1<dim>::evaluate_values(xi, N);
+                const auto &cell_nodes = grid.cell_nodes(cell);
+                for (unsigned int v = 0; v < Q1<dim>::n_nodes; ++v)
+                  if (N[v] != 0 &&
+                      std::find(ids, ids + count, cell_nodes[v]) == ids + count)
+                    ids[count++] = cell_nodes[v];
+              }
+            longest = std::max(longest, count);
+          }
+        stride = longest <= Utilities::pow(2, dim) ? Utilities::pow(2, dim) :
+                 longest <= Utilities::pow(3, dim) ? Utilities::pow(3, dim) :
+                                                     Utilities::pow(4, dim);
+      }
+
       unsigned int
       n_nodes_per_particle() const override
       {
-        return Utilities::pow(4, dim);
+        return stride;
       }
 
       void
@@ -86,43 +130,27 @@ namespace dcmpm
                double                    *values,
                Tensor<1, dim>            *gradients) const override
       {
-        constexpr unsigned int n_corners = 1u << dim;
-        const unsigned int     stride    = n_nodes_per_particle();
+        Assert(corner_cells.size() == particles.size() * n_corners,
+               ExcInternalError());
         for (unsigned int p = 0; p < particles.size(); ++p)
           {
-            const Tensor<2, dim> &F = particles.deformation_gradient[p];
-            const double          J = determinant(F);
-            DCMPM_CHECK_INPUT(J > 0,
-                              "Algorithm/Shape functions = cpdi: particle "
-                                << particles.id[p] << " has det F = " << J
-                                << " <= 0 (its domain is inverted).");
-            const double half_side =
-              0.5 * std::pow(particles.volume[p] / J, 1.0 / dim);
-            // R = F (L/2) I: r_d is column d.
-            const Tensor<2, dim> R = half_side * F;
-            // g_c = R^{-T} s_c / 2^dim.
-            const Tensor<2, dim> R_inverse_transpose = transpose(invert(R));
-
             unsigned int   *list  = nodes + p * stride;
             double         *S     = values + p * stride;
             Tensor<1, dim> *gradS = gradients + p * stride;
             unsigned int    count = 0;
             for (unsigned int c = 0; c < n_corners; ++c)
               {
-                Tensor<1, dim> s;
-                for (unsigned int d = 0; d < dim; ++d)
-                  s[d] = ((c >> d) & 1u) ? 1.0 : -1.0;
-                const Point<dim> corner = particles.position[p] + R * s;
-                unsigned int     cell;
-                Point<dim>       xi;
-                locate_corner(grid, particles, p, corner, cell, xi);
                 double N[Q1<dim>::n_nodes];
-                Q1<dim>::evaluate_values(xi, N);
-                const Tensor<1, dim> g =
-                  (R_inverse_transpose * s) / double(n_corners);
-                const auto &cell_nodes = grid.cell_nodes(cell);
+                Q1<dim>::evaluate_values(corner_points[p * n_corners + c], N);
+                const Tensor<1, dim> g = corner_gradients[p] * sign(c);
+                const auto          &cell_nodes =
+                  grid.cell_nodes(corner_cells[p * n_corners + c]);
                 for (unsigned int v = 0; v < Q1<dim>::n_nodes; ++v)
                   {
+                    // The zero values of a corner on a face or a vertex
+                    // add nothing (prepare() did not count them).
+                    if (N[v] == 0)
+                      continue;
                     unsigned int k = 0;
                     while (k < count && list[k] != cell_nodes[v])
                       ++k;
@@ -137,7 +165,7 @@ namespace dcmpm
                     gradS[k] += N[v] * g;
                   }
               }
-            Assert(count <= stride, ExcInternalError());
+            Assert(count <= stride && count > 0, ExcInternalError());
             for (unsigned int k = count; k < stride; ++k)
               {
                 list[k]  = list[0];
@@ -154,8 +182,46 @@ namespace dcmpm
       }
 
     private:
+      static constexpr unsigned int n_corners = 1u << dim;
+
       /// The box around the mesh's nodes.
       Point<dim> lower, upper;
+      /// This step's node list length (prepare()).
+      unsigned int stride = Utilities::pow(4, dim);
+      /// The cell and reference point of corner c of particle p, at
+      /// p * 2^dim + c (prepare()).
+      std::vector<unsigned int> corner_cells;
+      std::vector<Point<dim>>   corner_points;
+      /// R^{-T} / 2^dim of particle p, so that g_c = it times s_c.
+      std::vector<Tensor<2, dim>> corner_gradients;
+
+      /// The signs s_c of corner @p c: bit d set is +1 in direction d.
+      static Tensor<1, dim>
+      sign(const unsigned int c)
+      {
+        Tensor<1, dim> s;
+        for (unsigned int d = 0; d < dim; ++d)
+          s[d] = ((c >> d) & 1u) ? 1.0 : -1.0;
+        return s;
+      }
+
+      /// R = F (L/2) I of particle @p p: its domain's half edges r_d as
+      /// columns, L the side of its undeformed cube.
+      static Tensor<2, dim>
+      domain(const ParticleStore<dim> &particles, const unsigned int p)
+      {
+        const Tensor<2, dim> &F = particles.deformation_gradient[p];
+        const double          J = determinant(F);
+        DCMPM_CHECK_INPUT(J > 0,
+                          "Algorithm/Shape functions = cpdi: particle "
+                            << particles.id[p] << " has det F = " << J
+                            << " <= 0 (its domain is inverted).");
+        const double v0 = particles.volume[p] / J;
+        return (0.5 * (dim == 1 ? v0 :
+                       dim == 2 ? std::sqrt(v0) :
+                                  std::cbrt(v0))) *
+               F;
+      }
 
       bool
       in_bounding_box(const Point<dim> &x) const

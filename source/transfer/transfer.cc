@@ -60,6 +60,8 @@ namespace dcmpm
                                           const ParticleStore<dim>  &particles)
   {
     const unsigned int n = particles.size();
+    functions->prepare(grid, particles);
+    stride = functions->n_nodes_per_particle();
     if (by_cell)
       {
         Assert(stride == BackgroundGrid<dim>::nodes_per_cell,
@@ -183,12 +185,25 @@ namespace dcmpm
             const unsigned int  p          = selected[k];
             const unsigned int *cell_nodes = particle_nodes(p);
             const double       *N          = N_all + p * n_v;
+            // sum_i S_i C_p (x_i - x_p) vanishes by linear completeness,
+            // but only to the round-off of the weights (1e-15 of a cell
+            // for the lattice functions, which would add up over the
+            // steps): about the weights' own centroid it vanishes to the
+            // round-off of the sum. The multilinear weights are exact
+            // enough as they are.
+            Point<dim> centre = particles.position[p];
+            if (!by_cell)
+              {
+                Tensor<1, dim> offset;
+                for (unsigned int v = 0; v < n_v; ++v)
+                  offset += N[v] * (grid.node_position(cell_nodes[v]) - centre);
+                centre += offset;
+              }
             for (unsigned int v = 0; v < n_v; ++v)
               {
                 const unsigned int i = cell_nodes[v];
-                momentum_sum[i] +=
-                  (N[v] * particle_mass[p]) *
-                  (affine[p] * (grid.node_position(i) - particles.position[p]));
+                momentum_sum[i] += (N[v] * particle_mass[p]) *
+                                   (affine[p] * (grid.node_position(i) - centre));
               }
           }
       }

@@ -58,7 +58,7 @@ namespace
 
   template <int dim>
   Evaluation<dim>
-  evaluate(const ShapeFunctions::Interface<dim> &functions,
+  evaluate(ShapeFunctions::Interface<dim> &functions,
            const BackgroundGrid<dim>            &grid,
            const std::vector<Point<dim>>        &points,
            const double                          volume)
@@ -72,6 +72,7 @@ namespace
         AssertThrow(found, ExcInternalError());
         particles.add(x, xi, cell, Tensor<1, dim>(), 1, volume, 0);
       }
+    functions.prepare(grid, particles);
     const unsigned int n = functions.n_nodes_per_particle();
     Evaluation<dim>    e;
     e.nodes.resize(points.size() * n);
@@ -228,7 +229,6 @@ namespace
     auto functions = ShapeFunctions::Registry::find("cpdi", "shape functions")
                        .template create<dim>();
     functions->initialize(grid, parameters);
-    const unsigned int n = functions->n_nodes_per_particle();
 
     std::mt19937                     random(5);
     std::uniform_real_distribution<> unit(0, 1);
@@ -295,6 +295,8 @@ namespace
         in_one_cell.push_back(one);
         AssertThrow(reach < 2 * h, ExcInternalError());
       }
+    functions->prepare(grid, particles);
+    const unsigned int          n = functions->n_nodes_per_particle();
     std::vector<unsigned int>   nodes(particles.size() * n);
     std::vector<double>         values(particles.size() * n);
     std::vector<Tensor<1, dim>> gradients(particles.size() * n);

@@ -49,7 +49,23 @@ namespace dcmpm
       initialize(const BackgroundGrid<dim> &grid,
                  const Parameters          &parameters) = 0;
 
-      /// The length of every particle's node list.
+      /**
+       * Called in every step before evaluate(), with the same particles:
+       * functions whose node lists have no fixed length (CPDI's, which
+       * depend on how far each domain reaches) find it here, so that
+       * n_nodes_per_particle() may change from step to step. Nothing by
+       * default.
+       */
+      virtual void
+      prepare(const BackgroundGrid<dim> &grid,
+              const ParticleStore<dim>  &particles)
+      {
+        (void)grid;
+        (void)particles;
+      }
+
+      /// The length of every particle's node list (in this step: see
+      /// prepare()).
       virtual unsigned int
       n_nodes_per_particle() const = 0;
 
