@@ -27,7 +27,7 @@ import subprocess
 import sys
 import tempfile
 
-FUNCTIONS = ["linear", "gimp", "quadratic b-spline", "cubic b-spline"]
+FUNCTIONS = ["linear", "gimp", "cpdi", "quadratic b-spline", "cubic b-spline"]
 CELLS = [20, 40, 80, 160, 320, 640]
 E, RHO, L = 100.0, 1.0, 1.0
 C = math.sqrt(E / RHO)
