@@ -90,6 +90,9 @@ namespace dcmpm
       // Q1 node volumes; measured on the two disks it creates energy with
       // CPDI (0.5 %) and the quadratic B-splines (6 %) and is unstable with
       // the cubic ones (tests/contact/two_disks).
+      // CPDI2's corners move with the one field's velocities.
+      refuse(name == "cpdi2" && parameters.contact.model != ContactModel::none,
+             "Contact/Model (its corners move with one velocity field)");
       DCMPM_CHECK_INPUT(parameters.contact.model == ContactModel::none ||
                           parameters.contact.normal != "penalty" ||
                           name == "gimp",
@@ -165,6 +168,7 @@ namespace dcmpm
     if (parameters.simulation.geometry == Geometry::axisymmetric)
       check_half_plane(grid);
     transfer.set_shape_functions(ShapeFunctions::create(grid, parameters));
+    transfer.get_shape_functions().declare_particle_fields(particles);
     check_shape_functions(parameters, plugins);
     check_stress_update(parameters, plugins);
     transfer.set_flip_fraction(parameters.algorithm.flip_fraction);

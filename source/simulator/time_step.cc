@@ -1,5 +1,6 @@
 #include <dcmpm/base/exceptions.h>
 #include <dcmpm/material/stress_update.h>
+#include <dcmpm/shape_functions/interface.h>
 #include <dcmpm/simulator/simulator.h>
 
 #include <deal.II/base/function.h>
@@ -282,6 +283,13 @@ namespace dcmpm
     typename Transfer<dim>::KineticSums sums;
     for (unsigned int k = 0; k < fields->n_fields(); ++k)
       fields->grid_to_particles(k, grid, transfer, time, dt, particles, sums);
+    // CPDI2's domain corners (one field: the parameters were checked).
+    transfer.get_shape_functions().move_with_material(
+      grid,
+      fields->field(0).velocity,
+      fields->field(0).lagrangian_velocity,
+      dt,
+      particles);
     if (n_processes > 1)
       {
         double local[2] = {sums.change_squared, sums.old_times_new};

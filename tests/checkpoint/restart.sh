@@ -218,15 +218,16 @@ compare_runs "APIC, resumed on 2 processes" apic apic_resumed
 
 # 8. Shape functions: nothing of theirs is in the checkpoint, the node
 # lists are rebuilt from the lattice of the mesh that is read back (CPDI's
-# from the particles' F, on the mapped mesh).
-for functions in "quadratic b-spline" gimp cpdi; do
+# from the particles' F, CPDI2's from its corners, particle fields of the
+# checkpoint, on the mapped mesh).
+for functions in "quadratic b-spline" gimp cpdi cpdi2; do
   name=${functions// /_}
   launcher=()
   processes=1
   if [ "$functions" != gimp ]; then launcher=(mpirun -np 2); processes=2; fi
   settings=(--set "Algorithm/Shape functions=$functions"
     --set "Simulation/End time=5" --set "Output/Progress=false")
-  if [ "$functions" != cpdi ]; then settings+=(--set "Mesh/Transformation=x; y"); fi
+  case $functions in cpdi*) ;; *) settings+=(--set "Mesh/Transformation=x; y") ;; esac
   "$dcmpm" rotating_disk.prm "${settings[@]}" --set "Output/Directory=$work/$name" > $name.out 2>&1
   verdict "$functions reference run" $?
   cp -r $name ${name}_resumed

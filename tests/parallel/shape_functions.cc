@@ -4,8 +4,9 @@
 // of 20 x 20 cells: GIMP and the B-splines need one), the DCA on, load
 // balancing every 10 steps (particles migrate, the node numbering and the
 // lattice's local node numbers change), 150 steps, with uGIMP, quadratic
-// and cubic B-splines, and with CPDI on the mapped (curvilinear) mesh of
-// the .prm, whose domain corners are found in the ghost cells: a
+// and cubic B-splines, and with CPDI and CPDI2 (its corners migrate with
+// their particles) on the mapped (curvilinear) mesh of the .prm, whose
+// domain corners are found in the ghost cells: a
 // particle next to the partition boundary has
 // nodes in the neighbouring process's cells, whose sums the P2G exchange
 // adds. Histories (energies, momenta, small nodes) to 1e-12 relative, the
@@ -22,7 +23,7 @@ main(int argc, char **argv)
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   mpi_initlog();
   for (const std::string functions :
-       {"gimp", "quadratic b-spline", "cubic b-spline", "cpdi"})
+       {"gimp", "quadratic b-spline", "cubic b-spline", "cpdi", "cpdi2"})
     {
       std::vector<std::string> settings = {
         "Algorithm/Shape functions=" + functions,
@@ -32,7 +33,7 @@ main(int argc, char **argv)
         "Output/Write grid=false",
         "Output/Write particle table=false"};
       // The lattice functions need the box; CPDI runs on the mapped mesh.
-      if (functions != "cpdi")
+      if (functions.find("cpdi") == std::string::npos)
         settings.push_back("Mesh/Transformation=x; y");
       const Parameters parameters =
         Parameters::read_file(SOURCE_DIR "/../checkpoint/rotating_disk.prm",

@@ -13,7 +13,10 @@
 //  - cpdi: the domains stretch with F and keep the bar whole; at rest
 //    every particle's displacement within 4 % of the free end's (the
 //    error is first order in h: 3.1 % here, 1.5 % on twice as many cells,
-//    doc/shape_functions.md), its stress within 2 % of rho_0 g L (1.4 %).
+//    doc/shape_functions.md), its stress within 2 % of rho_0 g L (1.4 %);
+//  - cpdi2: its domain ends move with the grid velocity: whole too,
+//    displacements within 7 % of the free end's (6.2 %: first order, 3.8 %
+//    on twice as many cells), stresses within 5 % of rho_0 g L (3.7 %).
 // Measured values go to stdout.
 
 #include <dcmpm/simulator/simulator.h>
@@ -103,7 +106,8 @@ main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   initlog();
-  const Result linear = run("linear"), gimp = run("gimp"), cpdi = run("cpdi");
+  const Result linear = run("linear"), gimp = run("gimp"), cpdi = run("cpdi"),
+               cpdi2 = run("cpdi2");
   deallog << "linear: the bar breaks, particles fall out of the mesh: "
           << yes_no(linear.n_particles < 40) << std::endl;
   deallog << "gimp: the bar breaks, particles fall out of the mesh: "
@@ -112,5 +116,11 @@ main(int argc, char **argv)
              "free end's, stresses within 2 % of rho g L: "
           << yes_no(cpdi.n_particles == 40 && cpdi.displacement_error < 0.04 &&
                     cpdi.stress_error < 0.02)
+          << std::endl;
+  deallog << "cpdi2: the bar stays whole, displacements within 7 % of the "
+             "free end's, stresses within 5 % of rho g L: "
+          << yes_no(cpdi2.n_particles == 40 &&
+                    cpdi2.displacement_error < 0.07 &&
+                    cpdi2.stress_error < 0.05)
           << std::endl;
 }

@@ -27,6 +27,12 @@
 // of S: instead, an axis-aligned domain (F diagonal) that lies in one cell
 // gives the Q1 functions and gradients at x_p exactly (a multilinear
 // function's average over a box centred on x_p is its value there, 1e-12).
+// CPDI2 (check_cpdi2): with its corners not set (CPDI's parallelepiped
+// from F) and with them set to that parallelepiped, the Gauss rule gives
+// CPDI's closed-form functions (1e-13); with every corner moved at random
+// by up to a fifth of the domain's side (general quadrilaterals and
+// hexahedra), the partition of unity, sum_i x_i grad S_i^T = I and no
+// negative value.
 // Measured values go to stdout.
 
 #include <dcmpm/grid/background_grid.h>
@@ -59,9 +65,9 @@ namespace
   template <int dim>
   Evaluation<dim>
   evaluate(ShapeFunctions::Interface<dim> &functions,
-           const BackgroundGrid<dim>            &grid,
-           const std::vector<Point<dim>>        &points,
-           const double                          volume)
+           const BackgroundGrid<dim>      &grid,
+           const std::vector<Point<dim>>  &points,
+           const double                    volume)
   {
     ParticleStore<dim> particles;
     for (const Point<dim> &x : points)
@@ -374,6 +380,168 @@ namespace
         << yes_no(n_one_cell > 10 && q1 < 1e-12);
     deallog << std::endl;
   }
+
+  /// CPDI2 against CPDI and on general quadrilateral / hexahedral domains.
+  template <int dim>
+  void
+  check_cpdi2()
+  {
+    const unsigned int n_cells = dim == 3 ? 6 : 10;
+    MeshParameters     mesh;
+    mesh.lower_corner.assign(dim, 0.0);
+    mesh.upper_corner.assign(dim, 1.0);
+    mesh.subdivisions.assign(dim, n_cells);
+    const BackgroundGrid<dim> grid(mesh, ".", MPI_COMM_WORLD);
+    const double              h = 1.0 / n_cells;
+    Parameters                parameters;
+    auto cpdi = ShapeFunctions::Registry::find("cpdi", "shape functions")
+                  .template create<dim>();
+    auto cpdi2 = ShapeFunctions::Registry::find("cpdi2", "shape functions")
+                   .template create<dim>();
+    cpdi->initialize(grid, parameters);
+    cpdi2->initialize(grid, parameters);
+    ParticleStore<dim> particles;
+    cpdi2->declare_particle_fields(particles);
+
+    std::mt19937                     random(7);
+    std::uniform_real_distribution<> unit(0, 1);
+    const double                     side = h / 2;
+    for (unsigned int p = 0; p < 200; ++p)
+      {
+        Tensor<2, dim> F;
+        for (unsigned int d = 0; d < dim; ++d)
+          F[d][d] = std::pow(2.0, unit(random) - 0.5);
+        for (unsigned int d = 1; d < dim; ++d)
+          F[0][d] = 0.4 * (unit(random) - 0.5);
+        Point<dim> x;
+        for (unsigned int d = 0; d < dim; ++d)
+          x[d] = 2 * h + (1 - 4 * h) * unit(random);
+        unsigned int cell = 0;
+        Point<dim>   xi;
+        AssertThrow(grid.locate(x, 0, cell, xi), ExcInternalError());
+        particles.add(x,
+                      xi,
+                      cell,
+                      Tensor<1, dim>(),
+                      1,
+                      std::pow(side, dim) * determinant(F),
+                      0);
+        particles.deformation_gradient.back() = F;
+      }
+    const auto evaluate = [&](ShapeFunctions::Interface<dim> &functions) {
+      functions.prepare(grid, particles);
+      const unsigned int n = functions.n_nodes_per_particle();
+      Evaluation<dim>    e;
+      e.nodes.resize(particles.size() * n);
+      e.values.resize(particles.size() * n);
+      e.gradients.resize(particles.size() * n);
+      functions.evaluate(grid,
+                         particles,
+                         e.nodes.data(),
+                         e.values.data(),
+                         e.gradients.data());
+      return std::make_pair(e, n);
+    };
+    // Per particle and node: S and grad S summed by node number.
+    const auto by_node = [&](const Evaluation<dim> &e,
+                             const unsigned int     n,
+                             const unsigned int     p) {
+      std::map<unsigned int, std::pair<double, Tensor<1, dim>>> m;
+      for (unsigned int k = 0; k < n; ++k)
+        {
+          m[e.nodes[p * n + k]].first += e.values[p * n + k];
+          m[e.nodes[p * n + k]].second += e.gradients[p * n + k];
+        }
+      return m;
+    };
+    const auto difference = [&](const auto &a, const auto &b) {
+      double largest = 0;
+      for (const auto &[node, v] : a)
+        {
+          const auto other = b.count(node) ? b.at(node) : decltype(v)();
+          largest          = std::max({largest,
+                                       std::abs(v.first - other.first),
+                                       (v.second - other.second).norm() * h});
+        }
+      for (const auto &[node, v] : b)
+        if (a.count(node) == 0)
+          largest = std::max({largest, std::abs(v.first), v.second.norm() * h});
+      return largest;
+    };
+
+    // 1. Corners not set: CPDI's parallelepiped, through the Gauss rule.
+    const auto [reference, n_reference] = evaluate(*cpdi);
+    const auto [unset, n_unset]         = evaluate(*cpdi2);
+    double same_unset                   = 0;
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      same_unset = std::max(same_unset,
+                            difference(by_node(reference, n_reference, p),
+                                       by_node(unset, n_unset, p)));
+    // 2. The same corners set explicitly.
+    constexpr unsigned int n_corners   = 1u << dim;
+    const auto             set_corners = [&](const double perturbation) {
+      for (unsigned int p = 0; p < particles.size(); ++p)
+        {
+          const Tensor<2, dim> F = particles.deformation_gradient[p];
+          for (unsigned int c = 0; c < n_corners; ++c)
+            {
+              Tensor<1, dim> s;
+              for (unsigned int d = 0; d < dim; ++d)
+                s[d] = ((c >> d) & 1u) ? 1.0 : -1.0;
+              Tensor<1, dim> offset = F * (side / 2 * s);
+              for (unsigned int d = 0; d < dim; ++d)
+                offset[d] += perturbation * side * (unit(random) - 0.5);
+              particles.template field<Tensor<1, dim>>(particles.field_index(
+                "domain_corner_" + std::to_string(c)))[p] = offset;
+            }
+        }
+    };
+    set_corners(0);
+    const auto [explicit_corners, n_explicit] = evaluate(*cpdi2);
+    double same_set                           = 0;
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      same_set = std::max(same_set,
+                          difference(by_node(reference, n_reference, p),
+                                     by_node(explicit_corners, n_explicit, p)));
+    // 3. General quadrilaterals / hexahedra: every corner moved by up to
+    // 0.2 of the side.
+    set_corners(0.4);
+    const auto [general, n_general] = evaluate(*cpdi2);
+    double unity = 0, gradient_sum = 0, negative = 0, gradient_identity = 0;
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      {
+        double         sum = 0;
+        Tensor<1, dim> g;
+        Tensor<2, dim> xg;
+        for (unsigned int k = 0; k < n_general; ++k)
+          {
+            const unsigned int i = general.nodes[p * n_general + k];
+            sum += general.values[p * n_general + k];
+            g += general.gradients[p * n_general + k];
+            xg += outer_product(grid.node_position(i),
+                                general.gradients[p * n_general + k]);
+            negative = std::max(negative, -general.values[p * n_general + k]);
+          }
+        unity        = std::max(unity, std::abs(sum - 1));
+        gradient_sum = std::max(gradient_sum, g.norm() * h);
+        gradient_identity =
+          std::max(gradient_identity,
+                   (xg - unit_symmetric_tensor<dim>()).norm());
+      }
+    std::cout << dim << "D cpdi2: against cpdi, corners unset " << same_unset
+              << ", set " << same_set << "; general domains: |sum S - 1| "
+              << unity << ", |sum grad S| h " << gradient_sum << ", min S "
+              << -negative << ", |sum x_i grad S - I| " << gradient_identity
+              << std::endl;
+    deallog << dim << "D cpdi2: a parallelepiped (corners from F, or set) "
+            << "gives CPDI's functions (1e-13): "
+            << yes_no(same_unset < 1e-13 && same_set < 1e-13)
+            << "; general domains: partition of unity, gradients sum to "
+               "zero, no negative value, sum x_i grad S^T = I: "
+            << yes_no(unity < 1e-13 && gradient_sum < 1e-12 && negative == 0 &&
+                      gradient_identity < 1e-11)
+            << std::endl;
+  }
 } // namespace
 
 
@@ -396,4 +564,7 @@ main(int argc, char **argv)
       check_cpdi<2>(distortion);
       check_cpdi<3>(distortion);
     }
+  check_cpdi2<1>();
+  check_cpdi2<2>();
+  check_cpdi2<3>();
 }

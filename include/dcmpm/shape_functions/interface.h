@@ -8,6 +8,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace dcmpm
 {
@@ -61,6 +62,36 @@ namespace dcmpm
               const ParticleStore<dim>  &particles)
       {
         (void)grid;
+        (void)particles;
+      }
+
+      /**
+       * Declare the particle fields the functions keep (CPDI2's domain
+       * corners), before any particle exists. Nothing by default.
+       */
+      virtual void
+      declare_particle_fields(ParticleStore<dim> &particles)
+      {
+        (void)particles;
+      }
+
+      /**
+       * After G2P, with the step's node velocities @p u_n and @p u_L (u^n
+       * and u^L): move what the functions keep with the material (CPDI2's
+       * corners, like the particles by eq. 11, with the functions of the
+       * step's start). Nothing by default.
+       */
+      virtual void
+      move_with_material(const BackgroundGrid<dim>         &grid,
+                         const std::vector<Tensor<1, dim>> &u_n,
+                         const std::vector<Tensor<1, dim>> &u_L,
+                         const double                       dt,
+                         ParticleStore<dim>                &particles) const
+      {
+        (void)grid;
+        (void)u_n;
+        (void)u_L;
+        (void)dt;
         (void)particles;
       }
 
