@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""The hanging bar (prm/benchmarks/hanging_bar_1d.prm) with linear, uGIMP
-and CPDI functions, against the closed form at rest.
+"""The hanging bar (prm/benchmarks/hanging_bar_1d.prm) with linear, uGIMP,
+CPDI and CPDI2 functions, against the closed form at rest.
 
 A neo-Hookean bar (nu = 0: mu = E / 2, lambda = 0), L = 1 m,
 rho_0 = 1000 kg/m^3, E = 8000 Pa, hung from x = 1 under gravity and damped
@@ -41,7 +41,8 @@ def displacement(X):
 
 
 # (shape functions, cells in the bar)
-RUNS = [("linear", 20), ("gimp", 20), ("cpdi", 20), ("cpdi", 40)]
+RUNS = [("linear", 20), ("gimp", 20), ("cpdi", 20), ("cpdi", 40),
+        ("cpdi2", 20), ("cpdi2", 40)]
 
 
 def run(dcmpm, functions, cells, work):
@@ -98,7 +99,7 @@ def main():
     fig, ax = plt.subplots(figsize=(6.5, 4.5))
     X = [k / 200 for k in range(201)]
     ax.plot(X, [x - displacement(x) for x in X], "k-", label="closed form")
-    markers = {"linear": "s", "gimp": "^", "cpdi": "o"}
+    markers = {"linear": "s", "gimp": "^", "cpdi": "o", "cpdi2": "x"}
     for functions, cells, n, particles in results:
         ax.plot([p[0] for p in particles], [p[1] for p in particles],
                 markers[functions], fillstyle="none",
