@@ -1,10 +1,10 @@
 // APIC's transfers keep the angular momentum to round-off with every shape
-// function (Jiang, Schroeder, Selle, Teran and Stomakhin 2015, section
-// 5.3), in 2D and 3D: 300 particles with random masses, velocities u_p and
-// affine velocities C_p, in the interior of a box mesh (where every
-// function reproduces linear fields; the B-splines' clamped edge functions
-// do not), and the particles' angular momentum counted with APIC's affine
-// part,
+// function (Jiang, Schroeder, Selle, Teran and Stomakhin 2015, ACM Trans.
+// Graph. 34(4), 51), in 2D and 3D: 300 particles with random masses,
+// velocities u_p and affine velocities C_p, in the interior of a box mesh
+// (where every function reproduces linear fields; the B-splines' clamped
+// edge functions do not), and the particles' angular momentum counted
+// with APIC's affine part,
 //   L_P = sum_p m_p (x_p x u_p + eps : (C_p D_p)^T),
 //   D_p = sum_i S_i (x_i - x_p) (x_i - x_p)^T:
 //  - P2G, (m u)_i = sum_p m_p S_i (u_p + C_p (x_i - x_p)): the grid's

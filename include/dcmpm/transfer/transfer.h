@@ -64,13 +64,14 @@ namespace dcmpm
 
     /**
      * The affine particle-in-cell transfer (APIC; Jiang, Schroeder,
-     * Selle, Teran and Stomakhin 2015, J. Comput. Phys. 294, 1-22, with
-     * the multilinear kernel): each particle carries an affine velocity
-     * C_p (the particle field @p affine_field, a Tensor<2, dim>). P2G's
-     * momentum becomes sum_p m_p S_i (u_p + C_p (x_i - x_p)), G2P sets
-     * u_p = sum_i u_i^L S_i and C_p = sum_i u_i^L (grad S_i)^T. A linear
-     * velocity field, a rigid rotation among them, then goes through P2G
-     * and G2P unchanged.
+     * Selle, Teran and Stomakhin 2015, ACM Trans. Graph. 34(4), 51):
+     * each particle carries an affine velocity C_p (the particle field
+     * @p affine_field, a Tensor<2, dim>). P2G's momentum becomes sum_p m_p
+     * S_i (u_p + C_p (x_i - x_p)), G2P sets u_p = sum_i u_i^L S_i and C_p
+     * = sum_i u_i^L (grad S_i)^T with the linear functions, B_p D_p^{-1}
+     * with the others (B_p = sum_i S_i u_i^L (x_i - x_p)^T, D_p = sum_i
+     * S_i (x_i - x_p) (x_i - x_p)^T). A linear velocity field, a rigid
+     * rotation among them, then goes through P2G and G2P unchanged.
      */
     void
     set_affine_field(const unsigned int affine_field);
