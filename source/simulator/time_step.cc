@@ -355,7 +355,7 @@ namespace dcmpm
     // USF (one velocity field, the lumped mass: the parameters were
     // checked): the stresses from the P2G velocities u_i^n = p_i / m_i,
     // with the velocity conditions, weighted by this step's C (eq. 29),
-    // then the internal force of eq. (13) from the new stresses: the
+    // then the internal force of eq. (5) from the new stresses: the
     // force P2G summed with the old ones is replaced by the difference.
     NodeFields<dim>          &field = fields->field(0);
     const NodeTimeSteps<dim> *steps = fields->time_steps(0);
