@@ -202,8 +202,9 @@ namespace dcmpm
             for (unsigned int v = 0; v < n_v; ++v)
               {
                 const unsigned int i = cell_nodes[v];
-                momentum_sum[i] += (N[v] * particle_mass[p]) *
-                                   (affine[p] * (grid.node_position(i) - centre));
+                momentum_sum[i] +=
+                  (N[v] * particle_mass[p]) *
+                  (affine[p] * (grid.node_position(i) - centre));
               }
           }
       }
