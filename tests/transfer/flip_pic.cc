@@ -1,9 +1,9 @@
 // The G2P velocity update FLIP, PIC, their blend ('Algorithm/FLIP
-// fraction' alpha) and APIC ('Velocity transfer = apic') on an elastic disk
-// (radius 8 cells) that spins (omega = 2 rad/s) and drifts (0.1 m/s in x) in
-// free space for 1 s (about 4800 steps at CFL 0.1, the distribution
-// coefficients on: without them the rim's small-mass nodes make the run
-// unstable even at CFL 0.05):
+// fraction' alpha) and APIC ('Velocity transfer = apic') on the elastic disk
+// of prm/benchmarks/spinning_disk_2d.prm (radius 8 cells) that spins (omega = 2
+// rad/s) and drifts (0.1 m/s in x) in free space for 1 s (about 4800 steps at
+// CFL 0.1, the distribution coefficients on: without them the rim's small-mass
+// nodes make the run unstable even at CFL 0.05):
 //  - one step from the same state: every particle's velocity with alpha =
 //    0.7 is 0.7 of FLIP's plus 0.3 of PIC's (1e-13): the update is the
 //    documented blend;
@@ -30,42 +30,13 @@
 #include <string>
 #include <vector>
 
+#include "../spinning_disk.h"
 #include "../tests.h"
 
 using namespace dcmpm;
 
 namespace
 {
-  const std::string disk = R"(
-set Dimension = 2
-subsection Simulation
-  set End time = 1
-  set Time step mode = cfl
-  set CFL number = 0.1
-end
-subsection Mesh
-  set Box lower corner = 0, 0
-  set Box upper corner = 1, 1
-  set Subdivisions = 40
-end
-subsection Body 0
-  set Region = sphere
-  set Center = 0.413, 0.494
-  set Radius = 0.2
-  set Density = 1000
-  set Initial velocity = 0.1 - 2 * (y - 0.494); 2 * (x - 0.413)
-  subsection Linear elastic
-    set Young's modulus = 1e5
-    set Poisson's ratio = 0.3
-  end
-end
-subsection Output
-  set Write particles = false
-  set Write grid = false
-  set Progress = false
-end
-)";
-
   struct DiskRun
   {
     std::vector<Tensor<1, 2>> velocity_after_one_step;
@@ -106,7 +77,7 @@ end
     if (n_steps > 0)
       settings.emplace_back("Simulation/Maximum number of steps=" +
                             std::to_string(n_steps));
-    Simulator<2> simulator(Parameters::read_string(disk, ".", settings));
+    Simulator<2>            simulator(spinning_disk::parameters(settings));
     const ParticleStore<2> &particles = simulator.get_particles();
     DiskRun                 run;
     const auto             &energies = simulator.get_energies();

@@ -41,43 +41,13 @@
 
 #include "../bar_wave.h"
 #include "../hydrostatic_column.h"
+#include "../spinning_disk.h"
 #include "../tests.h"
 
 using namespace dcmpm;
 
 namespace
 {
-  const std::string disk = R"(
-set Dimension = 2
-subsection Simulation
-  set End time = 1
-  set Time step mode = cfl
-  set CFL number = 0.2
-  set Maximum number of steps = 300
-end
-subsection Mesh
-  set Box lower corner = 0, 0
-  set Box upper corner = 1, 1
-  set Subdivisions = 40
-end
-subsection Body 0
-  set Region = sphere
-  set Center = 0.413, 0.494
-  set Radius = 0.2
-  set Density = 1000
-  set Initial velocity = 0.1 - 2 * (y - 0.494); 2 * (x - 0.413)
-  subsection Linear elastic
-    set Young's modulus = 1e5
-    set Poisson's ratio = 0.3
-  end
-end
-subsection Output
-  set Write particles = false
-  set Write grid = false
-  set Progress = false
-end
-)";
-
   bar::Record
   bar_run(const std::string &order, bool &reached_end)
   {
@@ -152,9 +122,10 @@ end
                       column.cell_centre_stress < 0.01)
             << std::endl;
 
-    Simulator<2>       simulator(Parameters::read_string(
-      disk + "subsection Algorithm\n  set Stress update = " + order + "\nend\n",
-      "."));
+    Simulator<2> simulator(
+      spinning_disk::parameters({"Simulation/CFL number=0.2",
+                                 "Simulation/Maximum number of steps=300",
+                                 "Algorithm/Stress update=" + order}));
     const auto        &energies = simulator.get_energies();
     const Tensor<1, 2> p0       = energies.momentum;
     double             error    = 0;
