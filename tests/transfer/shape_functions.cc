@@ -219,6 +219,31 @@ namespace
       }
   }
 
+  /// Add a particle at @p x whose undeformed cube of side @p side is
+  /// deformed by @p F.
+  template <int dim>
+  void
+  add_deformed(const BackgroundGrid<dim> &grid,
+               const Point<dim>          &x,
+               const Tensor<2, dim>      &F,
+               const double               side,
+               ParticleStore<dim>        &particles)
+  {
+    unsigned int cell = 0;
+    Point<dim>   xi;
+    AssertThrow(grid.locate(x, 0, cell, xi), ExcInternalError());
+    particles.add(x,
+                  xi,
+                  cell,
+                  Tensor<1, dim>(),
+                  1,
+                  std::pow(side, dim) * determinant(F),
+                  0);
+    particles.deformation_gradient.back() = F;
+  }
+
+
+
   template <int dim>
   void
   check_cpdi(const double distortion)
@@ -272,17 +297,7 @@ namespace
         Point<dim> x;
         for (unsigned int d = 0; d < dim; ++d)
           x[d] = 2 * h + (1 - 4 * h) * unit(random);
-        unsigned int cell = 0;
-        Point<dim>   xi;
-        AssertThrow(grid.locate(x, 0, cell, xi), ExcInternalError());
-        particles.add(x,
-                      xi,
-                      cell,
-                      Tensor<1, dim>(),
-                      1,
-                      std::pow(side, dim) * determinant(F),
-                      0);
-        particles.deformation_gradient.back() = F;
+        add_deformed(grid, x, F, side, particles);
         // An axis-aligned domain (F diagonal) with every corner in the
         // particle's cell (a Cartesian test; the distorted mesh skips it).
         bool one = distortion == 0 && p % 4 <= 1;
@@ -295,8 +310,9 @@ namespace
                   F[d][e] * side / 2 * (((c >> e) & 1u) ? 1.0 : -1.0);
             unsigned int corner_cell;
             Point<dim>   eta;
-            one = grid.locate(corner, cell, corner_cell, eta) &&
-                  corner_cell == cell;
+            one =
+              grid.locate(corner, particles.cell.back(), corner_cell, eta) &&
+              corner_cell == particles.cell.back();
           }
         in_one_cell.push_back(one);
         AssertThrow(reach < 2 * h, ExcInternalError());
@@ -416,17 +432,7 @@ namespace
         Point<dim> x;
         for (unsigned int d = 0; d < dim; ++d)
           x[d] = 2 * h + (1 - 4 * h) * unit(random);
-        unsigned int cell = 0;
-        Point<dim>   xi;
-        AssertThrow(grid.locate(x, 0, cell, xi), ExcInternalError());
-        particles.add(x,
-                      xi,
-                      cell,
-                      Tensor<1, dim>(),
-                      1,
-                      std::pow(side, dim) * determinant(F),
-                      0);
-        particles.deformation_gradient.back() = F;
+        add_deformed(grid, x, F, side, particles);
       }
     const auto evaluate = [&](ShapeFunctions::Interface<dim> &functions) {
       functions.prepare(grid, particles);
