@@ -4,7 +4,7 @@ find_package(deal.II 9.4 REQUIRED HINTS ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
 # Must precede project(): it selects deal.II's compiler and flags.
 deal_ii_initialize_cached_variables()
 
-project(dcmpm CXX)
+project(dcmpm VERSION 0.9.0 LANGUAGES CXX)
 
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Debug CACHE STRING "Debug or Release" FORCE)
@@ -47,13 +47,75 @@ endif()
 # The library: everything but main.cc, so that tests and benchmarks link it.
 file(GLOB_RECURSE DCMPM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/*.cc)
 list(REMOVE_ITEM DCMPM_SOURCES ${CMAKE_SOURCE_DIR}/source/app/main.cc)
-add_library(dcmpm_lib SHARED ${DCMPM_SOURCES})
-target_include_directories(dcmpm_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
+# version.cc: the version and the git revision, rewritten at every build
+# when the revision changed (cmake/write_version.cmake).
+set(DCMPM_VERSION_SOURCE ${CMAKE_BINARY_DIR}/generated/version.cc)
+add_custom_target(dcmpm_version
+  BYPRODUCTS ${DCMPM_VERSION_SOURCE}
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+          -DTEMPLATE=${CMAKE_SOURCE_DIR}/cmake/version.cc.in
+          -DOUTPUT=${DCMPM_VERSION_SOURCE}
+          -DDCMPM_VERSION=${PROJECT_VERSION}
+          -P ${CMAKE_SOURCE_DIR}/cmake/write_version.cmake
+  COMMENT "dcmpm version and git revision")
+add_library(dcmpm_lib SHARED ${DCMPM_SOURCES} ${DCMPM_VERSION_SOURCE})
+add_dependencies(dcmpm_lib dcmpm_version)
+target_include_directories(dcmpm_lib PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
 deal_ii_setup_target(dcmpm_lib)
+# Plugins loaded with dlopen() ('Additional shared libraries').
+target_link_libraries(dcmpm_lib ${CMAKE_DL_LIBS})
 
 add_executable(dcmpm ${CMAKE_SOURCE_DIR}/source/app/main.cc)
 deal_ii_setup_target(dcmpm)
 target_link_libraries(dcmpm dcmpm_lib)
+
+# `cmake --install`: the executable, the library and its headers, and the
+# CMake package (cmake/dcmpmConfig.cmake.in) that user plugins are built
+# with; the build tree has the same package in build/dcmpmConfig.cmake, for
+# plugins built against a build that is not installed.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+# Relocatable: the installed files find each other relative to where they
+# are ('cmake --install build --prefix DIR' works for any DIR).
+file(RELATIVE_PATH _dcmpm_lib_from_bin
+  /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_LIBDIR})
+file(RELATIVE_PATH _dcmpm_prefix_from_config
+  /${CMAKE_INSTALL_LIBDIR}/cmake/dcmpm /)
+set_target_properties(dcmpm PROPERTIES
+  INSTALL_RPATH "$ORIGIN/${_dcmpm_lib_from_bin}"
+  INSTALL_RPATH_USE_LINK_PATH TRUE)
+set_target_properties(dcmpm_lib PROPERTIES INSTALL_RPATH_USE_LINK_PATH TRUE)
+install(TARGETS dcmpm dcmpm_lib
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/include/dcmpm
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+get_directory_property(DCMPM_CONFIG_COMPILE_OPTIONS COMPILE_OPTIONS)
+set(DCMPM_CONFIG_PREFIX "")
+set(DCMPM_CONFIG_INCLUDE_DIR ${CMAKE_SOURCE_DIR}/include)
+set(DCMPM_CONFIG_LIBRARY $<TARGET_FILE:dcmpm_lib>)
+set(DCMPM_CONFIG_EXECUTABLE $<TARGET_FILE:dcmpm>)
+configure_file(cmake/dcmpmConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/dcmpmConfig.cmake.configured @ONLY)
+file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/dcmpmConfig.cmake
+  INPUT ${CMAKE_BINARY_DIR}/dcmpmConfig.cmake.configured)
+set(DCMPM_CONFIG_PREFIX "get_filename_component(_dcmpm_prefix \"\${CMAKE_CURRENT_LIST_DIR}/${_dcmpm_prefix_from_config}\" ABSOLUTE)")
+set(DCMPM_CONFIG_INCLUDE_DIR "\${_dcmpm_prefix}/${CMAKE_INSTALL_INCLUDEDIR}")
+set(DCMPM_CONFIG_LIBRARY
+  "\${_dcmpm_prefix}/${CMAKE_INSTALL_LIBDIR}/$<TARGET_FILE_NAME:dcmpm_lib>")
+set(DCMPM_CONFIG_EXECUTABLE
+  "\${_dcmpm_prefix}/${CMAKE_INSTALL_BINDIR}/$<TARGET_FILE_NAME:dcmpm>")
+configure_file(cmake/dcmpmConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/install/dcmpmConfig.cmake.configured @ONLY)
+file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/install/dcmpmConfig.cmake
+  INPUT ${CMAKE_BINARY_DIR}/install/dcmpmConfig.cmake.configured)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/dcmpmConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/install/dcmpmConfig.cmake
+              ${CMAKE_BINARY_DIR}/dcmpmConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/dcmpm)
 
 option(DCMPM_BUILD_BENCH "Build the benchmark in bench/" ON)
 if(DCMPM_BUILD_BENCH)

@@ -119,6 +119,20 @@ add_test(NAME output/vtk_readback
           ${CMAKE_CURRENT_SOURCE_DIR}/output/vtk_readback.py
           $<TARGET_FILE:dcmpm>)
 
+# parameters.prm and run.json in the output directory; a rerun from the
+# record equals the run; progress lines; Output/Progress = false.
+add_test(NAME output/run_record
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output/run_record.sh
+          $<TARGET_FILE:dcmpm> ${CMAKE_SOURCE_DIR})
+
+# The example plugins of doc/examples/plugin/ built against the installed
+# dcmpm (cmake --install, find_package(dcmpm)) and loaded with
+# 'Additional shared libraries'.
+add_test(NAME output/plugins
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output/plugins.sh
+          ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${DCMPM_SYSTEM_PYTHON})
+set_tests_properties(output/plugins PROPERTIES TIMEOUT 900)
+
 # Checkpoint and restart: runs stopped by SIGTERM or SIGINT and resumed
 # (serially, on 2 -> 2, 2 -> 3 and 2 -> 1 processes, in 1D) equal the
 # uninterrupted runs; a

@@ -4,6 +4,7 @@
 #include <dcmpm/base/parameters.h>
 #include <dcmpm/mass_matrix/interface.h>
 #include <dcmpm/output/checkpoint_directory.h>
+#include <dcmpm/output/run_record.h>
 #include <dcmpm/plugins/registry.h>
 #include <dcmpm/simulator/simulator.h>
 
@@ -23,7 +24,7 @@ namespace dcmpm
   namespace
   {
     const char *usage =
-      "Usage: dcmpm [--help | --print-parameters |\n"
+      "Usage: dcmpm [--help | --version | --print-parameters |\n"
       "              [--find-stable-step] FILE.prm [--set S/E=V]... [--overwrite] |\n"
       "              --resume DIR [--set S/E=V]...] [--stop-after-steps N]\n"
       "\n"
@@ -49,10 +50,13 @@ namespace dcmpm
       "                      step finder'), and print both and their ratio\n"
       "  --print-parameters  print every parameter with its default and\n"
       "                      documentation (a template for FILE.prm)\n"
+      "  --version           dcmpm's version and git revision, and deal.II's\n"
       "  --help              this text\n"
       "\n"
       "Results (VTU/PVD for ParaView, history.csv) go to the directory\n"
-      "named by 'subsection Output / set Directory'.\n"
+      "named by 'subsection Output / set Directory', with parameters.prm\n"
+      "(every entry's value: the run can be repeated from it) and run.json\n"
+      "(the command line, versions, processes, start and end).\n"
       "Checkpoints (subsection 'Checkpoint') go to DIR/checkpoint; SIGINT\n"
       "and SIGTERM write one and stop the run.\n"
       "Exit codes: 0 success, 2 bad input, 3 unstable run, 4 internal\n"
@@ -167,6 +171,12 @@ namespace dcmpm
           std::cout << usage;
         return ExitCode::success;
       }
+    if (argument == "--version")
+      {
+        if (root)
+          std::cout << version_text() << '\n';
+        return ExitCode::success;
+      }
     if (argument == "--print-parameters")
       {
         if (root)
@@ -222,6 +232,7 @@ namespace dcmpm
           resume ? resume_parameters(argument, overrides, MPI_COMM_WORLD) :
                    Parameters::read_file(argument, overrides);
         parameters.checkpoint.stop_after_steps = stop_after_steps;
+        parameters.command_line                = arguments;
         DCMPM_CHECK_INPUT(
           parameters.simulation.dimension > 1 ||
             Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) == 1,

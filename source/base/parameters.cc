@@ -1,6 +1,7 @@
 #include <dcmpm/base/exceptions.h>
 #include <dcmpm/base/parameter_visitor.h>
 #include <dcmpm/base/parameters.h>
+#include <dcmpm/base/shared_libraries.h>
 
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/parameter_handler.h>
@@ -106,6 +107,22 @@ namespace dcmpm
             simulation.dimension,
             Patterns::Integer(1, 3),
             "Space dimension of the run: 1, 2 or 3.");
+    v.entry("Input directory",
+            input_directory_entry,
+            Patterns::Anything(),
+            "Directory that relative file names (mesh, particle and "
+            "surface files, shared libraries) start from; relative to the "
+            "parameter file. Empty: the parameter file's directory. The "
+            "parameters.prm of an output directory records it as an "
+            "absolute path, so that the run can be repeated from there.");
+    v.entry("Additional shared libraries",
+            shared_libraries,
+            Patterns::Anything(),
+            "Comma-separated plugin libraries (material models, step "
+            "plugins, contact laws, ... built against an installed dcmpm "
+            "with dcmpm_setup_plugin(), doc/user_guide.md), loaded before "
+            "the other entries are read, so that their names can be used "
+            "in this file.");
     visit_subsection(v, "Simulation", simulation);
     visit_subsection(v, "Mesh", mesh);
     visit_subsection(v, "Algorithm", algorithm);
@@ -307,33 +324,79 @@ namespace dcmpm
         prm.leave_subsection();
     }
 
+    // The directory relative file names start from: @p entry (the
+    // `Input directory` entry) relative to @p file_directory, or
+    // @p file_directory itself (as given, for the messages that name it).
+    std::string
+    absolute_input_directory(const std::string &file_directory,
+                             const std::string &entry)
+    {
+      namespace fs = std::filesystem;
+      fs::path path(file_directory);
+      if (!entry.empty())
+        path = fs::path(entry).is_absolute() ? fs::path(entry) : path / entry;
+      std::error_code error;
+      DCMPM_CHECK_INPUT(entry.empty() || fs::is_directory(path, error),
+                        "Input directory <" << entry << "> is not a directory"
+                                            << " (looked for <" << path.string()
+                                            << ">).");
+      return path.string();
+    }
+
     Parameters
     read_text(const std::string              &text,
               const std::string              &filename,
               const std::string              &input_directory,
               const std::vector<std::string> &overrides = {})
     {
+      // A first pass reads what the declarations depend on: the number of
+      // bodies, and the plugin libraries whose registrations add names and
+      // subsections.
       unsigned int n_bodies = 1;
+      std::string  directory;
       {
         ParameterHandler prm;
         prm.declare_entry("Dimension", "2", Patterns::Integer(1, 3));
+        prm.declare_entry("Input directory", "", Patterns::Anything());
+        prm.declare_entry("Additional shared libraries",
+                          "",
+                          Patterns::Anything());
         prm.enter_subsection("Bodies");
         prm.declare_entry("Number of bodies", "1", Patterns::Integer(0, 100));
         prm.leave_subsection();
         parse_text(prm, text, filename, true);
+        for (const std::string &assignment : overrides)
+          if (assignment.rfind("Input directory=", 0) == 0 ||
+              assignment.rfind("Additional shared libraries=", 0) == 0 ||
+              assignment.rfind("Bodies/Number of bodies=", 0) == 0)
+            apply_override(prm, assignment);
         prm.enter_subsection("Bodies");
         n_bodies = prm.get_integer("Number of bodies");
         prm.leave_subsection();
+        directory =
+          absolute_input_directory(input_directory, prm.get("Input directory"));
+        load_shared_libraries(Utilities::split_string_list(
+                                prm.get("Additional shared libraries")),
+                              directory);
       }
       const auto prm = std::make_shared<ParameterHandler>();
       Parameters::declare(*prm, n_bodies);
       parse_text(*prm, text, filename, false);
       for (const std::string &assignment : overrides)
         apply_override(*prm, assignment);
+      // The record of the run names the directory it resolved, so that
+      // the recorded parameters work from anywhere.
+      {
+        std::error_code error;
+        prm->set("Input directory",
+                 std::filesystem::absolute(directory, error)
+                   .lexically_normal()
+                   .string());
+      }
       Parameters parameters;
-      parameters.input_directory = input_directory;
       parameters.parse(*prm);
-      parameters.handler = prm;
+      parameters.input_directory = directory;
+      parameters.handler         = prm;
       // A material model's or a step plugin's own entries are checked
       // where they are read, once: when the simulator creates them, before
       // it builds the mesh.

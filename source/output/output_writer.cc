@@ -46,7 +46,10 @@ namespace dcmpm
                             suffix.size(),
                             suffix) == 0;
       };
-      return name == "history.csv" || ends_with(".pvd") ||
+      // (Not parameters.prm, which may be the user's own file in a
+      // directory that is also the output directory: RunRecord replaces
+      // only one that it wrote.)
+      return name == "history.csv" || name == "run.json" || ends_with(".pvd") ||
              ((name.rfind("particles-", 0) == 0 ||
                name.rfind("grid-", 0) == 0) &&
               (ends_with(".vtu") || ends_with(".pvtu") || ends_with(".csv")));
@@ -509,7 +512,10 @@ namespace dcmpm
             "is always written.");
     v.entry("Progress",
             progress,
-            "Print about ten progress lines during the run.");
+            "Print the run's set-up, about ten progress lines (step, time, "
+            "step size, energies, small nodes, wall time, the step rate and "
+            "the estimated time left) and the timer's table at the end; "
+            "false: nothing but errors.");
     v.entry("Probe particle",
             probe_particle,
             Patterns::Integer(-1),

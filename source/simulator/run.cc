@@ -1,6 +1,7 @@
 #include <dcmpm/base/exceptions.h>
 #include <dcmpm/output/checkpoint_directory.h>
 #include <dcmpm/output/output_writer.h>
+#include <dcmpm/output/run_record.h>
 #include <dcmpm/shape_functions/interface.h>
 #include <dcmpm/simulator/simulator.h>
 
@@ -38,6 +39,23 @@ namespace dcmpm
         return next;
       return std::nextafter(time, std::numeric_limits<double>::infinity());
     }
+
+    // "1 h 02 min", "3 min 20 s", "12.5 s": a duration on a progress line.
+    std::string
+    duration_text(const double seconds)
+    {
+      std::ostringstream text;
+      const long         s = std::lround(seconds);
+      if (s >= 3600)
+        text << s / 3600 << " h " << std::setw(2) << std::setfill('0')
+             << (s % 3600) / 60 << " min";
+      else if (s >= 60)
+        text << s / 60 << " min " << std::setw(2) << std::setfill('0') << s % 60
+             << " s";
+      else
+        text << std::setprecision(3) << seconds << " s";
+      return text.str();
+    }
   } // namespace
 
 
@@ -54,6 +72,8 @@ namespace dcmpm
                                             communicator,
                                             progress.series) :
         std::make_unique<OutputWriter<dim>>(parameters.output, communicator);
+    // parameters.prm and run.json: what the results were made with.
+    RunRecord                run_record(parameters, communicator, resumed);
     std::vector<std::string> plugin_columns;
     for (const auto &plugin : plugins)
       for (const std::string &column : plugin->history_columns())
@@ -152,53 +172,87 @@ namespace dcmpm
         progress.written_last  = true;
       }
 
-    while (!finished())
+    // Where this start began, for the step rate and the time left.
+    const unsigned int first_step = step;
+    const double       first_time = time;
+    try
       {
-        progress.particle_steps += record.n_particles;
-        advance();
-        progress.written_last = false;
-        if (step % parameters.output.history_interval == 0 || finished())
-          history.write(step, time, last_time_step, energies, record);
-        if (parameters.output.output_interval > 0 &&
-            time >= progress.next_output * (1 - 1e-12))
+        while (!finished())
           {
-            writer->write(step, time, grid, particles, nodes, coefficients);
-            progress.written_last = true;
-            progress.next_output =
-              next_multiple_after(time, parameters.output.output_interval);
+            progress.particle_steps += record.n_particles;
+            advance();
+            progress.written_last = false;
+            if (step % parameters.output.history_interval == 0 || finished())
+              history.write(step, time, last_time_step, energies, record);
+            if (parameters.output.output_interval > 0 &&
+                time >= progress.next_output * (1 - 1e-12))
+              {
+                writer->write(step, time, grid, particles, nodes, coefficients);
+                progress.written_last = true;
+                progress.next_output =
+                  next_multiple_after(time, parameters.output.output_interval);
+              }
+            if (time >= progress.next_progress * (1 - 1e-12) || finished())
+              {
+                pcout << "step " << std::setw(8) << step
+                      << "  t = " << std::setw(11) << std::setprecision(4)
+                      << std::scientific << time << "  dt = " << last_time_step
+                      << "  K = " << energies.kinetic
+                      << "  U = " << energies.strain;
+                if (energies.plastic_work != 0)
+                  pcout << "  Wp = " << energies.plastic_work
+                        << "  K+U+Wp-W = ";
+                else
+                  pcout << "  K+U-W = ";
+                pcout << energies.total()
+                      << "  small nodes = " << coefficients.n_small_nodes();
+                for (const auto &plugin : plugins)
+                  pcout << plugin->progress_text(plugin_state(last_time_step));
+                const double wall = wall_timer.wall_time();
+                pcout << std::defaultfloat << "  wall " << std::setprecision(3)
+                      << wall << " s";
+                // The step rate of this start, and the time left at that rate,
+                // from the larger of the simulated time's and the step limit's
+                // fractions done.
+                double done =
+                  (s.end_time > first_time) ?
+                    (time - first_time) / (s.end_time - first_time) :
+                    1.;
+                if (s.max_steps > first_step)
+                  done = std::max(done,
+                                  static_cast<double>(step - first_step) /
+                                    (s.max_steps - first_step));
+                if (wall > 0 && step > first_step)
+                  pcout << "  " << std::setprecision(3)
+                        << (step - first_step) / wall << " steps/s";
+                if (!finished() && done > 0 && done < 1)
+                  pcout << "  left ~"
+                        << duration_text(wall * (1 - done) / done);
+                pcout << '\n';
+                progress.next_progress =
+                  next_multiple_after(time, 0.1 * s.end_time);
+              }
+            // As if the signal came from outside, after a step the run counts
+            // itself (tests, and scripts that need a checkpoint at one step).
+            if (parameters.checkpoint.stop_after_steps > 0 &&
+                step == parameters.checkpoint.stop_after_steps)
+              std::raise(SIGTERM);
+            checkpoint_if_due(*writer,
+                              history,
+                              wall_timer.wall_time(),
+                              last_checkpoint);
           }
-        if (time >= progress.next_progress * (1 - 1e-12) || finished())
-          {
-            pcout << "step " << std::setw(8) << step
-                  << "  t = " << std::setw(11) << std::setprecision(4)
-                  << std::scientific << time << "  dt = " << last_time_step
-                  << "  K = " << energies.kinetic
-                  << "  U = " << energies.strain;
-            if (energies.plastic_work != 0)
-              pcout << "  Wp = " << energies.plastic_work << "  K+U+Wp-W = ";
-            else
-              pcout << "  K+U-W = ";
-            pcout << energies.total()
-                  << "  small nodes = " << coefficients.n_small_nodes();
-            for (const auto &plugin : plugins)
-              pcout << plugin->progress_text(plugin_state(last_time_step));
-            pcout << std::defaultfloat << "  wall " << std::setprecision(3)
-                  << wall_timer.wall_time() << " s\n";
-            progress.next_progress =
-              next_multiple_after(time, 0.1 * s.end_time);
-          }
-        // As if the signal came from outside, after a step the run counts
-        // itself (tests, and scripts that need a checkpoint at one step).
-        if (parameters.checkpoint.stop_after_steps > 0 &&
-            step == parameters.checkpoint.stop_after_steps)
-          std::raise(SIGTERM);
-        checkpoint_if_due(*writer,
-                          history,
-                          wall_timer.wall_time(),
-                          last_checkpoint);
+        if (!progress.written_last)
+          writer->write(step, time, grid, particles, nodes, coefficients);
       }
-    if (!progress.written_last)
-      writer->write(step, time, grid, particles, nodes, coefficients);
+    catch (const std::exception &e)
+      {
+        // The record says how the run ended, then the error goes on to
+        // the command line's handler.
+        run_record.finish(e.what(), step, time, wall_timer.wall_time());
+        throw;
+      }
+    run_record.finish("finished", step, time, wall_timer.wall_time());
 
     RunSummary summary;
     summary.n_steps             = step;

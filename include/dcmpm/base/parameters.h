@@ -449,8 +449,25 @@ namespace dcmpm
      */
     std::shared_ptr<dealii::ParameterHandler> handler;
 
-    /// Directory of the parameter file; relative file names start here.
+    /**
+     * Where relative file names start: the top-level entry `Input
+     * directory` if set (relative to the parameter file), else the
+     * directory of the parameter file.
+     */
     std::string input_directory = ".";
+
+    /// The top-level entry `Input directory` as written (empty: not set).
+    std::string input_directory_entry;
+
+    /**
+     * The top-level entry `Additional shared libraries`: the user's plugin
+     * libraries, loaded (load_shared_libraries()) before the other entries
+     * are declared.
+     */
+    std::string shared_libraries;
+
+    /// The command line that started the run (for the run record).
+    std::vector<std::string> command_line;
 
     /**
      * Declare every entry with its default and documentation, with

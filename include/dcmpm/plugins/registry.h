@@ -104,9 +104,10 @@ namespace dcmpm
     {
     public:
       /**
-       * Add @p entry (DCMPM_REGISTER_PLUGIN calls this). Two entries of one
-       * name are a programming error. Returns true, so that the macro can
-       * keep the result in a static.
+       * Add @p entry (DCMPM_REGISTER_PLUGIN calls this). A second entry of
+       * one name is not added: it is listed in registration_errors(), which
+       * load_shared_libraries() reports, and false is returned; else true
+       * (the macro keeps the result in a static).
        */
       static bool
       add(const Entry<InterfaceT> &entry);

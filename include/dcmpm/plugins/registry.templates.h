@@ -6,6 +6,7 @@
 // Plugins::Registry<Family>;`).
 
 #include <dcmpm/base/exceptions.h>
+#include <dcmpm/base/shared_libraries.h>
 #include <dcmpm/plugins/registry.h>
 
 #include <deal.II/base/exceptions.h>
@@ -29,10 +30,17 @@ namespace dcmpm
     Registry<InterfaceT>::add(const Entry<InterfaceT> &entry)
     {
       std::vector<Entry<InterfaceT>> &registered = storage();
+      // A second plugin of a name (from a user's library, most likely) is
+      // not registered; the error is reported when the libraries have been
+      // loaded (a static initializer cannot throw).
       for (const Entry<InterfaceT> &other : registered)
-        AssertThrow(other.name != entry.name,
-                    dealii::ExcMessage("Two plugins of one kind are named '" +
-                                       entry.name + "'."));
+        if (other.name == entry.name)
+          {
+            registration_errors().push_back(
+              "a second plugin of one kind is named '" + entry.name +
+              "' (the names of a kind must differ)");
+            return false;
+          }
       registered.push_back(entry);
       std::sort(registered.begin(),
                 registered.end(),
