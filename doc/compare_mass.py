@@ -28,12 +28,13 @@ stability monitor stopping it).
 """
 
 import argparse
-import csv
 import math
 import os
 import re
 import subprocess
 import sys
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+import dcmpm as mpm_results  # noqa: E402  (python/dcmpm: the results reader)
 
 VARIANTS = [
     ("lumped", "none"),
@@ -66,9 +67,7 @@ def run(dcmpm, prm, directory, mass, dca, dt=None, write_files=False):
 
 
 def read_history(directory):
-    with open(os.path.join(directory, "history.csv")) as f:
-        rows = list(csv.DictReader(f))
-    return rows
+    return mpm_results.Results(directory).history.rows()
 
 
 def case_time_step(prm):

@@ -133,6 +133,13 @@ add_test(NAME output/plugins
           ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${DCMPM_SYSTEM_PYTHON})
 set_tests_properties(output/plugins PROPERTIES TIMEOUT 900)
 
+# The Python package python/dcmpm/ reads a serial and a 2-process run
+# (history, tables, VTU/PVTU snapshots, run record) and plots them.
+add_test(NAME output/python_package
+  COMMAND ${DCMPM_SYSTEM_PYTHON}
+          ${CMAKE_CURRENT_SOURCE_DIR}/output/python_package.py
+          $<TARGET_FILE:dcmpm> ${CMAKE_SOURCE_DIR})
+
 # Checkpoint and restart: runs stopped by SIGTERM or SIGINT and resumed
 # (serially, on 2 -> 2, 2 -> 3 and 2 -> 1 processes, in 1D) equal the
 # uninterrupted runs; a
@@ -153,6 +160,13 @@ add_test(NAME checkpoint/restart_loads
 # polling can fall behind a fast run. The two never run at the same time.
 set_tests_properties(checkpoint/restart parallel/particle_files
   PROPERTIES RESOURCE_LOCK mpirun_runs)
+
+# Bodies from a closed STL surface (a sphere, a torus) and from a Gmsh
+# physical group, against their closed-form volumes; the refusals.
+add_test(NAME runs/geometry_regions
+  COMMAND ${DCMPM_SYSTEM_PYTHON}
+          ${CMAKE_CURRENT_SOURCE_DIR}/runs/geometry_regions.py
+          $<TARGET_FILE:dcmpm>)
 
 add_test(NAME runs/layout
   COMMAND ${DCMPM_SYSTEM_PYTHON}

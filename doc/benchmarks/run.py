@@ -12,13 +12,13 @@ Everything is read from the runs' history.csv and particle tables with the
 standard library; the tests in tests/loads/ check the same quantities at
 smaller resolutions.
 """
-import csv
-import glob
 import math
 import os
 import subprocess
 import sys
 import tempfile
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+import dcmpm as mpm_results  # noqa: E402  (python/dcmpm: the results reader)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 BENCHMARKS = os.path.join(HERE, "..", "..", "prm", "benchmarks")
@@ -44,19 +44,14 @@ def run(dcmpm, work, name, prm, settings=(), interval=None):
     return directory
 
 
-def rows(path):
-    with open(path) as f:
-        return [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
-
-
 def tables(directory):
     """The particle tables of a run, in time order, each a list of rows."""
-    return [rows(p) for p in
-            sorted(glob.glob(os.path.join(directory, "particles-*.csv")))]
+    results = mpm_results.Results(directory)
+    return [mpm_results.read_table(paths).rows() for _, paths in results.table_files()]
 
 
 def history(directory):
-    return rows(os.path.join(directory, "history.csv"))
+    return mpm_results.Results(directory).history.rows()
 
 
 def start_positions(table, keys=("x", "y")):

@@ -14,8 +14,6 @@ tail is the highest rod particle within that radius that still moves
 down faster than half the impact speed (eroded rod material lining the
 crater is not the tail).
 """
-import csv
-import glob
 import os
 import sys
 
@@ -25,20 +23,21 @@ import matplotlib.pyplot as plt
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import tate
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+import dcmpm as mpm_results  # noqa: E402  (python/dcmpm: the results reader)
 
 ROD_RADIUS = 2.5e-3
 
 
-def read_table(path):
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    t = float(rows[0]["time"]) if rows else 0.0
+def read_table(paths):
+    rows = mpm_results.read_table(paths).rows()
+    t = rows[0]["time"] if rows else 0.0
     return t, rows
 
 
 def nose_tail(rows):
     rod = [r for r in rows
-           if r["body"] == "0" and float(r["x"]) < ROD_RADIUS]
+           if r["body"] == 0 and float(r["x"]) < ROD_RADIUS]
     nose = min(float(r["y"]) for r in rod) if rod else float("nan")
     # The rod's rear still moves down at nearly the impact speed; eroded
     # rod material lining the crater moves slowly or up and is not the
@@ -51,8 +50,9 @@ def nose_tail(rows):
 
 def series(directory):
     out = []
-    for path in sorted(glob.glob(os.path.join(directory, "particles-*.csv"))):
-        t, rows = read_table(path)
+    for _, paths in mpm_results.Results(directory).table_files():
+        path = paths[0]
+        t, rows = read_table(paths)
         nose, tail = nose_tail(rows)
         out.append((t, nose, tail, path))
     return out

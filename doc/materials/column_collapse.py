@@ -29,6 +29,8 @@ import subprocess
 import sys
 import tempfile
 import time
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+import dcmpm as mpm_results  # noqa: E402  (python/dcmpm: the results reader)
 
 here = os.path.dirname(os.path.abspath(__file__))
 PRM = os.path.join(here, "..", "..", "prm", "granular_column_collapse.prm")
@@ -78,17 +80,14 @@ def run(dcmpm, a, work, extra):
 
 def finished(directory, a):
     """Whether the run reached its end time."""
-    history = list(csv.DictReader(open(os.path.join(directory,
-                                                    "history.csv"))))
+    history = mpm_results.Results(directory).history
     end = 0.4 + 5 * math.sqrt(a * L0 / G)
-    return float(history[-1]["time"]) >= end * (1 - 1e-9)
+    return float(history["time"][-1]) >= end * (1 - 1e-9)
 
 
 def deposit(directory):
     """The final particle table's profile: top per cell column."""
-    tables = sorted(f for f in os.listdir(directory)
-                    if f.startswith("particles-") and f.endswith(".csv"))
-    rows = list(csv.DictReader(open(os.path.join(directory, tables[-1]))))
+    rows = mpm_results.Results(directory).particle_table().rows()
     top = {}
     for r in rows:
         column = int(float(r["x"]) / H)
@@ -107,8 +106,7 @@ def measure(dcmpm, work):
             sys.exit("a = %g with the distribution coefficients failed:\n%s"
                      % (a, result.stderr))
         top, runout, height = deposit(directory)
-        history = list(csv.DictReader(open(os.path.join(directory,
-                                                        "history.csv"))))
+        history = mpm_results.Results(directory).history.rows()
         steps = int(history[-1]["step"])
         smallest = min(float(r["smallest_mass_ratio"]) for r in history[1:])
         for column in sorted(top):

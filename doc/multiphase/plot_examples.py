@@ -3,15 +3,15 @@ from the histories doc/multiphase/run_examples.sh writes:
     /usr/bin/python3 doc/multiphase/plot_examples.py WORK_DIR
 writes doc/multiphase/example_1_air.png, example_1_air_fractions.png,
 momentum_exchange.png and example_2_air.png."""
-import csv
 import os
 import sys
-import xml.etree.ElementTree as ElementTree
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+import dcmpm as mpm_results  # noqa: E402  (python/dcmpm: the results reader)
 
 work = sys.argv[1]
 here = os.path.dirname(os.path.abspath(__file__))
@@ -21,9 +21,7 @@ def history(name):
     path = os.path.join(work, name, "history.csv")
     if not os.path.exists(path):
         return None
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    return {k: [float(r[k]) for r in rows] for k in rows[0]}
+    return mpm_results.Results(os.path.join(work, name)).history.columns()
 
 
 P0 = 1.01325e6
@@ -58,15 +56,9 @@ fig.savefig(os.path.join(here, "example_1_air.png"), dpi=110)
 # Example 1: the volume fractions at the nodes at the end (the grid files).
 pvd = os.path.join(work, "example1-air", "grid.pvd")
 if os.path.exists(pvd):
-    import vtk
-    from vtk.util.numpy_support import vtk_to_numpy
-    last = list(ElementTree.parse(pvd).getroot().iter("DataSet"))[-1]
-    reader = vtk.vtkXMLUnstructuredGridReader()
-    reader.SetFileName(os.path.join(work, "example1-air", last.get("file")))
-    reader.Update()
-    data = reader.GetOutput()
-    x = vtk_to_numpy(data.GetPoints().GetData())[:, 0]
-    fields = {name: vtk_to_numpy(data.GetPointData().GetArray(name))
+    data = mpm_results.Results(os.path.join(work, "example1-air")).snapshot("grid")
+    x = data.points[:, 0]
+    fields = {name: data[name]
               for name in ("gas_volume_fraction", "solid_volume_fraction")}
     nodes = sorted({round(v, 9): k for k, v in enumerate(x)}.items())
     xs = [v for v, _ in nodes]
@@ -79,7 +71,7 @@ if os.path.exists(pvd):
     ax.set_xlabel("x (cm)")
     ax.set_ylabel("volume fraction at the node")
     ax.set_title("Example 1 in air after 5000 steps (t = %s s)"
-                 % last.get("timestep"))
+                 % data.time)
     ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(os.path.join(here, "example_1_air_fractions.png"), dpi=110)

@@ -26,6 +26,8 @@ import os
 import subprocess
 import sys
 import tempfile
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+import dcmpm as mpm_results  # noqa: E402  (python/dcmpm: the results reader)
 
 FUNCTIONS = ["linear", "gimp", "cpdi", "quadratic b-spline", "cubic b-spline"]
 CELLS = [20, 40, 80, 160, 320, 640]
@@ -78,8 +80,7 @@ end
 
 
 def read_table(filename):
-    with open(filename) as f:
-        return {int(r["id"]): r for r in csv.DictReader(f)}
+    return {int(r["id"]): r for r in mpm_results.read_table(filename).rows()}
 
 
 def errors(dcmpm, functions, cells, work):

@@ -21,6 +21,8 @@ import os
 import subprocess
 import sys
 import tempfile
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+import dcmpm as mpm_results  # noqa: E402  (python/dcmpm: the results reader)
 
 here = os.path.dirname(os.path.abspath(__file__))
 PRM = os.path.join(here, "..", "..", "prm", "benchmarks", "hanging_bar_1d.prm")
@@ -54,8 +56,7 @@ def run(dcmpm, functions, cells, work):
          "--set", "Output/Directory=" + directory,
          "--set", "Output/Progress=false"],
         check=True, capture_output=True)
-    with open(os.path.join(directory, "particles-00040.csv")) as f:
-        rows = list(csv.DictReader(f))
+    rows = mpm_results.read_table(os.path.join(directory, "particles-00040.csv")).rows()
     n = 2 * cells
     return [((int(r["id"]) + 0.5) * L / n, float(r["x"]),
              float(r["stress_xx"])) for r in rows], n

@@ -19,6 +19,8 @@ import os
 import subprocess
 import sys
 import tempfile
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+import dcmpm as mpm_results  # noqa: E402  (python/dcmpm: the results reader)
 
 here = os.path.dirname(os.path.abspath(__file__))
 PRM = os.path.join(here, "..", "..", "prm", "benchmarks",
@@ -32,8 +34,7 @@ TRANSFERS = {"FLIP": ["Algorithm/FLIP fraction=1"],
 
 
 def angular_momentum(table):
-    with open(table) as f:
-        rows = list(csv.DictReader(f))
+    rows = mpm_results.read_table(table).rows()
     m = [float(r["mass"]) for r in rows]
     x = [float(r["x"]) for r in rows]
     y = [float(r["y"]) for r in rows]
@@ -55,8 +56,7 @@ def run(dcmpm, functions, entries, work):
          "--set", "Output/Progress=false"]
         + [a for e in entries for a in ("--set", e)],
         check=True, capture_output=True)
-    with open(os.path.join(directory, "history.csv")) as f:
-        history = list(csv.DictReader(f))
+    history = mpm_results.Results(directory).history.rows()
     energy = [float(r["kinetic_energy"]) + float(r["strain_energy"])
               for r in history]
     momentum = [float(r["momentum_x"]) for r in history]

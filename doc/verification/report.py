@@ -19,6 +19,8 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+import dcmpm as mpm_results  # noqa: E402  (python/dcmpm: the results reader)
 
 
 # --------------------------------------------------------------------------
@@ -27,12 +29,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 def history(results, name):
     """The columns of results/NAME/history.csv as lists of floats."""
-    columns = {}
-    with open(os.path.join(results, name, "history.csv")) as f:
-        for row in csv.DictReader(f):
-            for key, value in row.items():
-                columns.setdefault(key, []).append(float(value))
-    return columns
+    return mpm_results.Results(os.path.join(results, name)).history.columns()
 
 
 def status(results, name):
@@ -46,14 +43,11 @@ def log(results, name):
 
 
 def last_particle_table(results, name):
-    files = sorted(glob.glob(os.path.join(results, name, "particles-*.csv")))
-    return particle_table(files[-1])
+    return mpm_results.Results(os.path.join(results, name)).particle_table().rows()
 
 
 def particle_table(filename):
-    with open(filename) as f:
-        return [{k: float(v) for k, v in row.items()}
-                for row in csv.DictReader(f)]
+    return mpm_results.read_table(filename).rows()
 
 
 def stable_step_table(results, name):

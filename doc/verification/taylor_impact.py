@@ -4,8 +4,6 @@ from the runs of taylor_impact.sh.
 
     taylor_impact.py RESULTS_DIR FIGURES_DIR
 """
-import csv
-import glob
 import math
 import os
 import sys
@@ -14,6 +12,8 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+import dcmpm as mpm_results  # noqa: E402  (python/dcmpm: the results reader)
 
 results, figures = sys.argv[1], sys.argv[2]
 # Reference values of the linear-hardening case (doc/materials.md).
@@ -22,17 +22,17 @@ E, NU = 117e9, 0.35
 
 
 def history(name):
-    with open(os.path.join(results, name, "history.csv")) as f:
-        return list(csv.DictReader(f))
+    return mpm_results.Results(os.path.join(results, name)).history.rows()
 
 
 def tables(name):
-    return sorted(glob.glob(os.path.join(results, name, "particles-*.csv")))
+    """The particle tables of a run, each the list of its pieces."""
+    return [paths for _, paths in
+            mpm_results.Results(os.path.join(results, name)).table_files()]
 
 
-def read_table(path):
-    with open(path) as f:
-        return list(csv.DictReader(f))
+def read_table(paths):
+    return mpm_results.read_table(paths).rows()
 
 
 def status(name):

@@ -272,6 +272,18 @@ namespace dcmpm
                                 name << "/Region = file needs 'Particle "
                                         "file'.");
               break;
+            case RegionType::surface:
+              DCMPM_CHECK_INPUT(!body.surface_file.empty(),
+                                name << "/Region = surface needs 'Surface "
+                                        "file'.");
+              DCMPM_CHECK_INPUT(simulation.dimension == 3,
+                                name << "/Region = surface fills a closed "
+                                        "surface in 3D; this run has "
+                                        "Dimension = "
+                                     << simulation.dimension << ".");
+              break;
+            case RegionType::mesh_group:
+              break;
           }
       }
   }
@@ -394,9 +406,10 @@ namespace dcmpm
                    .string());
       }
       Parameters parameters;
-      parameters.parse(*prm);
+      // (Before parse(): it resolves the checkpoint's path.)
       parameters.input_directory = directory;
-      parameters.handler         = prm;
+      parameters.parse(*prm);
+      parameters.handler = prm;
       // A material model's or a step plugin's own entries are checked
       // where they are read, once: when the simulator creates them, before
       // it builds the mesh.

@@ -3,6 +3,7 @@
 #include <dcmpm/base/parameter_visitor.h>
 #include <dcmpm/base/parameters.h>
 #include <dcmpm/bodies/bodies.h>
+#include <dcmpm/bodies/surface_region.h>
 #include <dcmpm/grid/background_grid.h>
 #include <dcmpm/material/interface.h>
 #include <dcmpm/particles/particle_store.h>
@@ -13,12 +14,14 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/patterns.h>
 
+#include <deal.II/grid/tria.h>
 #include <deal.II/lac/vector.h>
 
 #include <cmath>
 #include <fstream>
 #include <functional>
 #include <iomanip>
+#include <set>
 #include <sstream>
 
 namespace dcmpm
@@ -38,7 +41,9 @@ namespace dcmpm
     // The inside test of a region given by its shape.
     template <int dim>
     std::function<bool(const Point<dim> &)>
-    region_test(const BodyParameters &body, const std::string &name)
+    region_test(const BodyParameters &body,
+                const std::string    &name,
+                const Parameters     &parameters)
     {
       switch (body.region)
         {
@@ -80,10 +85,65 @@ namespace dcmpm
                                       name + "/Region expression");
               return [f](const Point<dim> &x) { return f->value(x) > 0; };
             }
+          case RegionType::surface:
+            if constexpr (dim == 3)
+              {
+                const auto surface =
+                  std::make_shared<SurfaceRegion>(parameters.resolve_path(
+                                                    body.surface_file),
+                                                  name);
+                return
+                  [surface](const Point<dim> &x) { return surface->inside(x); };
+              }
+            break;
           case RegionType::file:
+          case RegionType::mesh_group:
             break;
         }
-      return {};
+      return [](const Point<dim> &) { return true; };
+    }
+
+
+
+    // The cell test of a region: a Gmsh physical group's cells, or every
+    // cell. Refuses a group without any cell.
+    template <int dim>
+    std::vector<char>
+    cells_of_region(const BodyParameters      &body,
+                    const std::string         &name,
+                    const BackgroundGrid<dim> &grid)
+    {
+      std::vector<char> in_region(grid.n_cells(), 1);
+      if (body.region != RegionType::mesh_group)
+        return in_region;
+      std::set<unsigned int> groups;
+      unsigned int           n_in_group = 0;
+      for (const auto &cell : grid.get_triangulation().active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            const unsigned int group = cell->material_id();
+            groups.insert(group);
+            in_region[cell->active_cell_index()] = (group == body.mesh_group);
+            n_in_group += (group == body.mesh_group);
+          }
+      const MPI_Comm communicator = grid.get_communicator();
+      if (Utilities::MPI::sum(n_in_group, communicator) == 0)
+        {
+          std::set<unsigned int> all;
+          for (const auto &part : Utilities::MPI::all_gather(
+                 communicator,
+                 std::vector<unsigned int>(groups.begin(), groups.end())))
+            all.insert(part.begin(), part.end());
+          std::ostringstream list;
+          for (const unsigned int group : all)
+            list << (list.tellp() > 0 ? ", " : "") << group;
+          throw InputError(name +
+                           "/Mesh group = " + std::to_string(body.mesh_group) +
+                           ": no cell of the mesh is in that physical group "
+                           "(the mesh's groups: " +
+                           list.str() + ").");
+        }
+      return in_region;
     }
 
 
@@ -417,9 +477,11 @@ namespace dcmpm
           }
         else
           {
-            const auto         inside = region_test<dim>(body, name);
-            const unsigned int n      = body.particles_per_direction;
-            const unsigned int n_sub  = Utilities::fixed_power<dim>(n);
+            const auto inside = region_test<dim>(body, name, parameters);
+            const std::vector<char> in_region =
+              cells_of_region(body, name, grid);
+            const unsigned int n     = body.particles_per_direction;
+            const unsigned int n_sub = Utilities::fixed_power<dim>(n);
             double             values[Q1<dim>::n_nodes];
             Tensor<1, dim>     gradients[Q1<dim>::n_nodes];
             {
@@ -434,7 +496,7 @@ namespace dcmpm
                 n_owned += grid.is_locally_owned(c);
               for (unsigned int c = 0; c < grid.n_cells() && count <= limit;
                    ++c)
-                if (grid.is_locally_owned(c) && ++n_counted > 0)
+                if (grid.is_locally_owned(c) && ++n_counted > 0 && in_region[c])
                   for (unsigned int k = 0; k < n_sub; ++k)
                     count +=
                       inside(grid.map_to_real(c, sub_cell_center<dim>(k, n)));
@@ -450,7 +512,7 @@ namespace dcmpm
                                  communicator_);
             }
             for (unsigned int c = 0; c < grid.n_cells(); ++c)
-              if (grid.is_locally_owned(c))
+              if (grid.is_locally_owned(c) && in_region[c])
                 for (unsigned int k = 0; k < n_sub; ++k)
                   {
                     const Point<dim> xi = sub_cell_center<dim>(k, n);
@@ -520,13 +582,17 @@ namespace dcmpm
        {"sphere", RegionType::sphere},
        {"annulus", RegionType::annulus},
        {"expression", RegionType::expression},
-       {"file", RegionType::file}},
+       {"file", RegionType::file},
+       {"surface", RegionType::surface},
+       {"mesh group", RegionType::mesh_group}},
       "The region this body fills. 'box' uses the box corners, 'sphere' "
       "the center and radius (a disk in 2D, an interval in 1D), 'annulus' "
       "the center, inner and outer radius (a spherical shell in 3D), "
-      "'expression' fills where the region expression is positive, and "
+      "'expression' fills where the region expression is positive, "
       "'file' reads one particle position per line from the particle "
-      "file.");
+      "file, 'surface' fills the inside of the closed triangulated surface "
+      "of 'Surface file' (3D), and 'mesh group' fills the cells of the "
+      "mesh's physical group 'Mesh group' (Gmsh meshes).");
     v.entry("Box lower corner",
             box_lower,
             Patterns::List(Patterns::Double(), 1, 3),
@@ -563,6 +629,19 @@ namespace dcmpm
             "coordinates optionally followed by the particle's region volume. "
             "Lines starting with # are comments. Relative to the parameter "
             "file's directory.");
+    v.entry("Surface file",
+            surface_file,
+            Patterns::Anything(),
+            "For Region = surface: a closed triangulated surface in a format "
+            "the Assimp library reads (STL, ASCII or binary; OBJ; PLY; OFF; "
+            "...), in the mesh's coordinates; particles fill its inside as "
+            "for a box region. Relative to the parameter file's directory.");
+    v.entry("Mesh group",
+            mesh_group,
+            Patterns::Integer(0),
+            "For Region = mesh group: the number of a physical group of the "
+            "Gmsh mesh (deal.II's material id of its cells; 0 for every cell "
+            "of a box mesh); particles fill its cells as for a box region.");
     v.entry("Particle volume",
             particle_volume,
             Patterns::Double(0),

@@ -3,6 +3,7 @@
 #include <dcmpm/base/parameters.h>
 #include <dcmpm/dca/distribution_coefficients.h>
 #include <dcmpm/grid/background_grid.h>
+#include <dcmpm/output/grid_vtu.h>
 #include <dcmpm/output/output_writer.h>
 #include <dcmpm/output/particle_vtu.h>
 #include <dcmpm/particles/particle_store.h>
@@ -10,12 +11,6 @@
 
 #include <deal.II/base/data_out_base.h>
 #include <deal.II/base/patterns.h>
-
-#include <deal.II/dofs/dof_handler.h>
-#include <deal.II/dofs/dof_tools.h>
-#include <deal.II/lac/la_parallel_vector.h>
-#include <deal.II/lac/vector.h>
-#include <deal.II/numerics/data_out.h>
 
 #include <filesystem>
 #include <fstream>
@@ -202,32 +197,21 @@ namespace dcmpm
 
   template <int dim>
   std::string
-  OutputWriter<dim>::write_piece_record(
-    const std::string              &base,
-    const std::vector<std::string> &names,
-    const std::vector<
-      std::tuple<unsigned int,
-                 unsigned int,
-                 std::string,
-                 DataComponentInterpretation::DataComponentInterpretation>>
-      &ranges) const
+  OutputWriter<dim>::write_grid_record(
+    const std::vector<std::string> &names) const
   {
     if (n_processes == 1)
-      return piece_name(base, 0, ".vtu");
+      return piece_name("grid", 0, ".vtu");
     std::ostringstream record;
-    record << base << '-' << std::setw(5) << std::setfill('0')
-           << series.n_written << ".pvtu";
+    record << "grid-" << std::setw(5) << std::setfill('0') << series.n_written
+           << ".pvtu";
     if (this_process == 0)
       {
         std::vector<std::string> pieces;
         for (unsigned int r = 0; r < n_processes; ++r)
-          pieces.push_back(piece_name(base, r, ".vtu"));
+          pieces.push_back(piece_name("grid", r, ".vtu"));
         std::ofstream out(parameters.directory + "/" + record.str());
-        DataOutBase::write_pvtu_record(out,
-                                       pieces,
-                                       names,
-                                       ranges,
-                                       DataOutBase::VtkFlags());
+        GridVtu::write_record(out, pieces, names);
       }
     return record.str();
   }
@@ -293,9 +277,7 @@ namespace dcmpm
                    nodes,
                    coefficients);
         series.grid_records.emplace_back(time,
-                                         write_piece_record("grid",
-                                                            grid_names(nodes),
-                                                            {}));
+                                         write_grid_record(grid_names(nodes)));
         if (this_process == 0)
           write_pvd(parameters.directory + "/grid.pvd", series.grid_records);
       }
@@ -319,8 +301,6 @@ namespace dcmpm
                                                   std::string()));
     names.emplace_back("small_node");
     names.emplace_back("node_mass_ratio");
-    if (n_processes > 1)
-      names.emplace_back("subdomain");
     return names;
   }
 
@@ -409,57 +389,33 @@ namespace dcmpm
     const NodeFields<dim>          &nodes,
     const DistributionCoefficients &coefficients) const
   {
-    // Distributed vectors: each process stores its locally owned nodes,
-    // fills them, and receives the values of its ghost nodes from their
-    // owners, which are all DataOut reads on its cells. (Global-size
-    // vectors would cost every process memory for every node.)
-    using VectorType = LinearAlgebra::distributed::Vector<double>;
-    const DoFHandler<dim> &dof_handler = grid.get_dof_handler();
-    IndexSet               relevant;
-    DoFTools::extract_locally_relevant_dofs(dof_handler, relevant);
-    const VectorType model(dof_handler.locally_owned_dofs(),
-                           relevant,
-                           grid.get_communicator());
     // In the order of grid_names(): the node fields, small_node,
-    // node_mass_ratio.
-    const std::vector<std::string> names = grid_names(nodes);
-    std::vector<VectorType>        columns;
+    // node_mass_ratio; each from the owners' values, copied to the ghost
+    // nodes (a field need not be valid at ghost nodes).
+    const std::vector<std::string>  names = grid_names(nodes);
+    std::vector<GridVtu::NodeArray> arrays;
+    const auto                      add = [&](const auto &value) {
+      GridVtu::NodeArray array;
+      array.name = names[arrays.size()];
+      array.values.assign(grid.n_nodes(), 0.0);
+      for (unsigned int i = 0; i < grid.n_owned_nodes(); ++i)
+        array.values[i] = value(i);
+      if (n_processes > 1)
+        grid.update_ghosts(array.values.data(), 1);
+      arrays.push_back(std::move(array));
+    };
     for (const auto &field : nodes.field_list())
       if (field->flags & NodeFieldFlags::output)
         for (unsigned int c = 0; c < field->n_components(); ++c)
-          {
-            columns.push_back(model);
-            for (unsigned int i = 0; i < grid.n_owned_nodes(); ++i)
-              columns.back()[grid.global_node(i)] = field->component(i, c);
-          }
-    columns.push_back(model);
-    columns.push_back(model);
-    VectorType &small = columns[columns.size() - 2];
-    VectorType &ratio = columns.back();
-    for (unsigned int i = 0; i < grid.n_owned_nodes(); ++i)
-      {
-        const auto g = grid.global_node(i);
-        small[g]     = coefficients.is_small(i) ? 1 : 0;
-        ratio[g]     = coefficients.mass_ratio(i);
-      }
-    DataOut<dim> data_out;
-    data_out.attach_dof_handler(grid.get_dof_handler());
-    for (unsigned int k = 0; k < columns.size(); ++k)
-      {
-        columns[k].update_ghost_values();
-        data_out.add_data_vector(columns[k], names[k]);
-      }
-    Vector<float> subdomain(grid.get_triangulation().n_active_cells());
-    if (n_processes > 1)
-      {
-        subdomain = this_process;
-        data_out.add_data_vector(subdomain, "subdomain");
-      }
-    data_out.build_patches();
+          add([&](const unsigned int i) { return field->component(i, c); });
+    add([&](const unsigned int i) {
+      return coefficients.is_small(i) ? 1.0 : 0.0;
+    });
+    add([&](const unsigned int i) { return coefficients.mass_ratio(i); });
     std::ofstream out(filename);
     DCMPM_CHECK_INPUT(!Utilities::MPI::logical_or(!out.good(), communicator),
                       "Cannot write <" << filename << ">.");
-    data_out.write_vtu(out);
+    GridVtu::write(out, grid, arrays, n_processes > 1, this_process);
   }
 
 

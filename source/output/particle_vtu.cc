@@ -2,15 +2,15 @@
 #include <dcmpm/particles/particle_store.h>
 
 #include <cstdint>
-#include <cstring>
 
-#include <boost/archive/iterators/base64_from_binary.hpp>
-#include <boost/archive/iterators/transform_width.hpp>
+#include "vtu_format.h"
 
 namespace dcmpm
 {
   namespace ParticleVtu
   {
+    using VtuFormat::write_array;
+
     namespace
     {
       // How a field appears in the file: its VTK type and how many
@@ -42,42 +42,6 @@ namespace dcmpm
         return arrays;
       }
 
-      // VTK's inline binary: base64 of a UInt64 byte count followed by the
-      // data, padded with '=' to a multiple of four characters.
-      template <typename T>
-      void
-      write_base64(std::ostream &out, const std::vector<T> &values)
-      {
-        using namespace boost::archive::iterators;
-        using Encoder = base64_from_binary<transform_width<const char *, 6, 8>>;
-        const std::uint64_t bytes = values.size() * sizeof(T);
-        std::vector<char>   raw(sizeof(bytes) + bytes);
-        std::memcpy(raw.data(), &bytes, sizeof(bytes));
-        if (bytes > 0)
-          std::memcpy(raw.data() + sizeof(bytes), values.data(), bytes);
-        const std::string encoded(Encoder(raw.data()),
-                                  Encoder(raw.data() + raw.size()));
-        out << encoded << std::string((4 - encoded.size() % 4) % 4, '=');
-      }
-
-      template <typename T>
-      void
-      write_array(std::ostream         &out,
-                  const char           *type,
-                  const std::string    &name,
-                  const unsigned int    n_components,
-                  const std::vector<T> &values)
-      {
-        out << "        <DataArray type=\"" << type << "\"";
-        if (!name.empty())
-          out << " Name=\"" << name << "\"";
-        if (n_components > 1)
-          out << " NumberOfComponents=\"" << n_components << "\"";
-        out << " format=\"binary\">\n          ";
-        write_base64(out, values);
-        out << "\n        </DataArray>\n";
-      }
-
       // The component of the padded array: vectors (x, y, z), tensors
       // row by row in 3x3.
       double
@@ -103,10 +67,8 @@ namespace dcmpm
     write(std::ostream &out, const ParticleStore<dim> &particles)
     {
       const std::size_t n = particles.size();
-      out << "<?xml version=\"1.0\"?>\n"
-             "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
-             "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
-             "  <UnstructuredGrid>\n"
+      VtuFormat::write_header(out, "UnstructuredGrid");
+      out << "  <UnstructuredGrid>\n"
           << "    <Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << n
           << "\">\n      <Points>\n";
       std::vector<double> points(3 * n, 0.0);
@@ -158,23 +120,17 @@ namespace dcmpm
                  const std::vector<std::string> &pieces,
                  const ParticleStore<dim>       &particles)
     {
-      out << "<?xml version=\"1.0\"?>\n"
-             "<VTKFile type=\"PUnstructuredGrid\" version=\"1.0\" "
-             "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
-             "  <PUnstructuredGrid GhostLevel=\"0\">\n"
+      VtuFormat::write_header(out, "PUnstructuredGrid");
+      out << "  <PUnstructuredGrid GhostLevel=\"0\">\n"
              "    <PPoints>\n"
              "      <PDataArray type=\"Float64\" NumberOfComponents=\"3\"/>\n"
              "    </PPoints>\n"
              "    <PPointData>\n";
       for (const Layout &array : layout(particles))
-        {
-          out << "      <PDataArray type=\""
-              << (array.integer ? "Int64" : "Float64") << "\" Name=\""
-              << array.field->name << "\"";
-          if (array.n_components > 1)
-            out << " NumberOfComponents=\"" << array.n_components << "\"";
-          out << "/>\n";
-        }
+        VtuFormat::write_record_array(out,
+                                      array.integer ? "Int64" : "Float64",
+                                      array.field->name,
+                                      array.n_components);
       out << "    </PPointData>\n";
       for (const std::string &piece : pieces)
         out << "    <Piece Source=\"" << piece << "\"/>\n";

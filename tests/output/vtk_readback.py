@@ -13,7 +13,11 @@ runs) and checks, against history.csv at the same time:
   - the sum of the 'mass' field is the total mass, and sum m |u|^2 / 2 from
     the 'velocity' field is the kinetic energy (1e-13: double precision);
   - the grid has the mesh's 400 cells (summed over the pieces) and its
-    'node_mass' field is non-negative with a positive maximum;
+    441 nodes once each (the copies of another process's nodes marked
+    vtkGhostType = 1); its 'node_mass' field is Float64, non-negative with
+    a positive maximum, and its sum over the nodes is the total mass
+    (1e-13); the cells' areas (VTK's vtkCellSizeFilter) are positive and
+    add up to the unit square's;
   - the same case in a gas phase ('subsection Gas'): the grid files also
     hold the named arrays gas_density, gas_pressure, gas_velocity_x,
     gas_velocity_y, gas_volume_fraction, solid_volume_fraction and
@@ -117,10 +121,29 @@ def check(directory, label, gas=False):
         ok &= abs(kinetic / float(row["kinetic_energy"]) - 1) < 1e-13
     grids = series(os.path.join(directory, "grid.pvd"))
     for time, name in grids:
+        row = history[round(time, 9)]
         data = read(os.path.join(directory, name))
-        node_mass = vtk_to_numpy(data.GetPointData().GetArray("node_mass"))
+        point_data = data.GetPointData()
+        node_mass = vtk_to_numpy(point_data.GetArray("node_mass"))
+        ghost = point_data.GetArray("vtkGhostType")
+        owned = (vtk_to_numpy(ghost) == 0 if ghost is not None
+                 else node_mass == node_mass)
         ok &= data.GetNumberOfCells() == 400
         ok &= node_mass.min() >= 0 and node_mass.max() > 0
+        # one point per node (the duplicates of other processes' nodes
+        # marked as ghosts), node fields in double precision: the node
+        # masses add up to the body's mass
+        ok &= int(owned.sum()) == 441
+        ok &= point_data.GetArray("node_mass").GetDataType() == vtk.VTK_DOUBLE
+        ok &= point_data.GetArray("node_velocity_x") is not None
+        ok &= abs(node_mass[owned].sum() / float(row["mass"]) - 1) < 1e-13
+        # the cells' corners in VTK's order: positive areas adding up to
+        # the unit square's
+        sizes = vtk.vtkCellSizeFilter()
+        sizes.SetInputData(data)
+        sizes.Update()
+        area = vtk_to_numpy(sizes.GetOutput().GetCellData().GetArray("Area"))
+        ok &= area.min() > 0 and abs(area.sum() - 1) < 1e-12
         if gas:
             point_data = data.GetPointData()
             arrays = {}

@@ -77,7 +77,11 @@ namespace dcmpm
     sphere,
     annulus,
     expression,
-    file
+    file,
+    /// The inside of a closed triangulated surface (3D).
+    surface,
+    /// The cells of a Gmsh physical group (their material id).
+    mesh_group
   };
 
   /// Subsection "Simulation".
@@ -299,6 +303,10 @@ namespace dcmpm
     std::string region_expression = "1";
     /// Positions, one particle per line, relative to the parameter file.
     std::string particle_file;
+    /// For RegionType::surface: the closed surface (STL, OBJ, ...).
+    std::string surface_file;
+    /// For RegionType::mesh_group: the physical group (material id).
+    unsigned int mesh_group = 0;
     /// Region volume of each particle from a file (before volume fraction).
     double       particle_volume         = 0.0;
     unsigned int particles_per_direction = 2;

@@ -5,10 +5,7 @@
 
 #include <deal.II/base/mpi.h>
 
-#include <deal.II/numerics/data_component_interpretation.h>
-
 #include <string>
-#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -47,7 +44,8 @@ namespace dcmpm
   /**
    * VTU snapshots that ParaView opens: particles-NNNNN.vtu (points with
    * velocity, stress, mass, volume, body and id) and grid-NNNNN.vtu (the
-   * mesh with node mass, velocity and the small-node flag), each series
+   * mesh's cells with one point per node, GridVtu, and the node fields
+   * flagged for output: node mass, velocity, the small-node flag), each series
    * listed with its times in particles.pvd and grid.pvd; optionally
    * particles-NNNNN.csv tables for scripts. The .pvd files are
    * rewritten after every snapshot, so they stay valid if a run stops.
@@ -99,12 +97,6 @@ namespace dcmpm
     }
 
   private:
-    using Ranges = std::vector<
-      std::tuple<unsigned int,
-                 unsigned int,
-                 std::string,
-                 DataComponentInterpretation::DataComponentInterpretation>>;
-
     OutputParameters parameters;
     MPI_Comm         communicator;
     unsigned int     this_process;
@@ -117,15 +109,12 @@ namespace dcmpm
                const unsigned int process,
                const char        *extension) const;
 
-    /// In parallel, write the .pvtu record (process 0); returns the name
-    /// the .pvd series lists.
+    /// In parallel, write the grid's .pvtu record with the node fields
+    /// @p names (process 0); returns the name the .pvd series lists.
     std::string
-    write_piece_record(const std::string              &base,
-                       const std::vector<std::string> &names,
-                       const Ranges                   &ranges) const;
+    write_grid_record(const std::vector<std::string> &names) const;
 
-    /// write_piece_record() of the particle files (ParticleVtu's own
-    /// record, whose array types match its pieces).
+    /// The same for the particle files.
     std::string
     write_particle_record(const ParticleStore<dim> &particles) const;
 
