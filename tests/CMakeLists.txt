@@ -140,6 +140,14 @@ add_test(NAME output/python_package
           ${CMAKE_CURRENT_SOURCE_DIR}/output/python_package.py
           $<TARGET_FILE:dcmpm> ${CMAKE_SOURCE_DIR})
 
+# Output/Format = hdf5: the HDF5 files and XDMF series read back with h5py
+# and VTK's XDMF reader against the VTU output, serially, on 2 processes
+# and across a restart.
+add_test(NAME output/hdf5_readback
+  COMMAND ${DCMPM_SYSTEM_PYTHON}
+          ${CMAKE_CURRENT_SOURCE_DIR}/output/hdf5_readback.py
+          $<TARGET_FILE:dcmpm> ${CMAKE_SOURCE_DIR})
+
 # Checkpoint and restart: runs stopped by SIGTERM or SIGINT and resumed
 # (serially, on 2 -> 2, 2 -> 3 and 2 -> 1 processes, in 1D) equal the
 # uninterrupted runs; a

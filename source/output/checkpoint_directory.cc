@@ -33,7 +33,7 @@ namespace dcmpm
       // Format 2: particle fields packed in the order of the ParticleStore
       // field list, material entries in their own subsections.
       const char *format_prefix = "dcmpm checkpoint ";
-      const char *format_line   = "dcmpm checkpoint 7";
+      const char *format_line   = "dcmpm checkpoint 8";
 
       // CRC-32 of a whole file, read in blocks.
       std::uint32_t

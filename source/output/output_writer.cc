@@ -4,6 +4,7 @@
 #include <dcmpm/dca/distribution_coefficients.h>
 #include <dcmpm/grid/background_grid.h>
 #include <dcmpm/output/grid_vtu.h>
+#include <dcmpm/output/hdf5_output.h>
 #include <dcmpm/output/output_writer.h>
 #include <dcmpm/output/particle_vtu.h>
 #include <dcmpm/particles/particle_store.h>
@@ -45,9 +46,11 @@ namespace dcmpm
       // directory that is also the output directory: RunRecord replaces
       // only one that it wrote.)
       return name == "history.csv" || name == "run.json" || ends_with(".pvd") ||
+             ends_with(".xdmf") ||
              ((name.rfind("particles-", 0) == 0 ||
                name.rfind("grid-", 0) == 0) &&
-              (ends_with(".vtu") || ends_with(".pvtu") || ends_with(".csv")));
+              (ends_with(".vtu") || ends_with(".pvtu") || ends_with(".csv") ||
+               ends_with(".h5")));
     }
 
     std::string
@@ -251,6 +254,17 @@ namespace dcmpm
                            const DistributionCoefficients &coefficients)
   {
     (void)step;
+    if (parameters.format == OutputFormat::hdf5)
+      {
+        write_hdf5(time, grid, particles, nodes, coefficients);
+        if (parameters.write_particle_table)
+          write_particle_table(parameters.directory + "/" +
+                                 piece_name("particles", this_process, ".csv"),
+                               time,
+                               particles);
+        ++series.n_written;
+        return;
+      }
     // One file per process and a .pvtu record in parallel runs; the .pvd
     // series lists the records (or, on one process, the files).
     if (parameters.write_particles)
@@ -382,9 +396,8 @@ namespace dcmpm
 
 
   template <int dim>
-  void
-  OutputWriter<dim>::write_grid(
-    const std::string              &filename,
+  std::vector<GridVtu::NodeArray>
+  OutputWriter<dim>::grid_arrays(
     const BackgroundGrid<dim>      &grid,
     const NodeFields<dim>          &nodes,
     const DistributionCoefficients &coefficients) const
@@ -412,10 +425,69 @@ namespace dcmpm
       return coefficients.is_small(i) ? 1.0 : 0.0;
     });
     add([&](const unsigned int i) { return coefficients.mass_ratio(i); });
+    return arrays;
+  }
+
+
+
+  template <int dim>
+  void
+  OutputWriter<dim>::write_grid(
+    const std::string              &filename,
+    const BackgroundGrid<dim>      &grid,
+    const NodeFields<dim>          &nodes,
+    const DistributionCoefficients &coefficients) const
+  {
+    const std::vector<GridVtu::NodeArray> arrays =
+      grid_arrays(grid, nodes, coefficients);
     std::ofstream out(filename);
     DCMPM_CHECK_INPUT(!Utilities::MPI::logical_or(!out.good(), communicator),
                       "Cannot write <" << filename << ">.");
     GridVtu::write(out, grid, arrays, n_processes > 1, this_process);
+  }
+
+
+
+  template <int dim>
+  void
+  OutputWriter<dim>::write_hdf5(const double                    time,
+                                const BackgroundGrid<dim>      &grid,
+                                const ParticleStore<dim>       &particles,
+                                const NodeFields<dim>          &nodes,
+                                const DistributionCoefficients &coefficients)
+  {
+    // One file per snapshot, written by all processes together; process 0
+    // rewrites the XDMF series after each, so that it stays valid if the
+    // run stops.
+    std::ostringstream number;
+    number << std::setw(5) << std::setfill('0') << series.n_written;
+    if (parameters.write_particles)
+      {
+        const std::string name = "particles-" + number.str() + ".h5";
+        series.particle_xdmf.push_back(
+          Hdf5Output::write_particles(parameters.directory + "/" + name,
+                                      name,
+                                      time,
+                                      particles,
+                                      communicator));
+        if (this_process == 0)
+          Hdf5Output::write_xdmf(parameters.directory + "/particles.xdmf",
+                                 series.particle_xdmf);
+      }
+    if (parameters.write_grid)
+      {
+        const std::string name = "grid-" + number.str() + ".h5";
+        series.grid_xdmf.push_back(
+          Hdf5Output::write_grid(parameters.directory + "/" + name,
+                                 name,
+                                 time,
+                                 grid,
+                                 grid_arrays(grid, nodes, coefficients),
+                                 communicator));
+        if (this_process == 0)
+          Hdf5Output::write_xdmf(parameters.directory + "/grid.xdmf",
+                                 series.grid_xdmf);
+      }
   }
 
 
@@ -435,6 +507,17 @@ namespace dcmpm
             "Directory for VTU/PVD files and history.csv, "
             "created if missing, relative to the working "
             "directory.");
+    v.selection("Format",
+                format,
+                {{"vtu", OutputFormat::vtu}, {"hdf5", OutputFormat::hdf5}},
+                "The snapshots' format. 'vtu': particles-NNNNN.vtu and "
+                "grid-NNNNN.vtu (one piece per process and a .pvtu record "
+                "in parallel runs) listed in particles.pvd and grid.pvd. "
+                "'hdf5': one particles-NNNNN.h5 and grid-NNNNN.h5 per "
+                "snapshot whatever the number of processes (parallel HDF5), "
+                "listed with their times in particles.xdmf and grid.xdmf, "
+                "which ParaView and VisIt open as time series; for large "
+                "runs. Particle tables (CSV) are written in either case.");
     v.entry("Overwrite",
             overwrite,
             "A run into a directory that holds an earlier run's "

@@ -330,9 +330,20 @@ namespace dcmpm
   };
 
   /// Subsection "Output".
+  /// The file format of the particle and grid snapshots.
+  enum class OutputFormat
+  {
+    /// VTU pieces per process, PVTU records and PVD series.
+    vtu,
+    /// One HDF5 file per snapshot and an XDMF series.
+    hdf5
+  };
+
   struct OutputParameters
   {
     std::string directory = "results";
+    /// VTU (the default) or HDF5/XDMF snapshots.
+    OutputFormat format = OutputFormat::vtu;
     /// Replace an earlier run's results in the directory.
     bool overwrite = false;
     /// Simulated time between VTU snapshots; 0 writes the first and last.

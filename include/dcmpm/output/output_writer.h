@@ -2,6 +2,7 @@
 #define dcmpm_output_output_writer_h
 
 #include <dcmpm/base/parameters.h>
+#include <dcmpm/output/grid_vtu.h>
 
 #include <deal.II/base/mpi.h>
 
@@ -31,13 +32,17 @@ namespace dcmpm
     unsigned int                                n_written = 0;
     std::vector<std::pair<double, std::string>> particle_records;
     std::vector<std::pair<double, std::string>> grid_records;
+    /// `Output/Format = hdf5`: the XDMF entries of the snapshots written.
+    std::vector<std::string> particle_xdmf;
+    std::vector<std::string> grid_xdmf;
 
     /// For Boost serialization (checkpoints).
     template <class Archive>
     void
     serialize(Archive &archive, const unsigned int)
     {
-      archive &n_written &particle_records &grid_records;
+      archive &n_written &particle_records &grid_records &particle_xdmf
+        &grid_xdmf;
     }
   };
 
@@ -121,6 +126,13 @@ namespace dcmpm
     std::vector<std::string>
     grid_names(const NodeFields<dim> &nodes) const;
 
+    /// The grid's node fields (in the order of grid_names()), each with
+    /// its value at every local node (the owners' values).
+    std::vector<GridVtu::NodeArray>
+    grid_arrays(const BackgroundGrid<dim>      &grid,
+                const NodeFields<dim>          &nodes,
+                const DistributionCoefficients &coefficients) const;
+
     void
     write_particles(const std::string        &filename,
                     const ParticleStore<dim> &particles) const;
@@ -135,6 +147,15 @@ namespace dcmpm
                const BackgroundGrid<dim>      &grid,
                const NodeFields<dim>          &nodes,
                const DistributionCoefficients &coefficients) const;
+
+    /// `Output/Format = hdf5`: the snapshot as HDF5 files and the XDMF
+    /// series.
+    void
+    write_hdf5(const double                    time,
+               const BackgroundGrid<dim>      &grid,
+               const ParticleStore<dim>       &particles,
+               const NodeFields<dim>          &nodes,
+               const DistributionCoefficients &coefficients);
   };
 } // namespace dcmpm
 
