@@ -8,9 +8,9 @@ made for, with its value), dcmpm's value, and the error.
 DCMPM is the dcmpm executable (a Release build: the largest case, CB-Geo's
 plate with a hole at its own resolution, is 40 000 particles for 4300
 steps); the runs write into WORK_DIR (default: a temporary directory).
-Everything is read from the runs' history.csv and particle tables with the
-standard library; the tests in tests/loads/ check the same quantities at
-smaller resolutions.
+Everything is read from the runs' history.csv and particle tables with
+python/dcmpm (the results reader); the tests in tests/loads/ check the
+same quantities at smaller resolutions.
 """
 import math
 import os

@@ -7,8 +7,10 @@ ParaView GUI: the mesh as a wireframe, the particles of the last snapshot
 as "Point Gaussian" splats coloured by the particle field FIELD (its
 magnitude for a vector or tensor), a colour bar, the view from +z (2D runs)
 or an oblique one (3D), and saves OUTPUT.png (1200 x 900). ParaView 5.11's
-pvbatch (Debian's paraview package) needs an X display: xvfb-run gives it
-one. doc/paraview/render_examples.sh runs it for the examples.
+pvbatch (Debian's paraview and python3-paraview packages; the latter
+conflicts with python3-vtk9, which the tests use) needs an X display:
+xvfb-run gives it one. doc/paraview/render_examples.sh runs it for the
+examples.
 """
 import os
 import sys

@@ -1,7 +1,7 @@
 #!/bin/bash
 # The examples' figures rendered by ParaView from their outputs:
-#   doc/paraview/render_examples.sh BUILD_DIR [OUTPUT_DIR]
-# runs each example of the table below with BUILD_DIR/dcmpm (a Release
+#   doc/paraview/render_examples.sh BUILD_DIR [OUTPUT_DIR [NAME...]]
+# runs each example of the table below (or the NAMEs given) with BUILD_DIR/dcmpm (a Release
 # build) into OUTPUT_DIR/NAME (default: paraview-examples) and renders its
 # last snapshot with doc/paraview/render.py (pvbatch under xvfb-run:
 # Debian's paraview and xvfb packages) into OUTPUT_DIR/NAME.png, the
@@ -10,6 +10,8 @@
 set -eu
 build=$(cd "$1" && pwd)
 out=${2:-paraview-examples}
+shift $(($# < 2 ? $# : 2))
+only=" $* "
 source_dir=$(cd "$(dirname "$0")/../.." && pwd)
 mkdir -p "$out"
 out=$(cd "$out" && pwd)
@@ -24,6 +26,7 @@ taylor_bar|prm/taylor_impact_copper.prm|plastic_strain|
 "
 echo "$examples" | while IFS='|' read -r name prm field entries; do
   [ -n "$name" ] || continue
+  [ "$only" = "  " ] || [[ "$only" == *" $name "* ]] || continue
   echo "== $name: $prm, coloured by $field"
   "$build/dcmpm" "$source_dir/$prm" --overwrite --set "Output/Directory=$out/$name" \
     --set "Output/Progress=false" ${entries:+--set "$entries"}

@@ -194,41 +194,9 @@ namespace dcmpm
               }
             if (time >= progress.next_progress * (1 - 1e-12) || finished())
               {
-                pcout << "step " << std::setw(8) << step
-                      << "  t = " << std::setw(11) << std::setprecision(4)
-                      << std::scientific << time << "  dt = " << last_time_step
-                      << "  K = " << energies.kinetic
-                      << "  U = " << energies.strain;
-                if (energies.plastic_work != 0)
-                  pcout << "  Wp = " << energies.plastic_work
-                        << "  K+U+Wp-W = ";
-                else
-                  pcout << "  K+U-W = ";
-                pcout << energies.total()
-                      << "  small nodes = " << coefficients.n_small_nodes();
-                for (const auto &plugin : plugins)
-                  pcout << plugin->progress_text(plugin_state(last_time_step));
-                const double wall = wall_timer.wall_time();
-                pcout << std::defaultfloat << "  wall " << std::setprecision(3)
-                      << wall << " s";
-                // The step rate of this start, and the time left at that rate,
-                // from the larger of the simulated time's and the step limit's
-                // fractions done.
-                double done =
-                  (s.end_time > first_time) ?
-                    (time - first_time) / (s.end_time - first_time) :
-                    1.;
-                if (s.max_steps > first_step)
-                  done = std::max(done,
-                                  static_cast<double>(step - first_step) /
-                                    (s.max_steps - first_step));
-                if (wall > 0 && step > first_step)
-                  pcout << "  " << std::setprecision(3)
-                        << (step - first_step) / wall << " steps/s";
-                if (!finished() && done > 0 && done < 1)
-                  pcout << "  left ~"
-                        << duration_text(wall * (1 - done) / done);
-                pcout << '\n';
+                pcout << progress_line(first_step,
+                                       first_time,
+                                       wall_timer.wall_time());
                 progress.next_progress =
                   next_multiple_after(time, 0.1 * s.end_time);
               }
@@ -287,6 +255,49 @@ namespace dcmpm
 
 
   template <int dim>
+  std::string
+  Simulator<dim>::progress_line(const unsigned int first_step,
+                                const double       first_time,
+                                const double       wall_time)
+  {
+    const SimulationParameters &s = parameters.simulation;
+    std::ostringstream          line;
+    line << "step " << std::setw(8) << step << "  t = " << std::setw(11)
+         << std::setprecision(4) << std::scientific << time
+         << "  dt = " << last_time_step << "  K = " << energies.kinetic
+         << "  U = " << energies.strain;
+    if (energies.plastic_work != 0)
+      line << "  Wp = " << energies.plastic_work << "  K+U+Wp-W = ";
+    else
+      line << "  K+U-W = ";
+    line << energies.total()
+         << "  small nodes = " << coefficients.n_small_nodes();
+    for (const auto &plugin : plugins)
+      line << plugin->progress_text(plugin_state(last_time_step));
+    line << std::defaultfloat << "  wall " << std::setprecision(3) << wall_time
+         << " s";
+    // The step rate of this start, and the time left at that rate, from
+    // the larger of the simulated time's and the step limit's fractions
+    // done.
+    double done = (s.end_time > first_time) ?
+                    (time - first_time) / (s.end_time - first_time) :
+                    1.;
+    if (s.max_steps > first_step)
+      done = std::max(done,
+                      static_cast<double>(step - first_step) /
+                        (s.max_steps - first_step));
+    if (wall_time > 0 && step > first_step)
+      line << "  " << std::setprecision(3) << (step - first_step) / wall_time
+           << " steps/s";
+    if (!finished() && done > 0 && done < 1)
+      line << "  left ~" << duration_text(wall_time * (1 - done) / done);
+    line << '\n';
+    return line.str();
+  }
+
+
+
+  template <int dim>
   void
   Simulator<dim>::checkpoint_if_due(const OutputWriter<dim> &writer,
                                     History<dim>            &history,
@@ -334,7 +345,10 @@ namespace dcmpm
   // Only the members defined here: the class is instantiated in
   // simulator.cc.
 #define DCMPM_INSTANTIATE(dim)                                               \
-  template RunSummary Simulator<dim>::run();                                 \
+  template RunSummary  Simulator<dim>::run();                                \
+  template std::string Simulator<dim>::progress_line(const unsigned int,     \
+                                                     const double,           \
+                                                     const double);          \
   template void Simulator<dim>::checkpoint_if_due(const OutputWriter<dim> &, \
                                                   History<dim> &,            \
                                                   const double,              \

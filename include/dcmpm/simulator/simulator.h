@@ -413,6 +413,17 @@ namespace dcmpm
     void
     rebuild_node_structures();
 
+    /**
+     * The progress line after the step that ended: step, time, step size,
+     * energies, small nodes, the plugins' additions, @p wall_time since
+     * this start (at @p first_step, @p first_time), the step rate and the
+     * time left at that rate.
+     */
+    std::string
+    progress_line(const unsigned int first_step,
+                  const double       first_time,
+                  const double       wall_time);
+
     /// Write a checkpoint if one is due or a signal came; after a signal,
     /// throw InterruptedError.
     void
