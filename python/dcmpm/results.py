@@ -119,6 +119,24 @@ def _read_vtk(path):
     return points, arrays, cells
 
 
+def _read_hdf5(path, time):
+    """An HDF5 snapshot: `nodes` padded to 3 coordinates, each dataset an
+    array ((n,) for a scalar), `cells` the connectivity (none for the
+    particles' vertices)."""
+    import h5py  # Debian's python3-h5py
+    with h5py.File(path, "r") as f:
+        nodes = f["nodes"][:]
+        points = numpy.zeros((len(nodes), 3))
+        points[:, :nodes.shape[1]] = nodes
+        arrays = {}
+        for name in f:
+            if name not in ("nodes", "cells"):
+                values = f[name][:]
+                arrays[name] = values[:, 0] if values.shape[1] == 1 else values
+        cells = f["cells"][:]
+    return Snapshot(time, points, arrays, cells if cells.shape[1] > 1 else None)
+
+
 class Results:
     """A dcmpm output directory: history.csv, the particle tables, the
     PVD/VTU series, parameters.prm and run.json."""
@@ -178,14 +196,24 @@ class Results:
         return read_table(files[index][1])
 
     def series(self, kind="particles"):
-        """[(time, file)] of particles.pvd or grid.pvd."""
+        """[(time, file)] of particles.pvd or grid.pvd, or of
+        particles.xdmf or grid.xdmf (`Output/Format = hdf5`)."""
+        if not os.path.exists(self.path(kind + ".pvd")) and \
+                os.path.exists(self.path(kind + ".xdmf")):
+            root = ElementTree.parse(self.path(kind + ".xdmf")).getroot()
+            return [(float(grid.find("Time").get("Value")),
+                     grid.find("Geometry/DataItem").text.strip().split(":")[0])
+                    for grid in root.iter("Grid") if grid.find("Time") is not None]
         root = ElementTree.parse(self.path(kind + ".pvd")).getroot()
         return [(float(d.get("timestep")), d.get("file")) for d in root.iter("DataSet")]
 
     def snapshot(self, kind="particles", index=-1):
         """Snapshot @p index (default: the last) of the particle or grid
-        series (VTU, or a PVTU record of a parallel run), read with VTK."""
+        series (VTU, or a PVTU record of a parallel run, read with VTK; or
+        an HDF5 file, read with h5py: Debian's python3-h5py)."""
         time, name = self.series(kind)[index]
+        if name.endswith(".h5"):
+            return _read_hdf5(self.path(name), time)
         points, arrays, cells = _read_vtk(self.path(name))
         ghost = arrays.pop("vtkGhostType", None)
         if ghost is not None:

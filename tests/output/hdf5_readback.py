@@ -16,8 +16,11 @@ Runs the spinning disk of output/vtk_readback with `Format = hdf5` and with
     (1e-6), and there are 400 cells of four nodes;
   - a run stopped at step 8 and resumed from its checkpoint writes the
     uninterrupted run's XDMF series and last snapshot;
+  - python/dcmpm reads the HDF5 series (its times, the masses, the cells);
   - VTK's own XDMF reader (vtkXdmfReader, what ParaView uses) opens both
-    series and finds the particles and the 400 cells.
+    series and finds the particles and the 400 cells, where the VTK
+    module has that reader (ParaView's does; Debian's python3-vtk9 does
+    not, and the line says so).
 Usage: hdf5_readback.py DCMPM SOURCE_DIR
 """
 import os
@@ -62,7 +65,12 @@ def xdmf_series(path):
 
 
 def vtk_xdmf(path):
+    """(points, cells) as VTK's XDMF reader sees them, or None where this
+    VTK has none (Debian's python3-vtk9 is built without it; ParaView's
+    VTK, python3-paraview, has it)."""
     import vtk
+    if not hasattr(vtk, "vtkXdmfReader"):
+        return None
     reader = vtk.vtkXdmfReader()
     reader.SetFileName(path)
     reader.Update()
@@ -123,11 +131,22 @@ def main():
                     good &= abs(node_mass[first].sum() / mass - 1) < 1e-6
             verdict(label + ": the grid's 441 nodes and 400 cells, node masses adding up "
                     "to the mass (1e-6: single precision)", good)
-            n_points, _ = vtk_xdmf(os.path.join(h5, "particles.xdmf"))
-            _, n_cells = vtk_xdmf(os.path.join(h5, "grid.xdmf"))
-            verdict(label + ": vtkXdmfReader opens both series (%d particles, %d cells)"
-                    % (n_points, n_cells),
-                    n_points == int(vtu.history["n_particles"][0]) and n_cells == 400)
+            package = dcmpm.Results(h5)
+            last = package.snapshot("particles")
+            verdict(label + ": python/dcmpm reads the HDF5 series (times, masses)",
+                    [t for t, _ in package.series("grid")] == times
+                    and single(numpy.sort(last["mass"]),
+                               numpy.sort(vtu.snapshot("particles")["mass"]))
+                    and package.snapshot("grid").cells.shape == (400, 4))
+            particles_seen = vtk_xdmf(os.path.join(h5, "particles.xdmf"))
+            grid_seen = vtk_xdmf(os.path.join(h5, "grid.xdmf"))
+            if particles_seen is None:
+                print(label + ": vtkXdmfReader: not in this VTK, not checked")
+            else:
+                verdict(label + ": vtkXdmfReader opens both series (%d particles, %d cells)"
+                        % (particles_seen[0], grid_seen[1]),
+                        particles_seen[0] == int(vtu.history["n_particles"][0])
+                        and grid_seen[1] == 400)
         # Stopped at step 8 (a checkpoint) and resumed: the same series.
         command = [sys.argv[1], "case.prm", "--set", "Output/Format=hdf5",
                    "--set", "Output/Directory=resumed", "--stop-after-steps", "8"]
