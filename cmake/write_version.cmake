@@ -1,8 +1,10 @@
 # Writes OUTPUT (the library's version.cc) from TEMPLATE with dcmpm's
 # version and the source tree's git revision. Run at every build (the
 # target dcmpm_version), so that the revision a binary reports is the one
-# it was built from; configure_file() leaves the file untouched, and
-# nothing is recompiled, while the revision stays the same.
+# it was built from. Several builds may run it at once (ctest builds two
+# tests at a time, each through the library's targets): the text goes to a
+# file of this run's own and replaces OUTPUT by a rename, and only when it
+# differs, so that nothing is recompiled while the revision stays the same.
 set(DCMPM_GIT_REVISION "unknown (not built from a git checkout)")
 find_program(GIT_EXECUTABLE git)
 if(GIT_EXECUTABLE AND EXISTS "${SOURCE_DIR}/.git")
@@ -17,4 +19,14 @@ if(GIT_EXECUTABLE AND EXISTS "${SOURCE_DIR}/.git")
     set(DCMPM_GIT_REVISION "${_revision}")
   endif()
 endif()
-configure_file(${TEMPLATE} ${OUTPUT} @ONLY)
+file(READ ${TEMPLATE} _template)
+string(CONFIGURE "${_template}" _text @ONLY)
+set(_old "")
+if(EXISTS ${OUTPUT})
+  file(READ ${OUTPUT} _old)
+endif()
+if(NOT _old STREQUAL _text)
+  string(RANDOM LENGTH 12 _suffix)
+  file(WRITE ${OUTPUT}.${_suffix} "${_text}")
+  file(RENAME ${OUTPUT}.${_suffix} ${OUTPUT})
+endif()
